@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "hf/constraints/curve_geometry.h"
+#include "hf/geometry/head_samples.h"
+
+namespace hf {
+
+// === Options
+
+struct ConstraintOptions {
+  /// Nodes within this many cells of a straight curve's samples are constrained.
+  double radiusCells = 1.0;
+  /// Magnitude of the constraint at a straight curve's start; it falls linearly to
+  /// `endMagnitude` at the curve's end (§2.1.1).
+  double startMagnitude = 1.0;
+  /// Magnitude at a straight curve's end: the growth stop threshold s, so hair grown from
+  /// near the start stops near the end.
+  double endMagnitude = 0.05;
+  /// Uniform magnitude of the ponytail's scalp constraints (§2.1.2).
+  double ponytailMagnitude = 1.0;
+  /// Nodes within this distance of the scalp (metres) are the ponytail's "neighbouring grid
+  /// points of the scalp"; 0 means one cell.
+  double scalpBand = 0.0;
+};
+
+// === Result
+
+/// \brief Vector constraints on grid nodes (§1.2), each tagged with the curve that set it.
+struct ConstraintSet {
+  Grid grid;
+  std::vector<std::int64_t> nodes;       ///< node indices, unique, ascending
+  std::vector<Eigen::Vector3f> vectors;  ///< one per node
+  std::vector<std::int32_t> curves;      ///< index of the curve that set each node
+};
+
+/// \brief Writes each curve's constraints into the grid nodes near it.
+///
+/// Straight curves (and the centre curves of curl curves) set tangent vectors with magnitude
+/// falling from start to end; a ponytail sets vectors toward its tie point O on every
+/// scalp-adjacent node nearer its O than any other ponytail's, projected onto the tangent plane
+/// where they would point into the head, and its tail acts as a straight curve. Later curves
+/// overwrite earlier ones where they overlap, except that straight curves always win over
+/// ponytail scalp vectors. Nodes inside the head are never constrained.
+ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const HeadSamples& samples,
+                               const ConstraintOptions& options = {});
+
+}  // namespace hf

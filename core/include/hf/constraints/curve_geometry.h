@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "hf/document/hairstyle_document.h"
+#include "hf/expected.h"
+#include "hf/geometry/head_model.h"
+
+namespace hf {
+
+// === Options
+
+struct CurveOptions {
+  double spacing = 0.004;    ///< resampling step along the curve, metres
+  int smoothingPasses = 2;   ///< light Laplacian passes after resampling (end points kept)
+};
+
+// === Results
+
+/// \brief Curl parameters of equation (4) fitted to a curl stroke (§2.1.3).
+struct CurlFit {
+  double amplitude = 0.0;  ///< A, metres: mean distance of the wave's peaks from the centre curve
+  double frequency = 0.0;  ///< P, 1/metre: crossings of the centre curve are 1/(2P) apart
+  std::vector<Eigen::Vector3d> inflexions;  ///< where the stroke crosses its centre curve
+};
+
+/// \brief A hairstyle curve in head space, ready to make constraints.
+struct CurveGeometry {
+  CurveType type = CurveType::Straight;
+  /// Resampled, smoothed polyline, root first. For a curl curve: its centre curve.
+  std::vector<Eigen::Vector3d> points;
+  /// For a curl curve, the wavy curve itself (resampled); empty otherwise.
+  std::vector<Eigen::Vector3d> wavy;
+  CurlFit curl;                            ///< curl curves only
+  std::vector<Eigen::Vector3d> circle;     ///< ponytail only: circle points on the scalp
+  Eigen::Vector3d tiePoint = Eigen::Vector3d::Zero();  ///< ponytail only: O
+};
+
+// === Functions
+
+/// \brief Unprojects a stroke as §2.1.1 says: the eye ray through the first sample hits the
+/// scalp at p; every other sample is placed on the plane through p facing the camera.
+/// \returns an error (ErrorCode::BadStroke) naming the failure when the first ray misses the
+///   scalp, or fewer than two samples are given.
+Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, const HeadModel& head);
+
+/// \brief Projects every sample of a circle stroke onto the scalp along its eye ray (§2.1.2).
+/// Samples whose rays miss the scalp are dropped.
+/// \returns an error when fewer than three samples hit the scalp.
+Expected<std::vector<Eigen::Vector3d>> projectStrokeOnScalp(const Stroke& stroke,
+                                                            const HeadModel& head);
+
+/// \brief The eye ray through pixel (u, v) of `camera` (v downward from the top-left corner),
+/// matching VTK's perspective camera with a vertical view angle. Returns {origin, unit dir}.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> pixelRay(const Camera& camera, const Eigen::Vector2d& px);
+
+/// \brief The pixel where `camera` sees `p` (the inverse of `pixelRay`).
+Eigen::Vector2d projectToPixel(const Camera& camera, const Eigen::Vector3d& p);
+
+/// \brief Even arc-length resampling at `spacing` (the last point kept), then `passes` of
+/// Laplacian smoothing with fixed ends.
+std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& points,
+                                           double spacing, int passes);
+
+/// \brief Finds a wavy curve's inflexions and centre curve and fits A and P (§2.1.3).
+/// The centre curve starts at the first point and runs through the midpoints of consecutive
+/// inflexions to the last point.
+/// \returns an error when fewer than two inflexions are found.
+Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double spacing);
+
+/// \brief Turns a document curve into head-space geometry (strokes replayed through the head).
+/// `index` is used in error messages ("curves[2]: ...").
+/// \returns BadStroke / BadDocument errors naming the curve.
+Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t index,
+                                           const HeadModel& head, const FieldSpec& field,
+                                           const CurveOptions& options = {});
+
+}  // namespace hf

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hf/geometry/head_model.h"
+
+namespace hf {
+
+// === The hairstyle document: user intent only, never derived data
+
+/// \brief A pinhole camera as VTK describes it, with the viewport size in pixels.
+struct Camera {
+  Eigen::Vector3d position{0.0, 0.2, 1.0};
+  Eigen::Vector3d focalPoint{0.0, 0.2, 0.0};
+  Eigen::Vector3d viewUp{0.0, 1.0, 0.0};
+  double viewAngle = 30.0;  ///< vertical field of view, degrees
+  int width = 800;          ///< pixels
+  int height = 600;         ///< pixels
+  bool operator==(const Camera&) const = default;
+};
+
+/// \brief A 2D stroke as drawn: pixels from the top-left corner, v downward, and its camera.
+struct Stroke {
+  Camera camera;
+  std::vector<Eigen::Vector2d> points;
+  bool operator==(const Stroke&) const = default;
+};
+
+/// \brief The three hairstyle curves of §2.1.
+enum class CurveType { Straight, Ponytail, Curl };
+
+/// \brief One hairstyle curve: either 3D points in head space or a stroke to replay.
+///
+/// For a ponytail, `circle`/`circleStroke` is the circle drawn on the scalp and
+/// `points`/`stroke` is its tail (a straight curve).
+struct HairCurve {
+  CurveType type = CurveType::Straight;
+  std::vector<Eigen::Vector3d> points;        ///< head space, root first
+  std::optional<Stroke> stroke;               ///< replaces `points` when set
+  std::vector<Eigen::Vector3d> circle;        ///< ponytail only
+  std::optional<Stroke> circleStroke;         ///< ponytail only, replaces `circle` when set
+  bool operator==(const HairCurve&) const = default;
+};
+
+/// \brief How a scalp is chosen when the mesh has no `scalp` group.
+struct ScalpSpec {
+  std::string mesh;  ///< separate scalp mesh file, relative to the document; empty: none
+  HairlineRule rule;
+  bool operator==(const ScalpSpec& o) const {
+    return mesh == o.mesh && rule.crownDepth == o.rule.crownDepth &&
+           rule.foreheadDepth == o.rule.foreheadDepth && rule.faceNormalZ == o.rule.faceNormalZ;
+  }
+};
+
+struct HeadSpec {
+  std::string mesh;    ///< path relative to the document; empty: the built-in mannequin head
+  double scale = 1.0;  ///< multiplies the file's coordinates to give metres
+  ScalpSpec scalp;
+  bool operator==(const HeadSpec&) const = default;
+};
+
+struct GridSpec {
+  double cell = 0.008;     ///< node spacing, metres
+  double padding = 0.12;   ///< added to each side of the scalp's bounding box, metres
+  bool operator==(const GridSpec&) const = default;
+};
+
+enum class Sampling { InverseDistance, Trilinear };
+
+struct FieldSpec {
+  double sigma = 0.985;                        ///< decrease parameter of equation (1)
+  Sampling sampling = Sampling::InverseDistance;  ///< equation (2), or trilinear
+  double tieOffset = 0.03;                     ///< ponytail tie point O above the scalp, metres
+  bool operator==(const FieldSpec&) const = default;
+};
+
+struct GrowthSpec {
+  double step = 0.005;  ///< segment length l, metres
+  double stop = 0.05;   ///< growth stops where |v(p)| < s
+  int maxNodes = 120;   ///< most nodes per strand, root included
+  bool operator==(const GrowthSpec&) const = default;
+};
+
+struct WispSpec {
+  int count = 100;            ///< K, scalp regions and wisps
+  int strands = 100;          ///< N, most roots per wisp (master included)
+  double density = 1.0;       ///< fraction of N actually grown, (0, 1]
+  int lengthSpread = 10;      ///< L: member node counts are uniform in [n - L, n]
+  /// d(s): piecewise-linear deviation, (s, d) knots with s ascending in [0, 1].
+  std::vector<Eigen::Vector2d> deviation{{0.0, 1.0}, {1.0, 2.0}};
+  double twist = 0.0;         ///< θ, degrees of rotation about the master at the tip
+  bool operator==(const WispSpec&) const = default;
+};
+
+/// \brief Everything needed to reproduce a hairstyle; serialised by `hf/io/document_io.h`.
+struct HairstyleDocument {
+  static constexpr int kVersion = 1;
+
+  HeadSpec head;
+  GridSpec grid;
+  FieldSpec field;
+  GrowthSpec growth;
+  WispSpec wisps;
+  std::uint64_t seed = 1;
+  std::vector<HairCurve> curves;
+  /// Edit list (issue #4); kept verbatim as JSON text for now so nothing is lost on save.
+  std::vector<std::string> edits;
+  bool operator==(const HairstyleDocument&) const = default;
+};
+
+/// \brief Text name of a curve type as the document spells it.
+const char* curveTypeName(CurveType type);
+
+}  // namespace hf

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "hf/constraints/constraint_set.h"
+#include "hf/document/hairstyle_document.h"
+#include "hf/progress.h"
+
+namespace hf {
+
+// === Result
+
+/// \brief The discrete vector field of §1.2 on a uniform grid, with its provenance per node.
+struct VectorField {
+  static constexpr std::int32_t kUnreached = -1;  ///< hops of nodes no constraint reaches
+  static constexpr std::int32_t kBlocked = -2;    ///< hops of nodes inside the head
+
+  Grid grid;
+  std::vector<Eigen::Vector3f> vectors;   ///< V_i per node (zero where blocked or unreached)
+  std::vector<std::uint8_t> constrained;  ///< 1 where a curve set the node
+  std::vector<std::int32_t> hops;         ///< layer of equation (1) that set the node; 0: constrained
+  std::vector<std::int32_t> curve;        ///< the constraining curve, -1 for filled nodes
+
+  /// \brief v(p) by equation (2) (inverse-distance weights over the 8 surrounding nodes) or
+  /// trilinear weights. Blocked and unreached nodes are left out and the weights renormalised;
+  /// returns zero outside the grid or when all 8 nodes are left out.
+  Eigen::Vector3d sample(const Eigen::Vector3d& p, Sampling sampling) const;
+};
+
+// === Fill
+
+struct FieldOptions {
+  double sigma = 0.985;  ///< σ of equation (1), in (0, 1]
+};
+
+/// \brief Fills the field from its constraints by equation (1), layer by layer.
+///
+/// Layer 0 is the constrained nodes. Layer k + 1 is every node not yet set, not inside the
+/// head, and face-adjacent (6-neighbourhood) to a node of layer k; each gets σ times the mean
+/// of its 6-neighbours set in layers 0..k. A layer reads only earlier layers, so the result does
+/// not depend on visiting order. `hops` is the layer index (the 6-connected hop distance from
+/// the nearest constraint through space outside the head).
+/// \complexity O(nodes).
+VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samples,
+                       const FieldOptions& options, ProgressSink* progress = nullptr);
+
+}  // namespace hf

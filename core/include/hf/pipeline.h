@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hf/constraints/constraint_set.h"
+#include "hf/constraints/curve_geometry.h"
+#include "hf/document/hairstyle_document.h"
+#include "hf/expected.h"
+#include "hf/field/vector_field.h"
+#include "hf/geometry/head_samples.h"
+#include "hf/progress.h"
+#include "hf/strands/strand_set.h"
+#include "hf/strands/wisp_regions.h"
+
+namespace hf {
+
+// === Stages and their results
+
+/// \brief The stages of the method in data-flow order (§1.4).
+enum class Stage { Head, Samples, Curves, Constraints, Field, Regions, Masters, Members, Count };
+inline constexpr int kStageCount = static_cast<int>(Stage::Count);
+/// \brief Lower-case stage name ("head", "samples", ...).
+const char* stageName(Stage stage);
+
+/// \brief Everything one run produced; every member is immutable and may outlive the pipeline.
+struct PipelineResult {
+  std::shared_ptr<const HeadModel> head;
+  std::shared_ptr<const HeadSamples> samples;
+  std::shared_ptr<const std::vector<CurveGeometry>> curves;
+  std::shared_ptr<const ConstraintSet> constraints;
+  std::shared_ptr<const VectorField> field;
+  std::shared_ptr<const WispRegions> regions;
+  /// Masters after curl curves were applied, one per wisp in wisp order.
+  std::shared_ptr<const StrandSet> masters;
+  std::shared_ptr<const StrandSet> members;
+  /// For each wisp, the index of the curl curve that governs it, or -1.
+  std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
+
+  /// Seconds spent in each stage by this run (0 when the stage came from the cache).
+  std::array<double, kStageCount> seconds{};
+  /// Whether each stage was recomputed by this run.
+  std::array<bool, kStageCount> recomputed{};
+
+  /// \brief Masters followed by members, as the exports write them.
+  StrandSet allStrands() const;
+};
+
+// === Pipeline
+
+/// \brief Runs document -> constraints -> field -> masters -> members, caching every stage by
+/// its inputs: a stage is recomputed only when an input it reads changed since the last run.
+///
+/// A curl curve governs the wisps whose master root is nearer to its root (first point) than to
+/// the root of any other curve; their masters are curled by its fitted A and P before members
+/// are built.
+class Pipeline {
+ public:
+  /// \brief Runs the pipeline for `document`, whose relative paths are resolved in `baseDir`.
+  /// \returns the first user error (file, stroke or parameter), naming the key at fault; the
+  ///   cache keeps its last good stages.
+  /// \throws hf::Cancelled when `progress` was cancelled.
+  Expected<PipelineResult> run(const HairstyleDocument& document,
+                               const std::filesystem::path& baseDir,
+                               ProgressSink* progress = nullptr);
+
+  /// \brief Checks every parameter's range, naming the key at fault.
+  static Expected<void> validate(const HairstyleDocument& document);
+
+ private:
+  struct Cache;
+  std::shared_ptr<Cache> cache_;
+};
+
+}  // namespace hf

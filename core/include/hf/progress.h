@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <atomic>
+
+namespace hf {
+
+/// \brief Where a long stage reports progress and learns it should stop.
+///
+/// Stages call `checkpoint()` once per strand or solver layer; it throws `hf::Cancelled` once
+/// `cancel()` was called (from any thread).
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  /// \brief Called with a fraction in [0, 1] of the current stage.
+  virtual void progress(double /*fraction*/) {}
+  void cancel() noexcept { cancelled_.store(true, std::memory_order_relaxed); }
+  bool cancelled() const noexcept { return cancelled_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<bool> cancelled_{false};
+};
+
+}  // namespace hf

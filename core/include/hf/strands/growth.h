@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "hf/field/vector_field.h"
+#include "hf/geometry/head_samples.h"
+#include "hf/progress.h"
+#include "hf/strands/strand_set.h"
+
+namespace hf {
+
+struct GrowOptions {
+  double step = 0.005;  ///< l, metres
+  double stop = 0.05;   ///< s
+  int maxNodes = 120;   ///< root included
+  Sampling sampling = Sampling::InverseDistance;
+  double clearance = 0.0005;  ///< least distance kept between a node and the head, metres
+};
+
+/// \brief Grows one master strand per root by p_next = p + l v(p)/|v(p)| (§1.2).
+///
+/// Near the head (closer than l) a step whose direction points inward is replaced by its
+/// projection on the tangent plane of the nearest surface point (length kept). A node that
+/// would still end up within `clearance` of the head is pushed out along the normal and the
+/// step re-normalised to l. Stops (and records why) when |v(p)| < s, at maxNodes, or when the
+/// next node would leave the grid.
+/// \param wispIds wisp of each root (the same length as roots).
+StrandSet growMasters(const VectorField& field, const HeadSamples& samples,
+                      const std::vector<Eigen::Vector3d>& roots,
+                      const std::vector<std::int32_t>& wispIds, const GrowOptions& options,
+                      ProgressSink* progress = nullptr);
+
+}  // namespace hf

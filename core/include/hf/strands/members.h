@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "hf/geometry/head_samples.h"
+#include "hf/progress.h"
+#include "hf/strands/strand_set.h"
+#include "hf/strands/wisp_regions.h"
+
+namespace hf {
+
+struct MemberOptions {
+  int lengthSpread = 10;  ///< L
+  std::vector<Eigen::Vector2d> deviation{{0.0, 1.0}, {1.0, 2.0}};  ///< d(s) knots
+  double twistDegrees = 0.0;  ///< θ at the tip
+  std::uint64_t seed = 1;
+  double clearance = 0.0005;  ///< metres
+};
+
+/// \brief Evaluates the piecewise-linear d(s) through `knots` (clamped at the ends).
+double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
+
+/// \brief Builds the member strands of every wisp from its master (§1.3, equation (3)).
+///
+/// Our reading of equation (3): a rotation-minimising frame (double reflection, Wang et al.
+/// 2008) is carried along the master. A member's root offset r = root - P_0, written in the
+/// frame at P_0, is carried to node k, scaled by d(s) with s = k / n (n the master's segment
+/// count), and turned about the tangent by θ s. The member's node count is drawn uniformly from
+/// [n_nodes - L, n_nodes] (at least 1); its root stays exactly on the scalp. Nodes are pushed out
+/// of the head by the precomputed samples. Deterministic per seed: each wisp draws from its own
+/// std::mt19937_64 seeded by (seed, wisp), so results do not depend on thread scheduling.
+/// \param masters one master strand per wisp, in wisp order (strand w is wisp w).
+StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
+                       const HeadSamples& samples, const MemberOptions& options,
+                       ProgressSink* progress = nullptr);
+
+}  // namespace hf

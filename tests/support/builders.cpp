@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "support/builders.h"
+
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "hf/geometry/mannequin.h"
+#include "hf/io/mesh_io.h"
+
+namespace hf::test {
+
+TriangleMesh sphereMesh(double radius, const Eigen::Vector3d& centre, int level) {
+  TriangleMesh mesh;
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t},  {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::int32_t, 3>> f = {
+      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (auto& p : v) p.normalize();
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      v.push_back((v[static_cast<std::size_t>(a)] + v[static_cast<std::size_t>(b)]).normalized());
+      const int id = static_cast<int>(v.size()) - 1;
+      mid.emplace(key, id);
+      return id;
+    };
+    std::vector<std::array<std::int32_t, 3>> next;
+    for (const auto& tri : f) {
+      const int a = midpoint(tri[0], tri[1]);
+      const int b = midpoint(tri[1], tri[2]);
+      const int c = midpoint(tri[2], tri[0]);
+      next.push_back({tri[0], a, c});
+      next.push_back({tri[1], b, a});
+      next.push_back({tri[2], c, b});
+      next.push_back({a, b, c});
+    }
+    f = std::move(next);
+  }
+  for (auto& p : v) mesh.vertices.push_back(centre + radius * p);
+  mesh.faces = f;
+  mesh.groupNames = {"default"};
+  mesh.groups.assign(mesh.faces.size(), 0);
+  return mesh;
+}
+
+std::shared_ptr<const HeadModel> sphereHead(int level) {
+  TriangleMesh mesh = sphereMesh(0.1, Eigen::Vector3d(0.0, 0.2, 0.0), level);
+  std::vector<std::int32_t> scalp;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto v : mesh.faces[f]) c += mesh.vertices[static_cast<std::size_t>(v)] / 3.0;
+    if (c.y() > 0.22) scalp.push_back(static_cast<std::int32_t>(f));
+  }
+  return std::make_shared<const HeadModel>(std::move(mesh), std::move(scalp));
+}
+
+std::shared_ptr<const HeadModel> mannequinHeadModel() {
+  static std::once_flag once;
+  static std::shared_ptr<const HeadModel> head;
+  std::call_once(once, [] {
+    head = std::make_shared<const HeadModel>(HeadModel::withScalpGroupOrRule(mannequinHead()));
+  });
+  return head;
+}
+
+std::filesystem::path sharedHead(const std::string& name) {
+  return std::filesystem::path(HF_SHARED_HEADS_DIR) / name;
+}
+
+std::shared_ptr<const HeadModel> sharedHeadModel(const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const HeadModel>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[name];
+  if (!slot) {
+    auto mesh = readMesh(sharedHead(name));
+    slot = std::make_shared<const HeadModel>(HeadModel::withScalpGroupOrRule(std::move(mesh.value())));
+  }
+  return slot;
+}
+
+std::filesystem::path dataPath(const std::string& relative) {
+  return std::filesystem::path(HF_TEST_DATA_DIR) / relative;
+}
+
+}  // namespace hf::test
