@@ -1,4 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# The headless command line; it renders through the widgets layer when that is built.
+add_library(hf_cli STATIC cli_commands.cpp)
+target_include_directories(hf_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hf_cli PUBLIC hf::core PRIVATE CLI11::CLI11 hf_warnings)
+target_compile_features(hf_cli PUBLIC cxx_std_20)
+
 add_executable(hairflow cli_main.cpp)
-target_link_libraries(hairflow PRIVATE hf::core CLI11::CLI11 hf_warnings)
-target_compile_features(hairflow PRIVATE cxx_std_20)
+target_link_libraries(hairflow PRIVATE hf_cli hf_warnings)
+if(HF_BUILD_WIDGETS)
+  target_link_libraries(hairflow PRIVATE hf::widgets)
+  target_compile_definitions(hairflow PRIVATE HF_HAVE_WIDGETS)
+endif()

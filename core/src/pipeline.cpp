@@ -1,1 +1,254 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "hf/exception.h"
+#include "hf/io/head_io.h"
+#include "hf/strands/curl.h"
+#include "hf/strands/growth.h"
+#include "hf/strands/members.h"
+
+namespace hf {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Roots of the curves, for deciding which curl curve governs a wisp.
+Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
+  return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
+}
+
+}  // namespace
+
+const char* stageName(Stage stage) {
+  switch (stage) {
+    case Stage::Head: return "head";
+    case Stage::Samples: return "samples";
+    case Stage::Curves: return "curves";
+    case Stage::Constraints: return "constraints";
+    case Stage::Field: return "field";
+    case Stage::Regions: return "regions";
+    case Stage::Masters: return "masters";
+    case Stage::Members: return "members";
+    case Stage::Count: break;
+  }
+  return "unknown";
+}
+
+StrandSet PipelineResult::allStrands() const {
+  StrandSet all;
+  if (masters) all = *masters;
+  if (members) all.append(*members);
+  return all;
+}
+
+/// The last inputs and outputs of every stage.
+struct Pipeline::Cache {
+  HeadSpec headSpec;
+  std::filesystem::path baseDir;
+  std::shared_ptr<const HeadModel> head;
+
+  GridSpec gridSpec;
+  std::shared_ptr<const HeadSamples> samples;
+
+  std::vector<HairCurve> curveInput;
+  double tieOffset = -1.0;
+  std::shared_ptr<const std::vector<CurveGeometry>> curves;
+
+  double endMagnitude = -1.0;
+  std::shared_ptr<const ConstraintSet> constraints;
+
+  double sigma = -1.0;
+  std::shared_ptr<const VectorField> field;
+
+  RegionOptions regionOptions;
+  std::shared_ptr<const WispRegions> regions;
+
+  GrowthSpec growth;
+  Sampling sampling = Sampling::InverseDistance;
+  std::shared_ptr<const StrandSet> masters;
+  std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
+
+  WispSpec wisps;
+  std::uint64_t seed = 0;
+  std::shared_ptr<const StrandSet> members;
+};
+
+Expected<void> Pipeline::validate(const HairstyleDocument& document) {
+  return validateDocument(document);
+}
+
+Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::filesystem::path& baseDir,
+                                       ProgressSink* progress) {
+  if (auto ok = validate(doc); !ok) return Unexpected{ok.error()};
+  if (!cache_) cache_ = std::make_shared<Cache>();
+  Cache& c = *cache_;
+  PipelineResult r;
+  auto timed = [&](Stage stage, auto&& work) {
+    const auto start = Clock::now();
+    work();
+    r.seconds[static_cast<std::size_t>(stage)] = since(start);
+    r.recomputed[static_cast<std::size_t>(stage)] = true;
+  };
+  auto checkCancel = [&] {
+    if (progress && progress->cancelled()) throw Cancelled();
+  };
+
+  // Head and its precomputed grid samples (once per head and grid).
+  if (!c.head || !(c.headSpec == doc.head) || c.baseDir != baseDir) {
+    Expected<std::shared_ptr<const HeadModel>> head = makeError(ErrorCode::BadMesh, "");
+    timed(Stage::Head, [&] { head = loadHead(doc.head, baseDir); });
+    if (!head) return Unexpected{head.error()};
+    c = Cache{};
+    c.head = *head;
+    c.headSpec = doc.head;
+    c.baseDir = baseDir;
+  }
+  r.head = c.head;
+  checkCancel();
+  if (!c.samples || !(c.gridSpec == doc.grid)) {
+    Grid grid;
+    try {
+      grid = Grid::covering(c.head->scalpBounds(), doc.grid.cell, doc.grid.padding, 16LL * 1024 * 1024);
+    } catch (const InvalidInput& e) {
+      return makeError(ErrorCode::BadParameter, std::string("grid: ") + e.what());
+    }
+    timed(Stage::Samples, [&] { c.samples = std::make_shared<const HeadSamples>(c.head, grid); });
+    c.gridSpec = doc.grid;
+    c.constraints.reset();
+    c.curves.reset();
+  }
+  r.samples = c.samples;
+  checkCancel();
+
+  // Curves -> constraints -> field.
+  if (!c.curves || c.curveInput != doc.curves || c.tieOffset != doc.field.tieOffset) {
+    std::vector<CurveGeometry> curves;
+    std::optional<Error> failure;
+    CurveOptions curveOptions;
+    curveOptions.spacing = std::min(0.004, 0.5 * doc.grid.cell);
+    timed(Stage::Curves, [&] {
+      for (std::size_t i = 0; i < doc.curves.size() && !failure; ++i) {
+        auto g = buildCurveGeometry(doc.curves[i], i, *c.head, doc.field, curveOptions);
+        if (!g) {
+          failure = g.error();
+        } else {
+          curves.push_back(std::move(*g));
+        }
+      }
+    });
+    if (failure) return Unexpected{*failure};
+    c.curves = std::make_shared<const std::vector<CurveGeometry>>(std::move(curves));
+    c.curveInput = doc.curves;
+    c.tieOffset = doc.field.tieOffset;
+    c.constraints.reset();
+  }
+  r.curves = c.curves;
+  const double endMagnitude = doc.growth.stop;
+  if (!c.constraints || c.endMagnitude != endMagnitude) {
+    ConstraintOptions options;
+    options.endMagnitude = endMagnitude;
+    timed(Stage::Constraints, [&] {
+      c.constraints = std::make_shared<const ConstraintSet>(buildConstraints(*c.curves, *c.samples, options));
+    });
+    c.endMagnitude = endMagnitude;
+    c.field.reset();
+  }
+  r.constraints = c.constraints;
+  checkCancel();
+  if (!c.field || c.sigma != doc.field.sigma) {
+    timed(Stage::Field, [&] {
+      c.field = std::make_shared<const VectorField>(
+          solveField(*c.constraints, *c.samples, FieldOptions{doc.field.sigma}, progress));
+    });
+    c.sigma = doc.field.sigma;
+    c.masters.reset();
+  }
+  r.field = c.field;
+  checkCancel();
+
+  // Scalp regions and roots.
+  RegionOptions regionOptions;
+  regionOptions.count = doc.wisps.count;
+  const long grown = std::max(1L, std::lround(doc.wisps.density * doc.wisps.strands));
+  regionOptions.membersPerWisp = static_cast<int>(grown - 1);
+  regionOptions.seed = doc.seed;
+  if (!c.regions || c.regionOptions.count != regionOptions.count ||
+      c.regionOptions.membersPerWisp != regionOptions.membersPerWisp || c.regionOptions.seed != regionOptions.seed) {
+    timed(Stage::Regions, [&] {
+      c.regions = std::make_shared<const WispRegions>(partitionScalp(*c.head, regionOptions));
+    });
+    c.regionOptions = regionOptions;
+    c.masters.reset();
+  }
+  r.regions = c.regions;
+  checkCancel();
+
+  // Masters, curled where a curl curve governs their wisp (§2.1.3).
+  if (!c.masters || !(c.growth == doc.growth) || c.sampling != doc.field.sampling) {
+    timed(Stage::Masters, [&] {
+      GrowOptions grow;
+      grow.step = doc.growth.step;
+      grow.stop = doc.growth.stop;
+      grow.maxNodes = doc.growth.maxNodes;
+      grow.sampling = doc.field.sampling;
+      std::vector<std::int32_t> wispIds(c.regions->centres.size());
+      for (std::size_t w = 0; w < wispIds.size(); ++w) wispIds[w] = static_cast<std::int32_t>(w);
+      StrandSet masters = growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress);
+      auto owner = std::make_shared<std::vector<std::int32_t>>(wispIds.size(), -1);
+      const auto& curves = *c.curves;
+      bool anyCurl = false;
+      for (const auto& g : curves) anyCurl = anyCurl || g.type == CurveType::Curl;
+      if (anyCurl) {
+        StrandSet curled;
+        for (std::size_t w = 0; w < wispIds.size(); ++w) {
+          const Eigen::Vector3d& root = c.regions->centres[w];
+          std::size_t nearest = 0;
+          for (std::size_t k = 1; k < curves.size(); ++k) {
+            if ((curveRoot(curves[k]) - root).squaredNorm() < (curveRoot(curves[nearest]) - root).squaredNorm()) nearest = k;
+          }
+          std::vector<Eigen::Vector3d> pts(masters.begin(w), masters.begin(w) + masters.size(w));
+          if (curves[nearest].type == CurveType::Curl) {
+            (*owner)[w] = static_cast<std::int32_t>(nearest);
+            const CurlParams params{curves[nearest].curl.amplitude, curves[nearest].curl.frequency};
+            pts = curlStrand(pts, params, c.head->scalpCentroid());
+            for (std::size_t k = 1; k < pts.size(); ++k) pts[k] = c.samples->pushOut(pts[k], grow.clearance);
+          }
+          curled.add(pts, masters.wisp[w], true, masters.stop[w]);
+        }
+        masters = std::move(curled);
+      }
+      c.masters = std::make_shared<const StrandSet>(std::move(masters));
+      c.curlOwner = owner;
+    });
+    c.growth = doc.growth;
+    c.sampling = doc.field.sampling;
+    c.members.reset();
+  }
+  r.masters = c.masters;
+  r.curlOwner = c.curlOwner;
+  checkCancel();
+
+  if (!c.members || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
+    timed(Stage::Members, [&] {
+      MemberOptions options;
+      options.lengthSpread = doc.wisps.lengthSpread;
+      options.deviation = doc.wisps.deviation;
+      options.twistDegrees = doc.wisps.twist;
+      options.seed = doc.seed;
+      c.members = std::make_shared<const StrandSet>(buildMembers(*c.masters, *c.regions, *c.samples, options, progress));
+    });
+    c.wisps = doc.wisps;
+    c.seed = doc.seed;
+  }
+  r.members = c.members;
+  return r;
+}
+
+}  // namespace hf

@@ -1,1 +1,156 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "support/builders.h"
+
+namespace hf {
+namespace {
+
+constexpr double kOnScalp = 1e-6;
+constexpr double kSegmentTol = 1e-9;
+
+/// Every `stride`-th strand's nodes are outside the head (checked with the exact tree).
+void expectOutside(const PipelineResult& r, const StrandSet& strands, std::size_t stride) {
+  std::size_t inside = 0;
+  for (std::size_t s = 0; s < strands.strandCount(); s += stride) {
+    for (std::size_t k = 1; k < strands.size(s); ++k) inside += r.head->inside(strands.begin(s)[k]) ? 1 : 0;
+  }
+  EXPECT_EQ(inside, 0u);
+}
+
+HairstyleDocument fourCurves(int wisps = 30, int strands = 20) {
+  const auto head = test::mannequinHeadModel();
+  return test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90),
+                             test::fallingCurve(*head, -90), test::fallingCurve(*head, 180, 45, 0.08)},
+                            wisps, strands);
+}
+
+TEST(Pipeline, DefaultHeadStraightCurvesGrowValidHair) {
+  Pipeline pipeline;
+  const HairstyleDocument doc = fourCurves();
+  auto result = pipeline.run(doc, ".");
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  const PipelineResult& r = *result;
+  ASSERT_EQ(r.masters->strandCount(), 30u);
+  EXPECT_EQ(r.members->strandCount(), 30u * 19u);
+  std::size_t grown = 0;
+  for (std::size_t w = 0; w < 30; ++w) {
+    const Eigen::Vector3d* p = r.masters->begin(w);
+    EXPECT_LT(r.head->closestScalpPoint(p[0]).distance, kOnScalp);
+    for (std::size_t k = 1; k < r.masters->size(w); ++k) {
+      EXPECT_NEAR((p[k] - p[k - 1]).norm(), doc.growth.step, kSegmentTol);
+    }
+    grown += r.masters->size(w) > 5 ? 1 : 0;
+  }
+  EXPECT_GT(grown, 20u) << "most wisps should grow hair";
+  for (std::size_t s = 0; s < r.members->strandCount(); ++s) {
+    const auto w = static_cast<std::size_t>(r.members->wisp[s]);
+    const auto n = r.masters->size(w);
+    EXPECT_LE(r.members->size(s), n);
+    EXPECT_GE(r.members->size(s) + static_cast<std::size_t>(doc.wisps.lengthSpread), n);
+    EXPECT_LT(r.head->closestScalpPoint(r.members->begin(s)[0]).distance, kOnScalp);
+  }
+  expectOutside(r, *r.masters, 1);
+  expectOutside(r, *r.members, 3);
+}
+
+TEST(Pipeline, SameSeedSameStrandsAndCacheSkipsCleanStages) {
+  Pipeline a, b;
+  HairstyleDocument doc = fourCurves();
+  const auto first = a.run(doc, ".");
+  const auto second = b.run(doc, ".");
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->allStrands().points, second->allStrands().points);
+  const auto again = a.run(doc, ".");
+  for (int s = 0; s < kStageCount; ++s) EXPECT_FALSE(again->recomputed[static_cast<std::size_t>(s)]);
+  EXPECT_EQ(again->members, first->members);
+  doc.seed = 99;
+  const auto reseeded = a.run(doc, ".");
+  EXPECT_FALSE(reseeded->recomputed[static_cast<std::size_t>(Stage::Field)]);
+  EXPECT_TRUE(reseeded->recomputed[static_cast<std::size_t>(Stage::Regions)]);
+  EXPECT_NE(reseeded->allStrands().points, first->allStrands().points);
+  doc.wisps.twist = 30.0;
+  const auto twisted = a.run(doc, ".");
+  EXPECT_FALSE(twisted->recomputed[static_cast<std::size_t>(Stage::Masters)]);
+  EXPECT_TRUE(twisted->recomputed[static_cast<std::size_t>(Stage::Members)]);
+}
+
+TEST(Pipeline, PonytailConvergesOnTheTiePoint) {
+  const auto head = test::mannequinHeadModel();
+  HairCurve pony;
+  pony.type = CurveType::Ponytail;
+  const Eigen::Vector3d back = head->scalpCentroid() + Eigen::Vector3d(0.0, 0.0, -0.2);
+  const ClosestPoint c = head->closestScalpPoint(back);
+  const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d t2 = c.normal.cross(t1);
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * M_PI * i / 16.0;
+    pony.circle.push_back(head->closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
+  }
+  pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),
+                 c.point + 0.05 * c.normal - 0.15 * Eigen::Vector3d::UnitY()};
+  Pipeline pipeline;
+  const auto result = pipeline.run(test::documentWith({pony}, 40, 10), ".");
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  const Eigen::Vector3d O = result->curves->front().tiePoint;
+  std::size_t converging = 0;
+  for (std::size_t w = 0; w < result->masters->strandCount(); ++w) {
+    double nearest = 1e9;
+    for (std::size_t k = 0; k < result->masters->size(w); ++k) {
+      nearest = std::min(nearest, (result->masters->begin(w)[k] - O).norm());
+    }
+    converging += nearest < 0.03 ? 1 : 0;
+  }
+  EXPECT_GT(converging, result->masters->strandCount() * 3 / 4);
+  expectOutside(*result, *result->masters, 1);
+}
+
+TEST(Pipeline, BadInputsNameTheirKey) {
+  Pipeline pipeline;
+  HairstyleDocument doc = fourCurves();
+  doc.grid.cell = -1.0;
+  auto r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("grid.cell"), std::string::npos);
+
+  doc = fourCurves();
+  HairCurve missing;
+  missing.stroke = Stroke{Camera{}, {{1, 1}, {5, 5}}};
+  doc.curves.push_back(missing);
+  r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("curves[4].stroke"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("misses the head"), std::string::npos);
+
+  doc = fourCurves();
+  doc.head.mesh = "no/such/head.obj";
+  r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("head.obj"), std::string::npos) << r.error().message;
+}
+
+TEST(Pipeline, RealHeadsGrowHairOutsideTheHead) {
+  for (const char* name : {"lps_head.obj", "ponytail_head.obj"}) {
+    SCOPED_TRACE(name);
+    const auto head = test::sharedHeadModel(name);
+    HairstyleDocument doc = test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90),
+                                                test::fallingCurve(*head, -90)},
+                                               30, 10);
+    doc.head.mesh = test::sharedHead(name).string();
+    Pipeline pipeline;
+    const auto r = pipeline.run(doc, ".");
+    ASSERT_TRUE(r.has_value()) << r.error().message;
+    std::size_t grown = 0;
+    for (std::size_t w = 0; w < r->masters->strandCount(); ++w) grown += r->masters->size(w) > 5 ? 1 : 0;
+    EXPECT_GT(grown, 15u);
+    expectOutside(*r, *r->masters, 1);
+    expectOutside(*r, *r->members, 2);
+  }
+}
+
+}  // namespace
+}  // namespace hf

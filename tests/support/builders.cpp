@@ -92,3 +92,31 @@ std::filesystem::path dataPath(const std::string& relative) {
 }
 
 }  // namespace hf::test
+
+namespace hf::test {
+
+HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg, double drop) {
+  const double az = azimuthDeg * M_PI / 180.0, el = elevationDeg * M_PI / 180.0;
+  const Eigen::Vector3d horizontal(std::sin(az), 0.0, -std::cos(az));
+  const Eigen::Vector3d dir = std::cos(el) * horizontal + std::sin(el) * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d c = head.scalpCentroid() - 0.03 * Eigen::Vector3d::UnitY();
+  const ClosestPoint root = head.closestScalpPoint(c + 0.3 * dir);
+  HairCurve curve;
+  curve.type = CurveType::Straight;
+  const Eigen::Vector3d r = root.point + 0.002 * root.normal;
+  curve.points = {r, r + 0.015 * root.normal + 0.02 * horizontal,
+                  r + 0.03 * root.normal + 0.04 * horizontal - 0.3 * drop * Eigen::Vector3d::UnitY(),
+                  r + 0.035 * root.normal + 0.05 * horizontal - drop * Eigen::Vector3d::UnitY()};
+  curve.points.front() = root.point;
+  return curve;
+}
+
+HairstyleDocument documentWith(std::vector<HairCurve> curves, int wisps, int strands) {
+  HairstyleDocument doc;
+  doc.curves = std::move(curves);
+  doc.wisps.count = wisps;
+  doc.wisps.strands = strands;
+  return doc;
+}
+
+}  // namespace hf::test

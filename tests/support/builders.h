@@ -27,3 +27,15 @@ std::shared_ptr<const HeadModel> sharedHeadModel(const std::string& name);
 std::filesystem::path dataPath(const std::string& relative);
 
 }  // namespace hf::test
+
+namespace hf::test {
+
+/// \brief A straight hairstyle curve rooted on `head`'s scalp at azimuth `azimuthDeg` (0: back,
+/// 90: the head's left, +x) and elevation `elevationDeg` above the scalp centroid, that leaves
+/// the scalp and falls `drop` metres, like hair combed down.
+HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg = 30.0,
+                       double drop = 0.15);
+/// \brief A document on the built-in head with `curves` and K wisps of N strands.
+HairstyleDocument documentWith(std::vector<HairCurve> curves, int wisps = 30, int strands = 20);
+
+}  // namespace hf::test

@@ -1,1 +1,25 @@
-
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Widgets tests: adapters (no OpenGL) and an offscreen render (needs an X display or Xvfb).
+add_executable(hf_widgets_tests
+  ../support/builders.cpp
+  vtk_convert_test.cpp
+  hair_scene_test.cpp
+  offscreen_render_test.cpp
+  tiny_result.h
+)
+target_include_directories(hf_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set(hf_widgets_tests_vtk
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOImage
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+)
+target_link_libraries(hf_widgets_tests PRIVATE
+  hf::widgets ${hf_widgets_tests_vtk} GTest::gtest GTest::gtest_main hf_warnings)
+target_compile_features(hf_widgets_tests PRIVATE cxx_std_20)
+target_compile_definitions(hf_widgets_tests PRIVATE
+  HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  HF_SHARED_HEADS_DIR="${HF_SHARED_HEADS_DIR}")
+vtk_module_autoinit(TARGETS hf_widgets_tests MODULES VTK::GUISupportQt ${hf_widgets_tests_vtk})
+gtest_discover_tests(hf_widgets_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS widgets)

@@ -1,1 +1,112 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/constraints/constraint_set.h"
+
+#include <cmath>
+#include <limits>
+
+namespace hf {
+namespace {
+
+/// Per-node candidate while the constraints are gathered.
+struct Candidate {
+  float distance = std::numeric_limits<float>::infinity();
+  Eigen::Vector3f vector = Eigen::Vector3f::Zero();
+  std::int32_t curve = -1;
+  bool straight = false;  // straight-like (tangent) constraints win over ponytail scalp ones
+};
+
+/// §2.1.1: tangent vectors near the polyline, magnitude falling from start to end.
+void addTangentConstraints(const std::vector<Eigen::Vector3d>& line, std::int32_t curve,
+                           const HeadSamples& samples, const ConstraintOptions& options,
+                           std::vector<Candidate>& candidates) {
+  const Grid& grid = samples.grid();
+  const double radius = options.radiusCells * grid.cell;
+  std::vector<double> arc(line.size(), 0.0);
+  for (std::size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + (line[i] - line[i - 1]).norm();
+  const double total = arc.back() > 0.0 ? arc.back() : 1.0;
+  // Walk the polyline at no more than half a cell so no node near it is skipped.
+  const double step = 0.5 * grid.cell;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d a = line[i], b = line[i + 1];
+    const double len = (b - a).norm();
+    if (!(len > 0.0)) continue;
+    const Eigen::Vector3d tangent = (b - a) / len;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int piece = 0; piece <= pieces; ++piece) {
+      const double t = static_cast<double>(piece) / pieces;
+      const Eigen::Vector3d q = a + t * (b - a);
+      const double u = (arc[i] + t * len) / total;
+      const double magnitude = options.startMagnitude + u * (options.endMagnitude - options.startMagnitude);
+      const Eigen::Vector3d lo = (q - grid.origin).array() / grid.cell - radius / grid.cell;
+      const Eigen::Vector3d hi = (q - grid.origin).array() / grid.cell + radius / grid.cell;
+      for (int k = std::max(0, static_cast<int>(std::ceil(lo.z()))); k <= std::min(grid.dims[2] - 1, static_cast<int>(std::floor(hi.z()))); ++k) {
+        for (int j = std::max(0, static_cast<int>(std::ceil(lo.y()))); j <= std::min(grid.dims[1] - 1, static_cast<int>(std::floor(hi.y()))); ++j) {
+          for (int n = std::max(0, static_cast<int>(std::ceil(lo.x()))); n <= std::min(grid.dims[0] - 1, static_cast<int>(std::floor(hi.x()))); ++n) {
+            const std::int64_t index = grid.index(n, j, k);
+            if (samples.blocked(index)) continue;
+            const auto d = static_cast<float>((grid.position(n, j, k) - q).norm());
+            if (d > radius) continue;
+            Candidate& c = candidates[static_cast<std::size_t>(index)];
+            if (!c.straight || d <= c.distance) {
+              c = Candidate{d, (magnitude * tangent).cast<float>(), curve, true};
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const HeadSamples& samples,
+                               const ConstraintOptions& options) {
+  const Grid& grid = samples.grid();
+  std::vector<Candidate> candidates(static_cast<std::size_t>(grid.nodeCount()));
+
+  // §2.1.2: every scalp-adjacent node points at the tie point O of its nearest ponytail.
+  std::vector<std::pair<Eigen::Vector3d, std::int32_t>> ties;
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    if (curves[c].type == CurveType::Ponytail) ties.emplace_back(curves[c].tiePoint, static_cast<std::int32_t>(c));
+  }
+  if (!ties.empty()) {
+    const double band = options.scalpBand > 0.0 ? options.scalpBand : grid.cell;
+    for (std::int64_t index = 0; index < grid.nodeCount(); ++index) {
+      if (samples.blocked(index) || samples.scalpDistance(index) > band) continue;
+      const Eigen::Vector3d g = grid.position(index);
+      std::size_t nearest = 0;
+      for (std::size_t t = 1; t < ties.size(); ++t) {
+        if ((ties[t].first - g).squaredNorm() < (ties[nearest].first - g).squaredNorm()) nearest = t;
+      }
+      Eigen::Vector3d v = ties[nearest].first - g;
+      if (!(v.norm() > 1e-9)) continue;
+      v.normalize();
+      const Eigen::Vector3d n = samples.scalpNormal(index).cast<double>();
+      if (v.dot(n) < 0.0) {
+        v -= v.dot(n) * n;  // pointing into the head: keep its tangential part
+        if (!(v.norm() > 1e-9)) continue;
+        v.normalize();
+      }
+      Candidate& cand = candidates[static_cast<std::size_t>(index)];
+      cand.vector = (options.ponytailMagnitude * v).cast<float>();
+      cand.curve = ties[nearest].second;
+      cand.distance = samples.scalpDistance(index);
+    }
+  }
+  // Straight curves, curl centre curves and ponytail tails.
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    addTangentConstraints(curves[c].points, static_cast<std::int32_t>(c), samples, options, candidates);
+  }
+
+  ConstraintSet set;
+  set.grid = grid;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (candidates[i].curve < 0) continue;
+    set.nodes.push_back(static_cast<std::int64_t>(i));
+    set.vectors.push_back(candidates[i].vector);
+    set.curves.push_back(candidates[i].curve);
+  }
+  return set;
+}
+
+}  // namespace hf

@@ -1,7 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/document/hairstyle_document.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace hf {
+namespace {
+
+std::string show(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+Unexpected bad(const std::string& key, const std::string& what) {
+  return makeError(ErrorCode::BadParameter, key + ": " + what);
+}
+
+}  // namespace
 
 const char* curveTypeName(CurveType type) {
   switch (type) {
@@ -10,6 +26,54 @@ const char* curveTypeName(CurveType type) {
     case CurveType::Curl: return "curl";
   }
   return "straight";
+}
+
+Expected<void> validateDocument(const HairstyleDocument& d) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(d.head.scale)) return bad("head.scale", "must be a positive number, got " + show(d.head.scale));
+  if (!positive(d.grid.cell)) return bad("grid.cell", "must be a positive length in metres, got " + show(d.grid.cell));
+  if (!(std::isfinite(d.grid.padding) && d.grid.padding >= 0.0)) {
+    return bad("grid.padding", "must be zero or a positive length in metres, got " + show(d.grid.padding));
+  }
+  if (!(std::isfinite(d.field.sigma) && d.field.sigma > 0.0 && d.field.sigma <= 1.0)) {
+    return bad("field.sigma", "must be in (0, 1], got " + show(d.field.sigma));
+  }
+  if (!(std::isfinite(d.field.tieOffset) && d.field.tieOffset >= 0.0)) {
+    return bad("field.tie_offset", "must be zero or positive, got " + show(d.field.tieOffset));
+  }
+  if (!positive(d.growth.step)) return bad("growth.step", "must be a positive length in metres, got " + show(d.growth.step));
+  if (!(std::isfinite(d.growth.stop) && d.growth.stop >= 0.0)) {
+    return bad("growth.stop", "must be zero or positive, got " + show(d.growth.stop));
+  }
+  if (d.growth.maxNodes < 1 || d.growth.maxNodes > 100000) {
+    return bad("growth.max_nodes", "must be in [1, 100000], got " + std::to_string(d.growth.maxNodes));
+  }
+  if (d.wisps.count < 1 || d.wisps.count > 100000) {
+    return bad("wisps.count", "must be in [1, 100000], got " + std::to_string(d.wisps.count));
+  }
+  if (d.wisps.strands < 1 || d.wisps.strands > 100000) {
+    return bad("wisps.strands", "must be in [1, 100000], got " + std::to_string(d.wisps.strands));
+  }
+  if (static_cast<double>(d.wisps.count) * d.wisps.strands > 2.0e6) {
+    return bad("wisps", "count x strands must not exceed 2,000,000, got " +
+                            std::to_string(static_cast<long long>(d.wisps.count) * d.wisps.strands));
+  }
+  if (!(std::isfinite(d.wisps.density) && d.wisps.density > 0.0 && d.wisps.density <= 1.0)) {
+    return bad("wisps.density", "must be in (0, 1], got " + show(d.wisps.density));
+  }
+  if (d.wisps.lengthSpread < 0) {
+    return bad("wisps.length_spread", "must not be negative, got " + std::to_string(d.wisps.lengthSpread));
+  }
+  if (d.wisps.deviation.empty()) return bad("wisps.deviation", "needs at least one [s, d] knot");
+  for (std::size_t i = 0; i < d.wisps.deviation.size(); ++i) {
+    const auto& k = d.wisps.deviation[i];
+    const std::string key = "wisps.deviation[" + std::to_string(i) + "]";
+    if (!(std::isfinite(k.x()) && k.x() >= 0.0 && k.x() <= 1.0)) return bad(key, "s must be in [0, 1], got " + show(k.x()));
+    if (!(std::isfinite(k.y()) && k.y() >= 0.0)) return bad(key, "d must be zero or positive, got " + show(k.y()));
+    if (i > 0 && !(k.x() > d.wisps.deviation[i - 1].x())) return bad(key, "s values must ascend strictly");
+  }
+  if (!std::isfinite(d.wisps.twist)) return bad("wisps.twist", "must be a finite angle in degrees");
+  return {};
 }
 
 }  // namespace hf

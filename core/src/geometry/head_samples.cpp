@@ -1,1 +1,265 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/geometry/head_samples.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "hf/exception.h"
+
+namespace hf {
+namespace {
+
+/// Nodes closer than this many cells to the surface get exact samples.
+constexpr double kBandCells = 3.0;
+
+/// The outward gradient of the signed distance at p (the surface normal when p is on it).
+Eigen::Vector3d outwardDirection(const Eigen::Vector3d& p, const ClosestPoint& h) {
+  if (!(h.distance > 1e-9)) return h.normal;
+  const Eigen::Vector3d away = (p - h.point) / h.distance;
+  return h.inside ? Eigen::Vector3d(-away) : away;
+}
+
+/// Nearest face per grid node, for nodes within `band` of some face (-1 elsewhere).
+struct NearestFaces {
+  std::vector<std::int32_t> face;
+  std::vector<float> distance2;
+};
+
+/// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>& subset,
+                       const Grid& grid, double band) {
+  const auto n = static_cast<std::size_t>(grid.nodeCount());
+  NearestFaces out;
+  out.face.assign(n, -1);
+  out.distance2.assign(n, std::numeric_limits<float>::infinity());
+  const std::size_t faceCount = subset.empty() ? mesh.faces.size() : subset.size();
+  const double band2 = band * band;
+  const int slabs = std::max(1, std::min(grid.dims[2], 16));
+  tbb::parallel_for(0, slabs, [&](int slab) {
+    const int k0 = grid.dims[2] * slab / slabs, k1 = grid.dims[2] * (slab + 1) / slabs - 1;
+    for (std::size_t t = 0; t < faceCount; ++t) {
+      const auto f = subset.empty() ? static_cast<std::int32_t>(t) : subset[t];
+      const auto& tri = mesh.faces[static_cast<std::size_t>(f)];
+      const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+      const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+      const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+      const Eigen::Vector3d lo = ((a.cwiseMin(b).cwiseMin(c)).array() - band - grid.origin.array()) / grid.cell;
+      const Eigen::Vector3d hi = ((a.cwiseMax(b).cwiseMax(c)).array() + band - grid.origin.array()) / grid.cell;
+      const int ka = std::max(k0, static_cast<int>(std::ceil(lo.z())));
+      const int kb = std::min(k1, static_cast<int>(std::floor(hi.z())));
+      if (ka > kb) continue;
+      const int ja = std::max(0, static_cast<int>(std::ceil(lo.y())));
+      const int jb = std::min(grid.dims[1] - 1, static_cast<int>(std::floor(hi.y())));
+      const int ia = std::max(0, static_cast<int>(std::ceil(lo.x())));
+      const int ib = std::min(grid.dims[0] - 1, static_cast<int>(std::floor(hi.x())));
+      if (ja > jb || ia > ib) continue;
+      if (!((b - a).cross(c - a).squaredNorm() > 1e-36)) continue;  // degenerate: no surface
+      for (int k = ka; k <= kb; ++k) {
+        for (int j = ja; j <= jb; ++j) {
+          for (int i = ia; i <= ib; ++i) {
+            const Eigen::Vector3d p = grid.position(i, j, k);
+            const double d2 = (closestOnTriangle(p, a, b, c) - p).squaredNorm();
+            const auto idx = static_cast<std::size_t>(grid.index(i, j, k));
+            if (d2 <= band2 && d2 < out.distance2[idx]) {
+              out.distance2[idx] = static_cast<float>(d2);
+              out.face[idx] = f;
+            }
+          }
+        }
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid)
+    : head_(std::move(head)), grid_(grid) {
+  if (!head_) throw InvalidInput("HeadSamples needs a head");
+  const auto n = static_cast<std::size_t>(grid_.nodeCount());
+  const HeadModel& model = *head_;
+  const double band = kBandCells * grid_.cell;
+
+  // 1. Narrow band: every node within `band` of a face gets its exact nearest face, by
+  //    scanning each face's padded bounding box (z-slabs in parallel, so no two tasks write
+  //    the same node).
+  const NearestFaces headNearest = scanFaces(model.mesh(), {}, grid_, band);
+  const NearestFaces scalpNearest = scanFaces(model.mesh(), model.scalpFaces(), grid_, band);
+
+  headDistance_.resize(n);
+  headNormal_.resize(n);
+  headFace_.resize(n);
+  scalpDistance_.resize(n);
+  scalpNormal_.resize(n);
+  scalpPoint_.resize(n);
+
+  // 2. Band nodes: sign and smooth normal from the nearest feature's pseudonormal.
+  // 3. Other nodes are farther than `band` from the surface, so their side is the side of any
+  //    point within `band` of them: a coarse node (every third), queried exactly on demand.
+  const int stride = 3;
+  auto coarse = [&](int c, int dim) { return std::min(dim - 1, stride * ((c + stride / 2) / stride)); };
+  std::vector<std::uint8_t> coarseDone(n, 0);
+  std::vector<ClosestPoint> coarseAnswer(n);
+  std::mutex coarseMutex;
+  tbb::parallel_for(tbb::blocked_range<int>(0, grid_.dims[2]), [&](const auto& range) {
+    for (int k = range.begin(); k != range.end(); ++k) {
+      for (int j = 0; j < grid_.dims[1]; ++j) {
+        for (int i = 0; i < grid_.dims[0]; ++i) {
+          const auto idx = static_cast<std::size_t>(grid_.index(i, j, k));
+          const Eigen::Vector3d p = grid_.position(i, j, k);
+          ClosestPoint h;
+          if (headNearest.face[idx] >= 0) {
+            h = model.headIndex().closestPointAmong(p, &headNearest.face[idx], 1);
+            headDistance_[idx] = static_cast<float>(h.inside ? -h.distance : h.distance);
+          } else {
+            const auto cidx = static_cast<std::size_t>(grid_.index(coarse(i, grid_.dims[0]), coarse(j, grid_.dims[1]),
+                                                                   coarse(k, grid_.dims[2])));
+            {
+              const std::lock_guard<std::mutex> lock(coarseMutex);
+              if (!coarseDone[cidx]) {
+                coarseAnswer[cidx] = model.closestHeadPoint(grid_.position(static_cast<std::int64_t>(cidx)));
+                coarseDone[cidx] = 1;
+              }
+              h = coarseAnswer[cidx];
+            }
+            const double offset = (grid_.position(static_cast<std::int64_t>(cidx)) - p).norm();
+            const double far = std::max(band, h.distance - offset);
+            headDistance_[idx] = static_cast<float>(h.inside ? -far : far);
+          }
+          headNormal_[idx] = outwardDirection(p, h).cast<float>();
+          headFace_[idx] = h.face;
+          if (scalpNearest.face[idx] >= 0) {
+            const ClosestPoint s = model.scalpIndex().closestPointAmong(p, &scalpNearest.face[idx], 1);
+            scalpDistance_[idx] = static_cast<float>(s.distance);
+            scalpNormal_[idx] = s.normal.cast<float>();
+            scalpPoint_[idx] = s.point.cast<float>();
+          } else {
+            scalpDistance_[idx] = std::numeric_limits<float>::infinity();
+            scalpNormal_[idx] = Eigen::Vector3f::UnitY();
+            scalpPoint_[idx] = p.cast<float>();
+          }
+        }
+      }
+    }
+  });
+}
+
+SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
+  const int i = static_cast<int>(std::floor(q.x()));
+  const int j = static_cast<int>(std::floor(q.y()));
+  const int k = static_cast<int>(std::floor(q.z()));
+  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
+      k >= grid_.dims[2] - 1) {
+    const ClosestPoint h = head_->closestHeadPoint(p);
+    return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
+  }
+  const double fx = q.x() - i, fy = q.y() - j, fz = q.z() - k;
+  double d = 0.0;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double w = (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy) * (dk ? fz : 1.0 - fz);
+    const auto idx = static_cast<std::size_t>(grid_.index(i + di, j + dj, k + dk));
+    d += w * headDistance_[idx];
+    n += w * headNormal_[idx].cast<double>();
+  }
+  const double len = n.norm();
+  return {d, len > 1e-12 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitY()};
+}
+
+double HeadSamples::distance(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
+  const int i = static_cast<int>(std::floor(q.x()));
+  const int j = static_cast<int>(std::floor(q.y()));
+  const int k = static_cast<int>(std::floor(q.z()));
+  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
+      k >= grid_.dims[2] - 1) {
+    return head_->signedDistance(p);
+  }
+  const double fx = q.x() - i, fy = q.y() - j, fz = q.z() - k;
+  const std::size_t nx = static_cast<std::size_t>(grid_.dims[0]);
+  const std::size_t nxy = nx * static_cast<std::size_t>(grid_.dims[1]);
+  const float* d = headDistance_.data() + grid_.index(i, j, k);
+  const double c00 = d[0] + fx * (d[1] - d[0]);
+  const double c10 = d[nx] + fx * (d[nx + 1] - d[nx]);
+  const double c01 = d[nxy] + fx * (d[nxy + 1] - d[nxy]);
+  const double c11 = d[nxy + nx] + fx * (d[nxy + nx + 1] - d[nxy + nx]);
+  const double c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+  return c0 + fz * (c1 - c0);
+}
+
+SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
+  const int i = static_cast<int>(std::floor(q.x()));
+  const int j = static_cast<int>(std::floor(q.y()));
+  const int k = static_cast<int>(std::floor(q.z()));
+  ClosestPoint h;
+  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
+      k >= grid_.dims[2] - 1) {
+    h = head_->closestHeadPoint(p);
+  } else {
+    // The nearest face of p is, but for rare cases, the nearest face of one of its cell's
+    // corners: an exact distance for the price of eight point-triangle tests.
+    std::array<std::int32_t, 8> faces{};
+    std::size_t count = 0;
+    for (int c = 0; c < 8; ++c) {
+      const auto idx = static_cast<std::size_t>(grid_.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)));
+      const std::int32_t f = headFace_[idx];
+      if (std::find(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count), f) ==
+          faces.begin() + static_cast<std::ptrdiff_t>(count)) {
+        faces[count++] = f;
+      }
+    }
+    h = head_->headIndex().closestPointAmong(p, faces.data(), count);
+  }
+  return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
+}
+
+Eigen::Vector3d HeadSamples::pushOut(const Eigen::Vector3d& p, double clearance) const {
+  // Far from the head the interpolated distance decides alone; within a band of the surface,
+  // where interpolation error could matter, the exact distance to the candidate faces does.
+  const double band = clearance + 0.25 * grid_.cell;
+  if (distance(p) >= band) return p;
+  Eigen::Vector3d q = p;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    const SurfaceSample s = sampleNearSurface(q);
+    if (s.signedDistance >= clearance) return q;
+    q += (clearance - s.signedDistance + 1e-7) * s.normal;
+  }
+  return q;
+}
+
+}  // namespace hf

@@ -1,1 +1,875 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/io/document_io.h"
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "hf/assert.h"
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#define HF_DOCUMENT_IO_POSIX 1
+#endif
+
+namespace hf {
+
+namespace {
+
+// The document keeps the key order it was written in (ordered_json), so an unknown-key error
+// names the first typo in file order and edits come back with their keys as the user wrote them.
+using Json = nlohmann::ordered_json;
+
+constexpr std::int64_t kMaxCount = 100000;
+
+// === Paths and messages
+
+std::string childPath(const std::string& parent, std::string_view key) {
+  std::string out = parent;
+  if (!out.empty()) out += '.';
+  out += key;
+  return out;
+}
+
+std::string indexPath(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+/// Shortest text that reads back as `value` ("0.5", "180", "1e-05").
+std::string shortNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+/// A JSON value as it appears in an error message: its text, shortened if long.
+std::string quoteValue(const Json& value) {
+  std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+  constexpr std::size_t kMaxLength = 40;
+  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
+  return text;
+}
+
+/// The closed or open interval a number must lie in; infinite ends are unbounded.
+struct Bound {
+  double lo = -std::numeric_limits<double>::infinity();
+  bool loOpen = true;
+  double hi = std::numeric_limits<double>::infinity();
+  bool hiOpen = true;
+
+  bool contains(double x) const {
+    const bool aboveLo = loOpen ? x > lo : x >= lo;
+    const bool belowHi = hiOpen ? x < hi : x <= hi;
+    return aboveLo && belowHi;
+  }
+  std::string describe() const {
+    if (std::isinf(hi)) return std::string(loOpen ? "> " : ">= ") + shortNumber(lo);
+    if (std::isinf(lo)) return std::string(hiOpen ? "< " : "<= ") + shortNumber(hi);
+    return std::string("in ") + (loOpen ? "(" : "[") + shortNumber(lo) + ", " + shortNumber(hi) +
+           (hiOpen ? ")" : "]");
+  }
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Bound kAnyNumber{};
+const Bound kPositive{0.0, true, kInf, true};
+const Bound kNonNegative{0.0, false, kInf, true};
+const Bound kUnitOpenClosed{0.0, true, 1.0, false};
+const Bound kViewAngle{0.0, true, 180.0, true};
+
+// === Reading: every function returns false after recording the first error in `Reader`
+
+class Reader {
+ public:
+  const Error& error() const { return error_; }
+
+  bool fail(const std::string& path, const std::string& what) {
+    error_ = Error{ErrorCode::BadDocument, (path.empty() ? "document" : path) + ": " + what};
+    return false;
+  }
+
+  /// Checks that `value` is an object whose keys are all in `allowed`.
+  bool object(const Json& value, const std::string& path,
+              std::initializer_list<std::string_view> allowed) {
+    if (!value.is_object()) {
+      return fail(path, std::string("expected an object, got ") + value.type_name());
+    }
+    for (const auto& item : value.items()) {
+      bool known = false;
+      for (const auto key : allowed) known = known || item.key() == key;
+      if (!known) return fail(childPath(path, item.key()), "unknown key");
+    }
+    return true;
+  }
+
+  bool array(const Json& value, const std::string& path) {
+    if (value.is_array()) return true;
+    return fail(path, std::string("expected an array, got ") + value.type_name());
+  }
+
+  bool number(const Json& value, const std::string& path, const Bound& bound, double& out) {
+    if (!value.is_number()) {
+      return fail(path, std::string("expected a number, got ") + value.type_name());
+    }
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) return fail(path, "expected a finite number, got " + quoteValue(value));
+    if (!bound.contains(x)) {
+      return fail(path, "must be " + bound.describe() + ", got " + quoteValue(value));
+    }
+    out = x;
+    return true;
+  }
+
+  bool integer(const Json& value, const std::string& path, std::int64_t lo, std::int64_t hi,
+               std::int64_t& out) {
+    std::int64_t n = 0;
+    if (value.is_number_unsigned()) {
+      // Every caller's upper bound is non-negative.
+      const auto u = value.get<std::uint64_t>();
+      if (u > static_cast<std::uint64_t>(hi)) return outOfRange(value, path, lo, hi, false);
+      n = static_cast<std::int64_t>(u);
+    } else if (value.is_number_integer()) {
+      n = value.get<std::int64_t>();
+    } else if (value.is_number_float()) {
+      // JSON has one number type; 3.0 is accepted as the integer 3.
+      const double x = value.get<double>();
+      if (!std::isfinite(x) || std::trunc(x) != x) {
+        return fail(path, "expected an integer, got " + quoteValue(value));
+      }
+      constexpr double kTwoTo63 = 9223372036854775808.0;  // first double past int64
+      if (x < static_cast<double>(lo) || x >= kTwoTo63 || x > static_cast<double>(hi)) {
+        return outOfRange(value, path, lo, hi, x < static_cast<double>(lo));
+      }
+      n = static_cast<std::int64_t>(x);
+    } else {
+      return fail(path, std::string("expected an integer, got ") + value.type_name());
+    }
+    if (n < lo || n > hi) return outOfRange(value, path, lo, hi, n < lo);
+    out = n;
+    return true;
+  }
+
+  bool integer(const Json& value, const std::string& path, std::int64_t lo, std::int64_t hi,
+               int& out) {
+    std::int64_t n = 0;
+    if (!integer(value, path, lo, hi, n)) return false;
+    out = static_cast<int>(n);
+    return true;
+  }
+
+  bool string(const Json& value, const std::string& path, std::string& out) {
+    if (!value.is_string()) {
+      return fail(path, std::string("expected a string, got ") + value.type_name());
+    }
+    out = value.get<std::string>();
+    return true;
+  }
+
+  /// A fixed-size array of finite numbers, such as [x, y, z] or [u, v].
+  template <int N>
+  bool vector(const Json& value, const std::string& path, Eigen::Matrix<double, N, 1>& out) {
+    const char* shape = N == 3 ? "[x, y, z]" : "[u, v]";
+    if (!value.is_array() || value.size() != static_cast<std::size_t>(N)) {
+      const std::string got = value.is_array()
+                                  ? "an array of " + std::to_string(value.size())
+                                  : std::string(value.type_name());
+      return fail(path, std::string("expected ") + shape + ", got " + got);
+    }
+    for (int i = 0; i < N; ++i) {
+      const auto index = static_cast<std::size_t>(i);
+      if (!number(value[index], indexPath(path, index), kAnyNumber, out[i])) return false;
+    }
+    return true;
+  }
+
+  /// An array of at least `minCount` fixed-size vectors.
+  template <int N>
+  bool vectors(const Json& value, const std::string& path, std::size_t minCount,
+               std::vector<Eigen::Matrix<double, N, 1>>& out) {
+    if (!array(value, path)) return false;
+    if (value.size() < minCount) {
+      return fail(path, "needs at least " + std::to_string(minCount) + " points, got " +
+                            std::to_string(value.size()));
+    }
+    std::vector<Eigen::Matrix<double, N, 1>> result(value.size());
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (!vector<N>(value[i], indexPath(path, i), result[i])) return false;
+    }
+    out = std::move(result);
+    return true;
+  }
+
+ private:
+  /// `below`: the value is under `lo` (else over `hi`). A bound at the type's limit is not
+  /// mentioned unless the value passed it.
+  bool outOfRange(const Json& value, const std::string& path, std::int64_t lo, std::int64_t hi,
+                  bool below) {
+    std::string range;
+    if (hi >= std::numeric_limits<int>::max()) {
+      range = below ? ">= " + std::to_string(lo) : "<= " + std::to_string(hi);
+    } else {
+      range = "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    }
+    return fail(path, "must be " + range + ", got " + quoteValue(value));
+  }
+
+  Error error_;
+};
+
+const Json* member(const Json& object, std::string_view key) {
+  const auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
+/// Reads `key` of `object` into `out` when present; absent keys keep their default.
+bool optionalNumber(Reader& reader, const Json& object, const std::string& path,
+                    std::string_view key, const Bound& bound, double& out) {
+  const Json* value = member(object, key);
+  return value == nullptr || reader.number(*value, childPath(path, key), bound, out);
+}
+
+bool optionalInteger(Reader& reader, const Json& object, const std::string& path,
+                     std::string_view key, std::int64_t lo, std::int64_t hi, int& out) {
+  const Json* value = member(object, key);
+  return value == nullptr || reader.integer(*value, childPath(path, key), lo, hi, out);
+}
+
+bool optionalString(Reader& reader, const Json& object, const std::string& path,
+                    std::string_view key, std::string& out) {
+  const Json* value = member(object, key);
+  return value == nullptr || reader.string(*value, childPath(path, key), out);
+}
+
+bool optionalVector3(Reader& reader, const Json& object, const std::string& path,
+                     std::string_view key, Eigen::Vector3d& out) {
+  const Json* value = member(object, key);
+  return value == nullptr || reader.vector<3>(*value, childPath(path, key), out);
+}
+
+bool readHead(Reader& reader, const Json& value, const std::string& path, HeadSpec& head) {
+  if (!reader.object(value, path, {"mesh", "scale", "scalp"})) return false;
+  if (!optionalString(reader, value, path, "mesh", head.mesh)) return false;
+  if (!optionalNumber(reader, value, path, "scale", kPositive, head.scale)) return false;
+  const Json* scalp = member(value, "scalp");
+  if (scalp == nullptr) return true;
+  const std::string scalpPath = childPath(path, "scalp");
+  if (!reader.object(*scalp, scalpPath, {"mesh", "hairline"})) return false;
+  if (!optionalString(reader, *scalp, scalpPath, "mesh", head.scalp.mesh)) return false;
+  const Json* hairline = member(*scalp, "hairline");
+  if (hairline == nullptr) return true;
+  const std::string rulePath = childPath(scalpPath, "hairline");
+  HairlineRule& rule = head.scalp.rule;
+  return reader.object(*hairline, rulePath, {"crown_depth", "forehead_depth", "face_normal_z"}) &&
+         optionalNumber(reader, *hairline, rulePath, "crown_depth", kPositive, rule.crownDepth) &&
+         optionalNumber(reader, *hairline, rulePath, "forehead_depth", kNonNegative,
+                        rule.foreheadDepth) &&
+         optionalNumber(reader, *hairline, rulePath, "face_normal_z", kAnyNumber,
+                        rule.faceNormalZ);
+}
+
+bool readGrid(Reader& reader, const Json& value, const std::string& path, GridSpec& grid) {
+  return reader.object(value, path, {"cell", "padding"}) &&
+         optionalNumber(reader, value, path, "cell", kPositive, grid.cell) &&
+         optionalNumber(reader, value, path, "padding", kNonNegative, grid.padding);
+}
+
+bool readField(Reader& reader, const Json& value, const std::string& path, FieldSpec& field) {
+  if (!reader.object(value, path, {"sigma", "sampling", "tie_offset"})) return false;
+  if (!optionalNumber(reader, value, path, "sigma", kUnitOpenClosed, field.sigma)) return false;
+  if (!optionalNumber(reader, value, path, "tie_offset", kNonNegative, field.tieOffset)) {
+    return false;
+  }
+  std::string sampling;
+  const Json* samplingValue = member(value, "sampling");
+  if (samplingValue == nullptr) return true;
+  const std::string samplingPath = childPath(path, "sampling");
+  if (!reader.string(*samplingValue, samplingPath, sampling)) return false;
+  if (sampling == "idw") {
+    field.sampling = Sampling::InverseDistance;
+  } else if (sampling == "trilinear") {
+    field.sampling = Sampling::Trilinear;
+  } else {
+    return reader.fail(samplingPath, "unknown sampling " + quoteValue(*samplingValue) +
+                                         " (expected idw or trilinear)");
+  }
+  return true;
+}
+
+bool readGrowth(Reader& reader, const Json& value, const std::string& path, GrowthSpec& growth) {
+  return reader.object(value, path, {"step", "stop", "max_nodes"}) &&
+         optionalNumber(reader, value, path, "step", kPositive, growth.step) &&
+         optionalNumber(reader, value, path, "stop", kNonNegative, growth.stop) &&
+         optionalInteger(reader, value, path, "max_nodes", 1, kMaxCount, growth.maxNodes);
+}
+
+/// d(s) as knots [[s, d], ...] or as the line {"a": a, "b": b}, d(s) = a s + b.
+bool readDeviation(Reader& reader, const Json& value, const std::string& path,
+                   std::vector<Eigen::Vector2d>& deviation) {
+  if (value.is_object()) {
+    // The paper's example d(s) = s + 1 (§3) is the default line.
+    double a = 1.0;
+    double b = 1.0;
+    if (!reader.object(value, path, {"a", "b"}) ||
+        !optionalNumber(reader, value, path, "a", kAnyNumber, a) ||
+        !optionalNumber(reader, value, path, "b", kNonNegative, b)) {
+      return false;
+    }
+    if (!(a + b >= 0.0)) {
+      return reader.fail(path, "d(1) = a + b must be >= 0, got " + shortNumber(a + b));
+    }
+    deviation = {{0.0, b}, {1.0, a + b}};
+    return true;
+  }
+  if (!value.is_array()) {
+    return reader.fail(path, std::string("expected an array of [s, d] knots or {\"a\", \"b\"}, "
+                                         "got ") +
+                                 value.type_name());
+  }
+  if (value.empty()) return reader.fail(path, "needs at least one [s, d] knot");
+  std::vector<Eigen::Vector2d> knots(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string knotPath = indexPath(path, i);
+    const Json& knot = value[i];
+    if (!knot.is_array() || knot.size() != 2) {
+      const std::string got = knot.is_array() ? "an array of " + std::to_string(knot.size())
+                                              : std::string(knot.type_name());
+      return reader.fail(knotPath, "expected [s, d], got " + got);
+    }
+    double s = 0.0;
+    double d = 0.0;
+    if (!reader.number(knot[0], indexPath(knotPath, 0), kAnyNumber, s) ||
+        !reader.number(knot[1], indexPath(knotPath, 1), kAnyNumber, d)) {
+      return false;
+    }
+    if (s < 0.0 || s > 1.0) {
+      return reader.fail(knotPath, "s = " + shortNumber(s) + " is outside [0, 1]");
+    }
+    if (i > 0 && !(s > knots[i - 1].x())) {
+      return reader.fail(knotPath, "s = " + shortNumber(s) +
+                                       " must be greater than the previous knot's s = " +
+                                       shortNumber(knots[i - 1].x()));
+    }
+    if (d < 0.0) return reader.fail(knotPath, "d = " + shortNumber(d) + " must be >= 0");
+    knots[i] = {s, d};
+  }
+  deviation = std::move(knots);
+  return true;
+}
+
+bool readWisps(Reader& reader, const Json& value, const std::string& path, WispSpec& wisps) {
+  if (!reader.object(value, path,
+                     {"count", "strands", "density", "length_spread", "deviation", "twist"})) {
+    return false;
+  }
+  if (!optionalInteger(reader, value, path, "count", 1, kMaxCount, wisps.count) ||
+      !optionalInteger(reader, value, path, "strands", 1, kMaxCount, wisps.strands) ||
+      !optionalNumber(reader, value, path, "density", kUnitOpenClosed, wisps.density) ||
+      !optionalInteger(reader, value, path, "length_spread", 0,
+                       std::numeric_limits<int>::max(), wisps.lengthSpread) ||
+      !optionalNumber(reader, value, path, "twist", kAnyNumber, wisps.twist)) {
+    return false;
+  }
+  const Json* deviation = member(value, "deviation");
+  return deviation == nullptr ||
+         readDeviation(reader, *deviation, childPath(path, "deviation"), wisps.deviation);
+}
+
+bool readCamera(Reader& reader, const Json& value, const std::string& path, Camera& camera) {
+  if (!reader.object(value, path,
+                     {"position", "focal_point", "view_up", "view_angle", "width", "height"}) ||
+      !optionalVector3(reader, value, path, "position", camera.position) ||
+      !optionalVector3(reader, value, path, "focal_point", camera.focalPoint) ||
+      !optionalVector3(reader, value, path, "view_up", camera.viewUp) ||
+      !optionalNumber(reader, value, path, "view_angle", kViewAngle, camera.viewAngle) ||
+      !optionalInteger(reader, value, path, "width", 1, std::numeric_limits<int>::max(),
+                       camera.width) ||
+      !optionalInteger(reader, value, path, "height", 1, std::numeric_limits<int>::max(),
+                       camera.height)) {
+    return false;
+  }
+  if (camera.position == camera.focalPoint) {
+    return reader.fail(path, "position and focal_point coincide");
+  }
+  if (camera.viewUp.isZero(0.0)) return reader.fail(childPath(path, "view_up"), "is zero");
+  return true;
+}
+
+bool readStroke(Reader& reader, const Json& value, const std::string& path, std::size_t minPoints,
+                Stroke& stroke) {
+  if (!reader.object(value, path, {"camera", "points"})) return false;
+  const Json* camera = member(value, "camera");
+  if (camera != nullptr && !readCamera(reader, *camera, childPath(path, "camera"), stroke.camera)) {
+    return false;
+  }
+  const Json* points = member(value, "points");
+  if (points == nullptr) return reader.fail(path, "a stroke needs \"points\"");
+  return reader.vectors<2>(*points, childPath(path, "points"), minPoints, stroke.points);
+}
+
+/// One of a pair of alternative keys ("points" or "stroke"): exactly one must be present.
+bool readPointsOrStroke(Reader& reader, const Json& value, const std::string& path,
+                        const char* what, const char* pointsKey, const char* strokeKey,
+                        std::size_t minPoints, std::vector<Eigen::Vector3d>& points,
+                        std::optional<Stroke>& stroke) {
+  const Json* pointsValue = member(value, pointsKey);
+  const Json* strokeValue = member(value, strokeKey);
+  const std::string pair = std::string("\"") + pointsKey + "\" or \"" + strokeKey + "\"";
+  if (pointsValue != nullptr && strokeValue != nullptr) {
+    return reader.fail(path, "give " + pair + ", not both");
+  }
+  if (pointsValue == nullptr && strokeValue == nullptr) {
+    return reader.fail(path, std::string(what) + " needs " + pair);
+  }
+  if (pointsValue != nullptr) {
+    return reader.vectors<3>(*pointsValue, childPath(path, pointsKey), minPoints, points);
+  }
+  Stroke result;
+  if (!readStroke(reader, *strokeValue, childPath(path, strokeKey), minPoints, result)) {
+    return false;
+  }
+  stroke = std::move(result);
+  return true;
+}
+
+bool readCurve(Reader& reader, const Json& value, const std::string& path, HairCurve& curve) {
+  if (!reader.object(value, path, {"type", "points", "stroke", "circle", "circle_stroke"})) {
+    return false;
+  }
+  if (const Json* type = member(value, "type")) {
+    const std::string typePath = childPath(path, "type");
+    std::string name;
+    if (!reader.string(*type, typePath, name)) return false;
+    if (name == "straight") {
+      curve.type = CurveType::Straight;
+    } else if (name == "ponytail") {
+      curve.type = CurveType::Ponytail;
+    } else if (name == "curl") {
+      curve.type = CurveType::Curl;
+    } else {
+      return reader.fail(typePath, "unknown curve type " + quoteValue(*type) +
+                                       " (expected straight, ponytail or curl)");
+    }
+  }
+  const std::string what = std::string("a ") + curveTypeName(curve.type) + " curve";
+  if (curve.type == CurveType::Ponytail) {
+    if (!readPointsOrStroke(reader, value, path, what.c_str(), "circle", "circle_stroke", 3,
+                            curve.circle, curve.circleStroke)) {
+      return false;
+    }
+  } else {
+    for (const char* key : {"circle", "circle_stroke"}) {
+      if (member(value, key) != nullptr) {
+        return reader.fail(childPath(path, key), "only a ponytail curve has a circle");
+      }
+    }
+  }
+  return readPointsOrStroke(reader, value, path, what.c_str(), "points", "stroke", 2,
+                            curve.points, curve.stroke);
+}
+
+bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& document) {
+  if (!root.is_object()) {
+    return reader.fail("", std::string("expected an object, got ") + root.type_name());
+  }
+  // The version comes first: a newer document may have keys this version does not know.
+  const Json* version = member(root, "hairflow");
+  if (version == nullptr) {
+    return reader.fail("hairflow", "missing (a HairFlow document starts with \"hairflow\": " +
+                                       std::to_string(HairstyleDocument::kVersion) + ")");
+  }
+  std::int64_t number = 0;
+  if (!reader.integer(*version, "hairflow", std::numeric_limits<std::int64_t>::min(),
+                      std::numeric_limits<std::int64_t>::max() - 1, number)) {
+    return false;
+  }
+  if (number > HairstyleDocument::kVersion) {
+    return reader.fail("hairflow", "document version " + std::to_string(number) +
+                                       " is newer than this HairFlow (" +
+                                       std::to_string(HairstyleDocument::kVersion) + ")");
+  }
+  if (number < HairstyleDocument::kVersion) {
+    return reader.fail("hairflow", "unsupported document version " + std::to_string(number) +
+                                       " (expected " +
+                                       std::to_string(HairstyleDocument::kVersion) + ")");
+  }
+  if (!reader.object(root, "", {"hairflow", "head", "grid", "field", "growth", "wisps", "seed",
+                                "curves", "edits"})) {
+    return false;
+  }
+  if (const Json* v = member(root, "head"); v && !readHead(reader, *v, "head", document.head)) {
+    return false;
+  }
+  if (const Json* v = member(root, "grid"); v && !readGrid(reader, *v, "grid", document.grid)) {
+    return false;
+  }
+  if (const Json* v = member(root, "field"); v && !readField(reader, *v, "field", document.field)) {
+    return false;
+  }
+  if (const Json* v = member(root, "growth");
+      v && !readGrowth(reader, *v, "growth", document.growth)) {
+    return false;
+  }
+  if (const Json* v = member(root, "wisps"); v && !readWisps(reader, *v, "wisps", document.wisps)) {
+    return false;
+  }
+  if (const Json* v = member(root, "seed")) {
+    std::int64_t seed = 0;
+    if (v->is_number_unsigned()) {
+      document.seed = v->get<std::uint64_t>();
+    } else if (reader.integer(*v, "seed", 0, std::numeric_limits<std::int64_t>::max(), seed)) {
+      document.seed = static_cast<std::uint64_t>(seed);
+    } else {
+      return false;
+    }
+  }
+  if (const Json* curves = member(root, "curves")) {
+    if (!reader.array(*curves, "curves")) return false;
+    document.curves.resize(curves->size());
+    for (std::size_t i = 0; i < curves->size(); ++i) {
+      if (!readCurve(reader, (*curves)[i], indexPath("curves", i), document.curves[i])) {
+        return false;
+      }
+    }
+  }
+  if (const Json* edits = member(root, "edits")) {
+    if (!reader.array(*edits, "edits")) return false;
+    for (const Json& edit : *edits) document.edits.push_back(edit.dump());
+  }
+  return true;
+}
+
+// === Writing
+
+Json vectorJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vectorJson(const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); }
+
+template <class Vector>
+Json vectorsJson(const std::vector<Vector>& points) {
+  Json out = Json::array();
+  for (const auto& p : points) out.push_back(vectorJson(p));
+  return out;
+}
+
+Json strokeJson(const Stroke& stroke) {
+  Json camera = Json::object();
+  camera["position"] = vectorJson(stroke.camera.position);
+  camera["focal_point"] = vectorJson(stroke.camera.focalPoint);
+  camera["view_up"] = vectorJson(stroke.camera.viewUp);
+  camera["view_angle"] = stroke.camera.viewAngle;
+  camera["width"] = stroke.camera.width;
+  camera["height"] = stroke.camera.height;
+  Json out = Json::object();
+  out["camera"] = std::move(camera);
+  out["points"] = vectorsJson(stroke.points);
+  return out;
+}
+
+/// A stroke replaces the points it was replayed into, so only the stroke is written.
+Json curveJson(const HairCurve& curve) {
+  Json out = Json::object();
+  out["type"] = curveTypeName(curve.type);
+  if (curve.type == CurveType::Ponytail) {
+    if (curve.circleStroke) {
+      out["circle_stroke"] = strokeJson(*curve.circleStroke);
+    } else {
+      out["circle"] = vectorsJson(curve.circle);
+    }
+  }
+  if (curve.stroke) {
+    out["stroke"] = strokeJson(*curve.stroke);
+  } else {
+    out["points"] = vectorsJson(curve.points);
+  }
+  return out;
+}
+
+Json documentJson(const HairstyleDocument& document) {
+  Json root = Json::object();
+  root["hairflow"] = HairstyleDocument::kVersion;
+
+  const HeadSpec& head = document.head;
+  Json hairline = Json::object();
+  hairline["crown_depth"] = head.scalp.rule.crownDepth;
+  hairline["forehead_depth"] = head.scalp.rule.foreheadDepth;
+  hairline["face_normal_z"] = head.scalp.rule.faceNormalZ;
+  Json scalp = Json::object();
+  scalp["mesh"] = head.scalp.mesh;
+  scalp["hairline"] = std::move(hairline);
+  Json headJson = Json::object();
+  headJson["mesh"] = head.mesh;
+  headJson["scale"] = head.scale;
+  headJson["scalp"] = std::move(scalp);
+  root["head"] = std::move(headJson);
+
+  root["grid"] = Json::object();
+  root["grid"]["cell"] = document.grid.cell;
+  root["grid"]["padding"] = document.grid.padding;
+
+  root["field"] = Json::object();
+  root["field"]["sigma"] = document.field.sigma;
+  root["field"]["sampling"] =
+      document.field.sampling == Sampling::Trilinear ? "trilinear" : "idw";
+  root["field"]["tie_offset"] = document.field.tieOffset;
+
+  root["growth"] = Json::object();
+  root["growth"]["step"] = document.growth.step;
+  root["growth"]["stop"] = document.growth.stop;
+  root["growth"]["max_nodes"] = document.growth.maxNodes;
+
+  const WispSpec& wisps = document.wisps;
+  root["wisps"] = Json::object();
+  root["wisps"]["count"] = wisps.count;
+  root["wisps"]["strands"] = wisps.strands;
+  root["wisps"]["density"] = wisps.density;
+  root["wisps"]["length_spread"] = wisps.lengthSpread;
+  root["wisps"]["deviation"] = vectorsJson(wisps.deviation);
+  root["wisps"]["twist"] = wisps.twist;
+
+  root["seed"] = document.seed;
+
+  Json curves = Json::array();
+  for (const HairCurve& curve : document.curves) curves.push_back(curveJson(curve));
+  root["curves"] = std::move(curves);
+
+  Json edits = Json::array();
+  for (const std::string& text : document.edits) {
+    Json edit = Json::parse(text, nullptr, false);
+    HF_ASSERT(!edit.is_discarded(), "document edits hold JSON text");
+    // Keep unparsable text (a caller's bug) as a string rather than lose it.
+    edits.push_back(edit.is_discarded() ? Json(text) : std::move(edit));
+  }
+  root["edits"] = std::move(edits);
+  return root;
+}
+
+std::string scalarText(const Json& value) {
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+/// Pretty-prints with a 2-space indent, except that an array of scalars ([x, y, z]) stays on
+/// one line, so point lists read one point per line, and each edit is one compact line.
+void prettyPrint(const Json& value, int indent, std::string& out, bool compactElements = false) {
+  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+  const std::string outer(static_cast<std::size_t>(indent), ' ');
+  if (value.is_object()) {
+    if (value.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (const auto& item : value.items()) {
+      if (!first) out += ",\n";
+      first = false;
+      out += inner;
+      out += scalarText(Json(item.key()));
+      out += ": ";
+      prettyPrint(item.value(), indent + 2, out, indent == 0 && item.key() == "edits");
+    }
+    out += "\n" + outer + "}";
+  } else if (value.is_array()) {
+    bool scalars = true;
+    for (const Json& element : value) scalars = scalars && !element.is_structured();
+    if (value.empty()) {
+      out += "[]";
+    } else if (scalars) {
+      out += "[";
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        if (i > 0) out += ", ";
+        out += scalarText(value[i]);
+      }
+      out += "]";
+    } else {
+      out += "[\n";
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        if (i > 0) out += ",\n";
+        out += inner;
+        if (compactElements) {
+          out += scalarText(value[i]);
+        } else {
+          prettyPrint(value[i], indent + 2, out);
+        }
+      }
+      out += "\n" + outer + "]";
+    }
+  } else {
+    out += scalarText(value);
+  }
+}
+
+// === Atomic writes
+
+std::string systemMessage(int code) {
+  return std::error_code(code, std::generic_category()).message();
+}
+
+Unexpected writeError(const std::filesystem::path& path, const std::string& reason) {
+  return makeError(ErrorCode::WriteFailed, path.string() + ": " + reason);
+}
+
+/// Distinguishes the temp files of concurrent writes in one process; the pid separates processes.
+std::atomic<unsigned> gTempCounter{0};
+
+std::filesystem::path tempPathFor(const std::filesystem::path& path) {
+#ifdef HF_DOCUMENT_IO_POSIX
+  const long pid = static_cast<long>(::getpid());
+#else
+  const long pid = 0;
+#endif
+  std::filesystem::path temp = path;
+  temp += ".tmp-" + std::to_string(pid) + "-" + std::to_string(gTempCounter.fetch_add(1));
+  return temp;
+}
+
+#ifdef HF_DOCUMENT_IO_POSIX
+/// Writes `bytes` to a new file `temp` (which must not exist) and fsyncs it.
+/// Returns an empty string on success, else the reason.
+std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path& target,
+                          const std::string& bytes, bool& created) {
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return "cannot create a temporary file beside it: " + systemMessage(errno);
+  created = true;
+  std::string reason;
+  // An existing file keeps its permissions across the replacement.
+  struct stat info {};
+  if (::stat(target.c_str(), &info) == 0) {
+    (void)::fchmod(fd, info.st_mode & 07777);
+  }
+  std::size_t written = 0;
+  while (reason.empty() && written < bytes.size()) {
+    const ::ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0) {
+      if (errno != EINTR) reason = "write failed: " + systemMessage(errno);
+    } else {
+      written += static_cast<std::size_t>(n);
+    }
+  }
+  if (reason.empty() && ::fsync(fd) != 0) reason = "fsync failed: " + systemMessage(errno);
+  if (::close(fd) != 0 && reason.empty()) reason = "close failed: " + systemMessage(errno);
+  return reason;
+}
+
+/// Makes the rename itself durable; failure here loses nothing, so it is not reported.
+void syncDirectory(const std::filesystem::path& directory) {
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  (void)::close(fd);
+}
+#else
+std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path&,
+                          const std::string& bytes, bool& created) {
+  if (std::filesystem::exists(temp)) return "temporary file already exists";
+  std::ofstream stream(temp, std::ios::binary | std::ios::trunc);
+  if (!stream) return "cannot create a temporary file beside it";
+  created = true;
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  stream.flush();
+  if (!stream) return "write failed";
+  stream.close();
+  if (!stream) return "close failed";
+  return {};
+}
+
+void syncDirectory(const std::filesystem::path&) {}
+#endif
+
+}  // namespace
+
+Expected<HairstyleDocument> parseDocument(const std::string& json) {
+  Json root;
+  try {
+    root = Json::parse(json);
+  } catch (const Json::parse_error& e) {
+    // what() is "[json.exception.parse_error.101] parse error at line 1, column 2: <reason>".
+    std::string what = e.what();
+    std::string where;
+    const auto at = what.find(" at line ");
+    const auto colon = what.find(": ", at == std::string::npos ? 0 : at);
+    if (at != std::string::npos && colon != std::string::npos) {
+      where = " (" + what.substr(at + 4, colon - at - 4) + ")";
+      what = what.substr(colon + 2);
+    }
+    return makeError(ErrorCode::BadDocument, "document: JSON parse error at byte " +
+                                                 std::to_string(e.byte) + ": " + what + where);
+  } catch (const Json::exception& e) {
+    // Number overflow ("1e999") is reported as out_of_range, without a byte position.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    return makeError(ErrorCode::BadDocument, "document: JSON parse error: " + what);
+  }
+  Reader reader;
+  HairstyleDocument document;
+  if (!readDocumentJson(reader, root, document)) return Unexpected{reader.error()};
+  return document;
+}
+
+Expected<HairstyleDocument> readDocument(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return makeError(ErrorCode::FileNotFound, path.string() + ": cannot open (is a directory)");
+  }
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    const std::string reason = std::filesystem::exists(path, ec) ? "permission denied or unreadable"
+                                                                  : "no such file";
+    return makeError(ErrorCode::FileNotFound, path.string() + ": cannot open (" + reason + ")");
+  }
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (stream.bad()) return makeError(ErrorCode::FileNotFound, path.string() + ": read error");
+  return parseDocument(text.str());
+}
+
+std::string formatDocument(const HairstyleDocument& document) {
+  std::string out;
+  prettyPrint(documentJson(document), 0, out);
+  out += '\n';
+  return out;
+}
+
+Expected<void> writeDocument(const HairstyleDocument& document,
+                             const std::filesystem::path& path) {
+  return writeFileAtomically(path, formatDocument(document));
+}
+
+Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
+  if (path.empty() || !path.has_filename()) return writeError(path, "not a file name");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return writeError(path, "is a directory");
+  const std::filesystem::path directory =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(directory, ec)) {
+    return writeError(path, "folder " + directory.string() + " does not exist");
+  }
+
+  const std::filesystem::path temp = tempPathFor(path);
+  bool created = false;
+  std::string reason = writeTempFile(temp, path, bytes, created);
+  if (reason.empty()) {
+    std::filesystem::rename(temp, path, ec);
+    if (ec) reason = "cannot replace the file: " + ec.message();
+  }
+  if (!reason.empty()) {
+    if (created) std::filesystem::remove(temp, ec);
+    return writeError(path, reason);
+  }
+  syncDirectory(directory);
+  return {};
+}
+
+}  // namespace hf

@@ -1,1 +1,453 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/io/strand_export.h"
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <type_traits>
+
+#include "hf/assert.h"
+#include "hf/exception.h"
+#include "hf/io/document_io.h"
+
+namespace hf {
+
+namespace {
+
+// === Number text and little-endian bytes
+
+/// Shortest decimal text that reads back as exactly `value` (float or double).
+template <class T>
+void appendNumber(std::string& out, T value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+template <class T>
+std::string numberText(T value) {
+  std::string out;
+  appendNumber(out, value);
+  return out;
+}
+
+/// Appends `value` as little-endian bytes, whatever the host's byte order.
+template <class T>
+void appendLittleEndian(std::string& out, T value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(bytes, bytes + sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const auto triple = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i]) << 16 |
+                                                   static_cast<unsigned char>(bytes[i + 1]) << 8 |
+                                                   static_cast<unsigned char>(bytes[i + 2]));
+    out += kAlphabet[(triple >> 18) & 63U];
+    out += kAlphabet[(triple >> 12) & 63U];
+    out += kAlphabet[(triple >> 6) & 63U];
+    out += kAlphabet[triple & 63U];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest > 0) {
+    std::uint32_t triple = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i]) << 16);
+    if (rest == 2) {
+      triple |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1]) << 8);
+    }
+    out += kAlphabet[(triple >> 18) & 63U];
+    out += kAlphabet[(triple >> 12) & 63U];
+    out += rest == 2 ? kAlphabet[(triple >> 6) & 63U] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+// === VTK XML
+
+/// One inline binary DataArray: VTK's uncompressed layout is base64 of a UInt64 byte count
+/// (header_type="UInt64") followed by the raw little-endian values, encoded as one stream.
+void appendDataArray(std::string& out, const char* type, const char* name, int components,
+                     const std::string& raw, const char* indent) {
+  std::string block;
+  block.reserve(raw.size() + sizeof(std::uint64_t));
+  appendLittleEndian(block, static_cast<std::uint64_t>(raw.size()));
+  block += raw;
+  out += indent;
+  out += "<DataArray type=\"";
+  out += type;
+  out += "\" Name=\"";
+  out += name;
+  out += '"';
+  if (components != 1) out += " NumberOfComponents=\"" + std::to_string(components) + '"';
+  out += " format=\"binary\">\n";
+  out += indent;
+  out += "  ";
+  out += base64(block);
+  out += '\n';
+  out += indent;
+  out += "</DataArray>\n";
+}
+
+constexpr const char* kVtkHeader =
+    "<?xml version=\"1.0\"?>\n"
+    "<!-- Written by HairFlow -->\n";
+
+/// The StrandSet invariants every format relies on (a bug, not user input, if broken).
+void assertWellFormed(const StrandSet& strands) {
+  HF_ASSERT(!strands.offsets.empty() && strands.offsets.front() == 0 &&
+                strands.offsets.back() == strands.pointCount(),
+            "strand offsets span the points");
+  HF_ASSERT(strands.wisp.size() == strands.strandCount() &&
+                strands.master.size() == strands.strandCount() &&
+                strands.stop.size() == strands.strandCount(),
+            "per-strand arrays match the strand count");
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    HF_ASSERT(strands.offsets[i] < strands.offsets[i + 1], "a strand has at least its root");
+  }
+}
+
+// === .hair limits
+
+constexpr std::size_t kHairMaxNodes = 65536;  // segment counts are unsigned short
+
+/// Why `strands` cannot be written as .hair, if it cannot.
+std::optional<std::string> hairProblem(const StrandSet& strands) {
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    const std::size_t n = strands.size(i);
+    if (n == 0) return "strand " + std::to_string(i) + " has no nodes";
+    if (n > kHairMaxNodes) {
+      return "strand " + std::to_string(i) + " has " + std::to_string(n) +
+             " nodes; the .hair format allows at most 65,536";
+    }
+  }
+  if (strands.strandCount() > std::numeric_limits<std::uint32_t>::max() ||
+      strands.pointCount() > std::numeric_limits<std::uint32_t>::max()) {
+    return std::string("too many strands or points for the .hair format");
+  }
+  return std::nullopt;
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+}  // namespace
+
+Expected<ExportFormat> exportFormatFor(const std::filesystem::path& path) {
+  const std::string extension = lowerExtension(path);
+  if (extension == ".vtp") return ExportFormat::Vtp;
+  if (extension == ".obj") return ExportFormat::Obj;
+  if (extension == ".hair") return ExportFormat::Hair;
+  if (extension == ".usda") return ExportFormat::Usda;
+  if (extension == ".vti") return ExportFormat::Vti;
+  if (extension.empty()) {
+    return makeError(ErrorCode::BadParameter,
+                     path.string() +
+                         ": no extension to tell the output format (expected .vtp, .obj, .hair, "
+                         ".usda or .vti)");
+  }
+  return makeError(ErrorCode::BadParameter,
+                   path.string() + ": unknown output format '" + extension +
+                       "' (expected .vtp, .obj, .hair, .usda or .vti)");
+}
+
+std::string formatVtp(const StrandSet& strands) {
+  assertWellFormed(strands);
+  const std::size_t strandCount = strands.strandCount();
+  const std::size_t pointCount = strands.pointCount();
+
+  std::string points;
+  points.reserve(pointCount * 3 * sizeof(float));
+  for (const Eigen::Vector3d& p : strands.points) {
+    for (int a = 0; a < 3; ++a) appendLittleEndian(points, static_cast<float>(p[a]));
+  }
+  std::string parameter;
+  std::string connectivity;
+  std::string offsets;
+  parameter.reserve(pointCount * sizeof(float));
+  connectivity.reserve(pointCount * sizeof(std::int64_t));
+  offsets.reserve(strandCount * sizeof(std::int64_t));
+  std::string wisp;
+  std::string master;
+  std::string stop;
+  std::int64_t cellEnd = 0;
+  for (std::size_t i = 0; i < strandCount; ++i) {
+    const std::size_t n = strands.size(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      appendLittleEndian(parameter, static_cast<float>(StrandSet::parameter(k, n)));
+      appendLittleEndian(connectivity, static_cast<std::int64_t>(strands.offsets[i] + k));
+    }
+    // vtkPolyData rejects one-point lines ("Invalid cell size for lines"), so a strand that is
+    // only its root becomes the degenerate line (root, root): cell i stays strand i.
+    if (n == 1) appendLittleEndian(connectivity, static_cast<std::int64_t>(strands.offsets[i]));
+    cellEnd += static_cast<std::int64_t>(std::max<std::size_t>(n, 2));
+    // VTK XML offsets are the end of each cell in the connectivity array.
+    appendLittleEndian(offsets, cellEnd);
+    appendLittleEndian(wisp, strands.wisp[i]);
+    appendLittleEndian(master, strands.master[i]);
+    appendLittleEndian(stop, static_cast<std::uint8_t>(strands.stop[i]));
+  }
+
+  std::string out = kVtkHeader;
+  out +=
+      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n"
+      "  <PolyData>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(pointCount) +
+         "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(strandCount) +
+         "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  const char* indent = "        ";
+  out += "      <PointData Scalars=\"s\">\n";
+  appendDataArray(out, "Float32", "s", 1, parameter, indent);
+  out += "      </PointData>\n";
+  out += "      <CellData Scalars=\"wisp\">\n";
+  appendDataArray(out, "Int32", "wisp", 1, wisp, indent);
+  appendDataArray(out, "UInt8", "master", 1, master, indent);
+  appendDataArray(out, "UInt8", "stop", 1, stop, indent);
+  out += "      </CellData>\n";
+  out += "      <Points>\n";
+  appendDataArray(out, "Float32", "Points", 3, points, indent);
+  out += "      </Points>\n";
+  out += "      <Lines>\n";
+  appendDataArray(out, "Int64", "connectivity", 1, connectivity, indent);
+  appendDataArray(out, "Int64", "offsets", 1, offsets, indent);
+  out += "      </Lines>\n";
+  out += "    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  return out;
+}
+
+std::string formatObj(const StrandSet& strands) {
+  assertWellFormed(strands);
+  std::string out = "# HairFlow strands: " + std::to_string(strands.strandCount()) +
+                    " polylines, " + std::to_string(strands.pointCount()) + " vertices\n";
+  out.reserve(out.size() + strands.pointCount() * 40);
+  // Single precision, as every other export: 9 significant digits at most.
+  for (const Eigen::Vector3d& p : strands.points) {
+    out += 'v';
+    for (int a = 0; a < 3; ++a) {
+      out += ' ';
+      appendNumber(out, static_cast<float>(p[a]));
+    }
+    out += '\n';
+  }
+  // A line needs two vertices (VTK's reader rejects "l 4"), so a strand that is only its root
+  // is written as the degenerate line "l 4 4": record i stays strand i.
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    out += 'l';
+    for (std::uint32_t k = strands.offsets[i]; k < strands.offsets[i + 1]; ++k) {
+      out += ' ';
+      appendNumber(out, static_cast<std::uint64_t>(k) + 1);
+    }
+    if (strands.size(i) == 1) {
+      out += ' ';
+      appendNumber(out, static_cast<std::uint64_t>(strands.offsets[i]) + 1);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string formatHair(const StrandSet& strands) {
+  assertWellFormed(strands);
+  if (const auto problem = hairProblem(strands)) throw InvalidInput(*problem);
+  // Yuksel's layout: a 128-byte header, then the arrays its bit field announces.
+  constexpr std::uint32_t kHasSegments = 1U << 0;
+  constexpr std::uint32_t kHasPoints = 1U << 1;
+  constexpr float kDefaultThickness = 0.0001F;  // metres, like the .usda widths
+  constexpr std::size_t kInfoSize = 88;
+  std::string out;
+  out.reserve(128 + strands.strandCount() * 2 + strands.pointCount() * 12);
+  out += "HAIR";
+  appendLittleEndian(out, static_cast<std::uint32_t>(strands.strandCount()));
+  appendLittleEndian(out, static_cast<std::uint32_t>(strands.pointCount()));
+  appendLittleEndian(out, kHasSegments | kHasPoints);
+  appendLittleEndian(out, std::uint32_t{0});  // default segments: unused, every count is given
+  appendLittleEndian(out, kDefaultThickness);
+  appendLittleEndian(out, 0.0F);  // default transparency
+  for (const float c : {0.30F, 0.20F, 0.12F}) appendLittleEndian(out, c);  // default colour
+  std::string info = "HairFlow";
+  info.resize(kInfoSize, '\0');
+  out += info;
+  HF_ASSERT(out.size() == 128, ".hair header is 128 bytes");
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    appendLittleEndian(out, static_cast<std::uint16_t>(strands.size(i) - 1));
+  }
+  for (const Eigen::Vector3d& p : strands.points) {
+    for (int a = 0; a < 3; ++a) appendLittleEndian(out, static_cast<float>(p[a]));
+  }
+  return out;
+}
+
+std::string formatUsda(const StrandSet& strands) {
+  assertWellFormed(strands);
+  constexpr float kWidth = 0.0001F;  // metres
+  const std::size_t strandCount = strands.strandCount();
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero();
+  Eigen::Vector3f hi = Eigen::Vector3f::Zero();
+  for (std::size_t i = 0; i < strands.pointCount(); ++i) {
+    const Eigen::Vector3f p = strands.points[i].cast<float>();
+    lo = i == 0 ? p : Eigen::Vector3f(lo.cwiseMin(p));
+    hi = i == 0 ? p : Eigen::Vector3f(hi.cwiseMax(p));
+  }
+  auto appendVector = [](std::string& text, const Eigen::Vector3f& v) {
+    text += '(';
+    appendNumber(text, v.x());
+    text += ", ";
+    appendNumber(text, v.y());
+    text += ", ";
+    appendNumber(text, v.z());
+    text += ')';
+  };
+  auto appendIntArray = [strandCount](std::string& text, auto valueOf) {
+    text += '[';
+    for (std::size_t i = 0; i < strandCount; ++i) {
+      if (i > 0) text += ", ";
+      appendNumber(text, static_cast<long long>(valueOf(i)));
+    }
+    text += ']';
+  };
+
+  std::string out =
+      "#usda 1.0\n"
+      "(\n"
+      "    defaultPrim = \"Hair\"\n"
+      "    doc = \"HairFlow strands\"\n"
+      "    metersPerUnit = 1\n"
+      "    upAxis = \"Y\"\n"
+      ")\n"
+      "\n"
+      "def BasisCurves \"Hair\"\n"
+      "{\n"
+      "    uniform token type = \"linear\"\n"
+      "    uniform token wrap = \"nonperiodic\"\n";
+  out += "    float3[] extent = [";
+  appendVector(out, lo);
+  out += ", ";
+  appendVector(out, hi);
+  out += "]\n";
+  out += "    int[] curveVertexCounts = ";
+  // Linear curves need two vertices, so a strand that is only its root repeats it.
+  appendIntArray(out, [&](std::size_t i) { return std::max<std::size_t>(strands.size(i), 2); });
+  out += "\n    point3f[] points = [";
+  for (std::size_t i = 0; i < strandCount; ++i) {
+    const std::size_t n = strands.size(i);
+    for (std::size_t k = 0; k < std::max<std::size_t>(n, 2); ++k) {
+      if (i > 0 || k > 0) out += ", ";
+      appendVector(out, strands.points[strands.offsets[i] + std::min(k, n - 1)].cast<float>());
+    }
+  }
+  out += "]\n    float[] widths = [";
+  appendNumber(out, kWidth);
+  out +=
+      "] (\n"
+      "        interpolation = \"constant\"\n"
+      "    )\n";
+  out += "    int[] primvars:wisp = ";
+  appendIntArray(out, [&](std::size_t i) { return strands.wisp[i]; });
+  out += " (\n        interpolation = \"uniform\"\n    )\n";
+  out += "    int[] primvars:master = ";
+  appendIntArray(out, [&](std::size_t i) { return strands.master[i]; });
+  out += " (\n        interpolation = \"uniform\"\n    )\n";
+  out += "    int[] primvars:stop = ";
+  appendIntArray(out, [&](std::size_t i) { return static_cast<int>(strands.stop[i]); });
+  out += " (\n        interpolation = \"uniform\"\n    )\n";
+  out += "}\n";
+  return out;
+}
+
+std::string formatVti(const VectorField& field) {
+  const Grid& grid = field.grid;
+  const auto nodes = static_cast<std::size_t>(std::max<std::int64_t>(grid.nodeCount(), 0));
+  HF_ASSERT(field.vectors.size() == nodes && field.constrained.size() == nodes &&
+                field.hops.size() == nodes && field.curve.size() == nodes,
+            "per-node arrays match the grid");
+  std::string vectors;
+  std::string magnitude;
+  std::string constrained;
+  std::string hops;
+  std::string curve;
+  vectors.reserve(nodes * 3 * sizeof(float));
+  magnitude.reserve(nodes * sizeof(float));
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const Eigen::Vector3f& v = field.vectors[i];
+    for (int a = 0; a < 3; ++a) appendLittleEndian(vectors, v[a]);
+    appendLittleEndian(magnitude, v.norm());
+    appendLittleEndian(constrained, field.constrained[i]);
+    appendLittleEndian(hops, field.hops[i]);
+    appendLittleEndian(curve, field.curve[i]);
+  }
+  const std::string extent = "0 " + std::to_string(grid.dims[0] - 1) + " 0 " +
+                             std::to_string(grid.dims[1] - 1) + " 0 " +
+                             std::to_string(grid.dims[2] - 1);
+  const std::string spacing = numberText(grid.cell);
+
+  std::string out = kVtkHeader;
+  out +=
+      "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n";
+  out += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + numberText(grid.origin.x()) +
+         " " + numberText(grid.origin.y()) + " " + numberText(grid.origin.z()) +
+         "\" Spacing=\"" + spacing + " " + spacing + " " + spacing + "\">\n";
+  out += "    <Piece Extent=\"" + extent + "\">\n";
+  const char* indent = "        ";
+  out += "      <PointData Scalars=\"magnitude\" Vectors=\"vectors\">\n";
+  appendDataArray(out, "Float32", "vectors", 3, vectors, indent);
+  appendDataArray(out, "Float32", "magnitude", 1, magnitude, indent);
+  appendDataArray(out, "UInt8", "constrained", 1, constrained, indent);
+  appendDataArray(out, "Int32", "hops", 1, hops, indent);
+  appendDataArray(out, "Int32", "curve", 1, curve, indent);
+  out += "      </PointData>\n";
+  out += "      <CellData>\n      </CellData>\n";
+  out += "    </Piece>\n  </ImageData>\n</VTKFile>\n";
+  return out;
+}
+
+Expected<void> writeStrands(const StrandSet& strands, const std::filesystem::path& path) {
+  const auto format = exportFormatFor(path);
+  if (!format) return Unexpected{format.error()};
+  switch (*format) {
+    case ExportFormat::Vtp: return writeFileAtomically(path, formatVtp(strands));
+    case ExportFormat::Obj: return writeFileAtomically(path, formatObj(strands));
+    case ExportFormat::Hair:
+      if (const auto problem = hairProblem(strands)) {
+        return makeError(ErrorCode::BadParameter, path.string() + ": " + *problem);
+      }
+      return writeFileAtomically(path, formatHair(strands));
+    case ExportFormat::Usda: return writeFileAtomically(path, formatUsda(strands));
+    case ExportFormat::Vti: break;
+  }
+  return makeError(ErrorCode::BadParameter,
+                   path.string() +
+                       ": .vti holds the vector field, not strands (expected .vtp, .obj, .hair "
+                       "or .usda)");
+}
+
+Expected<void> writeField(const VectorField& field, const std::filesystem::path& path) {
+  const auto format = exportFormatFor(path);
+  if (!format) return Unexpected{format.error()};
+  if (*format != ExportFormat::Vti) {
+    return makeError(ErrorCode::BadParameter,
+                     path.string() + ": the vector field is written as .vti, not '" +
+                         lowerExtension(path) + "'");
+  }
+  return writeFileAtomically(path, formatVti(field));
+}
+
+}  // namespace hf

@@ -1,1 +1,149 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/strands/members.h"
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "hf/exception.h"
+
+namespace hf {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Rotation-minimising frame along a polyline by double reflection (Wang et al. 2008).
+struct Frames {
+  std::vector<Eigen::Vector3d> tangent, normal, binormal;
+};
+
+Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const Eigen::Vector3d& hint) {
+  Frames f;
+  f.tangent.resize(n);
+  f.normal.resize(n);
+  f.binormal.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d t;
+    if (n == 1) {
+      t = hint;
+    } else if (i + 1 < n) {
+      t = p[i + 1] - p[i];
+    } else {
+      t = p[i] - p[i - 1];
+    }
+    const double len = t.norm();
+    f.tangent[i] = len > 1e-12 ? Eigen::Vector3d(t / len) : (i > 0 ? f.tangent[i - 1] : hint.normalized());
+  }
+  // Initial normal: the part of `hint` (the scalp normal) across the strand, else any.
+  Eigen::Vector3d r = hint - hint.dot(f.tangent[0]) * f.tangent[0];
+  if (r.norm() < 1e-6) r = f.tangent[0].unitOrthogonal();
+  f.normal[0] = r.normalized();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Eigen::Vector3d v1 = p[i + 1] - p[i];
+    const double c1 = v1.squaredNorm();
+    if (c1 < 1e-24) {
+      f.normal[i + 1] = f.normal[i];
+      continue;
+    }
+    const Eigen::Vector3d rL = f.normal[i] - (2.0 / c1) * v1.dot(f.normal[i]) * v1;
+    const Eigen::Vector3d tL = f.tangent[i] - (2.0 / c1) * v1.dot(f.tangent[i]) * v1;
+    const Eigen::Vector3d v2 = f.tangent[i + 1] - tL;
+    const double c2 = v2.squaredNorm();
+    Eigen::Vector3d next = c2 < 1e-24 ? rL : Eigen::Vector3d(rL - (2.0 / c2) * v2.dot(rL) * v2);
+    next -= next.dot(f.tangent[i + 1]) * f.tangent[i + 1];
+    f.normal[i + 1] = next.normalized();
+  }
+  for (std::size_t i = 0; i < n; ++i) f.binormal[i] = f.tangent[i].cross(f.normal[i]);
+  return f;
+}
+
+std::uint64_t mix(std::uint64_t seed, std::uint64_t wisp) {
+  // splitmix64 of the pair: independent, reproducible streams per wisp.
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + wisp + 0x632BE59BD9B4E019ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s) {
+  if (knots.empty()) return 1.0;
+  if (s <= knots.front().x()) return knots.front().y();
+  for (std::size_t i = 1; i < knots.size(); ++i) {
+    if (s <= knots[i].x()) {
+      const double span = knots[i].x() - knots[i - 1].x();
+      const double t = span > 0.0 ? (s - knots[i - 1].x()) / span : 1.0;
+      return (1.0 - t) * knots[i - 1].y() + t * knots[i].y();
+    }
+  }
+  return knots.back().y();
+}
+
+StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
+                       const HeadSamples& samples, const MemberOptions& options,
+                       ProgressSink* progress) {
+  const std::size_t wisps = masters.strandCount();
+  if (regions.memberOffsets.size() != wisps + 1) {
+    throw InvalidInput("buildMembers: one master per wisp region");
+  }
+  if (options.lengthSpread < 0) throw InvalidInput("wisps.length_spread must not be negative");
+  // Pass 1 (sequential, cheap): every member's node count, so the output is laid out once and
+  // filled in parallel without changing with thread scheduling.
+  StrandSet set;
+  for (std::size_t w = 0; w < wisps; ++w) {
+    std::mt19937_64 rng(mix(options.seed, w));
+    const auto n = static_cast<int>(masters.size(w));
+    std::uniform_int_distribution<int> length(std::max(1, n - options.lengthSpread), n);
+    for (std::uint32_t m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
+      const int count = length(rng);
+      set.offsets.push_back(set.offsets.back() + static_cast<std::uint32_t>(count));
+      set.wisp.push_back(static_cast<std::int32_t>(w));
+      set.master.push_back(0);
+      set.stop.push_back(count < n ? StopReason::MemberLength : masters.stop[w]);
+    }
+  }
+  set.points.resize(set.offsets.back());
+  // Pass 2: equation (3) in a rotation-minimising frame, wisp by wisp.
+  const double twist = options.twistDegrees * kPi / 180.0;
+  tbb::parallel_for(std::size_t{0}, wisps, [&](std::size_t w) {
+    if (progress && progress->cancelled()) return;
+    const std::size_t n = masters.size(w);
+    const Eigen::Vector3d* P = masters.begin(w);
+    const Eigen::Vector3d hint = w < regions.centreNormals.size() ? regions.centreNormals[w] : Eigen::Vector3d::UnitY();
+    const Frames frames = rotationMinimisingFrames(P, n, hint);
+    const double segments = n > 1 ? static_cast<double>(n - 1) : 1.0;
+    std::vector<double> deviation(n), cosT(n), sinT(n), clear(n);
+    // Distance of each master node from the head: a member node within (clear - clearance) of
+    // its master node cannot reach the head (distance is 1-Lipschitz), so it needs no lookup.
+    for (std::size_t k = 0; k < n; ++k) clear[k] = samples.sample(P[k]).signedDistance - options.clearance;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double s = static_cast<double>(k) / segments;
+      deviation[k] = evaluateDeviation(options.deviation, s);
+      cosT[k] = std::cos(twist * s);
+      sinT[k] = std::sin(twist * s);
+    }
+    for (std::uint32_t m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
+      const Eigen::Vector3d& root = regions.memberRoots[m];
+      const Eigen::Vector3d r = root - P[0];
+      const double a = r.dot(frames.normal[0]), b = r.dot(frames.binormal[0]), c = r.dot(frames.tangent[0]);
+      Eigen::Vector3d* out = set.points.data() + set.offsets[m];
+      const std::size_t count = set.offsets[m + 1] - set.offsets[m];
+      out[0] = root;
+      for (std::size_t k = 1; k < count; ++k) {
+        const double ra = cosT[k] * a - sinT[k] * b, rb = sinT[k] * a + cosT[k] * b;
+        const Eigen::Vector3d q =
+            P[k] + deviation[k] * (ra * frames.normal[k] + rb * frames.binormal[k] + c * frames.tangent[k]);
+        out[k] = (q - P[k]).squaredNorm() < clear[k] * clear[k] && clear[k] > 0.0
+                     ? q
+                     : samples.pushOut(q, options.clearance);
+      }
+    }
+  });
+  if (progress && progress->cancelled()) throw Cancelled();
+  return set;
+}
+
+}  // namespace hf

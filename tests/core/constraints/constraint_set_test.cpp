@@ -1,1 +1,57 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/constraints/constraint_set.h"
+
+#include <gtest/gtest.h>
+
+#include "support/builders.h"
+
+namespace hf {
+namespace {
+
+TEST(ConstraintSet, StraightCurveSetsTangentsWithFallingMagnitude) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  CurveGeometry curve;
+  curve.points = resampleCurve({{0.0, 0.31, 0.0}, {0.0, 0.31, 0.15}, {0.0, 0.2, 0.2}}, 0.004, 0);
+  ConstraintOptions options;
+  const ConstraintSet set = buildConstraints({curve}, samples, options);
+  ASSERT_FALSE(set.nodes.empty());
+  double firstMag = 0.0, lastMag = 1e9;
+  for (std::size_t i = 0; i < set.nodes.size(); ++i) {
+    const Eigen::Vector3d g = samples.grid().position(set.nodes[i]);
+    EXPECT_FALSE(samples.blocked(set.nodes[i]));
+    EXPECT_EQ(set.curves[i], 0);
+    EXPECT_LE(set.vectors[i].norm(), options.startMagnitude + 1e-6);
+    EXPECT_GE(set.vectors[i].norm(), options.endMagnitude - 1e-6);
+    if ((g - curve.points.front()).norm() < 0.012) firstMag = std::max(firstMag, double(set.vectors[i].norm()));
+    if ((g - curve.points.back()).norm() < 0.012) lastMag = std::min(lastMag, double(set.vectors[i].norm()));
+  }
+  EXPECT_GT(firstMag, 0.9);
+  EXPECT_LT(lastMag, 0.2);
+}
+
+TEST(ConstraintSet, PonytailPointsAlongTheScalpTowardO) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  CurveGeometry pony;
+  pony.type = CurveType::Ponytail;
+  pony.tiePoint = Eigen::Vector3d(0.0, 0.2, -0.13);
+  pony.points = {pony.tiePoint, Eigen::Vector3d(0.0, 0.05, -0.14)};
+  const ConstraintSet set = buildConstraints({pony}, samples);
+  std::size_t scalpNodes = 0;
+  for (std::size_t i = 0; i < set.nodes.size(); ++i) {
+    const auto idx = set.nodes[i];
+    if (samples.scalpDistance(idx) > samples.grid().cell) continue;
+    const Eigen::Vector3d v = set.vectors[i].cast<double>();
+    const Eigen::Vector3d n = samples.scalpNormal(idx).cast<double>();
+    const Eigen::Vector3d toO = pony.tiePoint - samples.grid().position(idx);
+    if ((samples.grid().position(idx) - pony.tiePoint).norm() < 0.03) continue;  // the tail's nodes
+    ++scalpNodes;
+    EXPECT_GE(v.dot(n), -1e-5);   // never into the head
+    EXPECT_GT(v.dot(toO), 0.0);   // toward the tie point
+  }
+  EXPECT_GT(scalpNodes, 50u);
+}
+
+}  // namespace
+}  // namespace hf

@@ -1,1 +1,96 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/strands/members.h"
+
+#include <gtest/gtest.h>
+
+#include "support/builders.h"
+
+namespace hf {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+struct OneWisp {
+  std::shared_ptr<const HeadModel> head = test::sphereHead();
+  HeadSamples samples{head, Grid::covering(head->scalpBounds(), 0.01, 0.15)};
+  StrandSet masters;
+  WispRegions regions;
+  OneWisp() {
+    // A straight master going up from the crown, members around its root on the scalp.
+    const Eigen::Vector3d root(0.0, 0.3, 0.0);
+    std::vector<Eigen::Vector3d> m;
+    for (int k = 0; k < 30; ++k) m.push_back(root + Eigen::Vector3d(0, 0.005 * k, 0));
+    masters.add(m, 0, true, StopReason::WeakField);
+    regions.centres = {root};
+    regions.centreNormals = {Eigen::Vector3d::UnitY()};
+    for (int i = 0; i < 12; ++i) {
+      const double a = 2.0 * M_PI * i / 12.0;
+      regions.memberRoots.push_back(head->closestScalpPoint(root + 0.01 * Eigen::Vector3d(std::cos(a), 0, std::sin(a))).point);
+    }
+    regions.memberOffsets = {0, 12};
+  }
+};
+
+TEST(Members, LengthsWithinSpreadAndRootsKept) {
+  OneWisp w;
+  MemberOptions options;
+  options.lengthSpread = 10;
+  const StrandSet members = buildMembers(w.masters, w.regions, w.samples, options);
+  ASSERT_EQ(members.strandCount(), 12u);
+  bool someShorter = false;
+  for (std::size_t s = 0; s < members.strandCount(); ++s) {
+    EXPECT_GE(members.size(s), 20u);
+    EXPECT_LE(members.size(s), 30u);
+    someShorter = someShorter || members.size(s) < 30u;
+    EXPECT_EQ(members.begin(s)[0], w.regions.memberRoots[s]);
+    EXPECT_EQ(members.wisp[s], 0);
+    EXPECT_EQ(members.master[s], 0);
+    for (std::size_t k = 0; k < members.size(s); ++k) EXPECT_FALSE(w.head->inside(members.begin(s)[k]));
+  }
+  EXPECT_TRUE(someShorter);
+}
+
+TEST(Members, DeviationScalesTheRootOffset) {
+  OneWisp w;
+  MemberOptions options;
+  options.lengthSpread = 0;
+  options.deviation = {{0.0, 1.0}, {1.0, 3.0}};  // d(s) = 2 s + 1
+  const StrandSet members = buildMembers(w.masters, w.regions, w.samples, options);
+  const Eigen::Vector3d* master = w.masters.begin(0);
+  for (std::size_t s = 0; s < members.strandCount(); ++s) {
+    const Eigen::Vector3d r0 = members.begin(s)[0] - master[0];
+    for (std::size_t k = 1; k < members.size(s); ++k) {
+      const double sk = static_cast<double>(k) / 29.0;
+      const Eigen::Vector3d expected = master[k] + (2.0 * sk + 1.0) * r0;
+      EXPECT_NEAR((members.begin(s)[k] - expected).norm(), 0.0, 1e-6);
+    }
+  }
+}
+
+TEST(Members, TwistTurnsAboutTheMaster) {
+  OneWisp w;
+  MemberOptions options;
+  options.lengthSpread = 0;
+  options.deviation = {{0.0, 1.0}};
+  options.twistDegrees = 90.0;
+  const StrandSet members = buildMembers(w.masters, w.regions, w.samples, options);
+  const Eigen::Vector3d* master = w.masters.begin(0);
+  for (std::size_t s = 0; s < members.strandCount(); ++s) {
+    const Eigen::Vector3d r0 = members.begin(s)[0] - master[0];
+    const Eigen::Vector3d rEnd = members.begin(s)[29] - master[29];
+    EXPECT_NEAR(rEnd.norm(), r0.norm(), 1e-6);
+    const Eigen::Vector2d a(r0.x(), r0.z()), b(rEnd.x(), rEnd.z());
+    EXPECT_NEAR(std::abs(a.normalized().dot(b.normalized())), 0.0, 0.05);  // a quarter turn
+  }
+}
+
+TEST(Members, DeviationFunctionIsPiecewiseLinear) {
+  const std::vector<Eigen::Vector2d> knots{{0.0, 1.0}, {0.5, 3.0}, {1.0, 2.0}};
+  EXPECT_NEAR(evaluateDeviation(knots, 0.0), 1.0, kTol);
+  EXPECT_NEAR(evaluateDeviation(knots, 0.25), 2.0, kTol);
+  EXPECT_NEAR(evaluateDeviation(knots, 0.75), 2.5, kTol);
+  EXPECT_NEAR(evaluateDeviation(knots, 2.0), 2.0, kTol);
+}
+
+}  // namespace
+}  // namespace hf

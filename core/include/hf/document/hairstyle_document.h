@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hf/expected.h"
 #include "hf/geometry/head_model.h"
 
 namespace hf {
@@ -116,5 +117,13 @@ struct HairstyleDocument {
 
 /// \brief Text name of a curve type as the document spells it.
 const char* curveTypeName(CurveType type);
+
+}  // namespace hf
+
+namespace hf {
+
+/// \brief Checks every parameter's range; the error names the key path at fault
+/// ("grid.cell: must be positive, got -1").
+Expected<void> validateDocument(const HairstyleDocument& document);
 
 }  // namespace hf

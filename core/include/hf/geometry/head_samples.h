@@ -44,9 +44,16 @@ class HeadSamples {
   /// \brief Head signed distance and normal at `p`: trilinear in the grid, exact outside it.
   SurfaceSample sample(const Eigen::Vector3d& p) const;
 
+  /// \brief Head signed distance alone at `p` (trilinear; exact outside the grid).
+  double distance(const Eigen::Vector3d& p) const;
+
+  /// \brief Exact signed distance and outward direction at `p`, from the nearest faces of the
+  /// eight surrounding nodes (no tree traversal); exact tree query outside the grid.
+  SurfaceSample sampleNearSurface(const Eigen::Vector3d& p) const;
+
   /// \brief Moves `p` out of the head so its signed distance is at least `clearance`, along the
-  /// nearest normal; returns `p` unchanged when already clear. Near the surface the result is
-  /// re-checked against the exact tree so no returned point is inside the head.
+  /// outward direction; returns `p` unchanged when already clear. Points within a band of the
+  /// surface are judged by `sampleNearSurface`, so the result is outside the head.
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
 
  private:
@@ -54,6 +61,7 @@ class HeadSamples {
   Grid grid_;
   std::vector<float> headDistance_;
   std::vector<Eigen::Vector3f> headNormal_;
+  std::vector<std::int32_t> headFace_;
   std::vector<float> scalpDistance_;
   std::vector<Eigen::Vector3f> scalpNormal_;
   std::vector<Eigen::Vector3f> scalpPoint_;

@@ -13,8 +13,8 @@ namespace hf {
 
 /// \brief The nearest point of a triangle set to a query point.
 struct ClosestPoint {
-  Eigen::Vector3d point;   ///< nearest point on the surface, metres
-  Eigen::Vector3d normal;  ///< smooth outward normal there (barycentric blend of vertex normals)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< nearest point on the surface, metres
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitY();  ///< smooth outward normal there (barycentric blend of vertex normals)
   double distance = 0.0;   ///< |query - point|, metres
   std::int32_t face = -1;  ///< face index in the mesh the index was built from
   /// \brief Whether the query is on the inner side: the angle-weighted pseudonormal of the
@@ -24,7 +24,7 @@ struct ClosestPoint {
 
 /// \brief The first intersection of a ray with a triangle set.
 struct RayHit {
-  Eigen::Vector3d point;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double t = 0.0;          ///< distance along the (unit) ray direction, metres
   std::int32_t face = -1;  ///< face index in the mesh the index was built from
 };
@@ -48,6 +48,14 @@ class SpatialIndex {
 
   /// \brief Nearest surface point to `p` with its smooth normal and an inside flag.
   ClosestPoint closestPoint(const Eigen::Vector3d& p) const;
+  /// \brief As `closestPoint`, starting the tree search from `hint` (a nearby query's answer),
+  /// which prunes most of the tree when queries are coherent, as on a grid row.
+  ClosestPoint closestPoint(const Eigen::Vector3d& p, const ClosestPoint& hint) const;
+  /// \brief Nearest point to `p` among the mesh faces `faceIds` only (faces not indexed are
+  /// skipped), with the same normal and inside rules; `face` is -1 when none applies.
+  /// \complexity O(count), no tree traversal.
+  ClosestPoint closestPointAmong(const Eigen::Vector3d& p, const std::int32_t* faceIds,
+                                 std::size_t count) const;
   /// \brief First hit of the ray origin + t * direction, t > 0 (`direction` need not be unit).
   std::optional<RayHit> rayHit(const Eigen::Vector3d& origin,
                                const Eigen::Vector3d& direction) const;

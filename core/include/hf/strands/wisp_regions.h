@@ -26,8 +26,8 @@ struct RegionOptions {
   int count = 100;             ///< K
   int membersPerWisp = 99;     ///< member roots per region (density * N - 1)
   std::uint64_t seed = 1;
-  int lloydIterations = 8;
-  int samplesPerRegion = 40;   ///< area-uniform scalp samples per region for the partition
+  int lloydIterations = 6;
+  int samplesPerRegion = 24;   ///< area-uniform scalp samples per region for the partition
 };
 
 /// \brief Partitions the scalp by Lloyd's algorithm on area-uniform samples (a centroidal

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "cli_commands.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "hf/exception.h"
+#include "hf/geometry/mannequin.h"
+#include "hf/io/document_io.h"
+#include "hf/io/mesh_io.h"
+#include "hf/io/strand_export.h"
+
+namespace hf::app {
+namespace {
+
+/// Prints the one-line message of a user error and gives exit status 1.
+int fail(const std::string& message) {
+  std::cerr << "hairflow: " << message << '\n';
+  return 1;
+}
+
+}  // namespace
+
+Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
+                                     const GenerateOverrides& overrides, HairstyleDocument* used) {
+  auto doc = readDocument(documentPath);
+  if (!doc) return Unexpected{doc.error()};
+  if (overrides.wisps) doc->wisps.count = *overrides.wisps;
+  if (overrides.strands) doc->wisps.strands = *overrides.strands;
+  if (overrides.seed) doc->seed = *overrides.seed;
+  if (used) *used = *doc;
+  Pipeline pipeline;
+  return pipeline.run(*doc, documentPath.parent_path());
+}
+
+std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
+  std::ostringstream out;
+  const std::size_t masters = result.masters ? result.masters->strandCount() : 0;
+  const std::size_t members = result.members ? result.members->strandCount() : 0;
+  const std::size_t nodes = (result.masters ? result.masters->pointCount() : 0) +
+                            (result.members ? result.members->pointCount() : 0);
+  std::array<std::size_t, kStopReasonCount> masterStops{}, memberStops{};
+  if (result.masters) for (const auto s : result.masters->stop) ++masterStops[static_cast<std::size_t>(s)];
+  if (result.members) for (const auto s : result.members->stop) ++memberStops[static_cast<std::size_t>(s)];
+  const auto& g = result.field->grid;
+  std::size_t constrained = 0, reached = 0, blocked = 0;
+  for (std::size_t i = 0; i < result.field->hops.size(); ++i) {
+    constrained += result.field->constrained[i];
+    reached += result.field->hops[i] >= 0 ? 1 : 0;
+    blocked += result.field->hops[i] == VectorField::kBlocked ? 1 : 0;
+  }
+  out << "{\n  \"hairflow_report\": 1,\n";
+  out << "  \"wisps\": " << masters << ",\n  \"masters\": " << masters << ",\n  \"members\": " << members
+      << ",\n  \"strands\": " << masters + members << ",\n  \"nodes\": " << nodes << ",\n";
+  out << "  \"curves\": " << document.curves.size() << ",\n";
+  out << "  \"grid\": {\"dims\": [" << g.dims[0] << ", " << g.dims[1] << ", " << g.dims[2]
+      << "], \"cell\": " << g.cell << ", \"constrained\": " << constrained << ", \"reached\": " << reached
+      << ", \"blocked\": " << blocked << "},\n";
+  auto histogram = [&](const std::array<std::size_t, kStopReasonCount>& h) {
+    std::ostringstream o;
+    o << "{";
+    for (int i = 0; i < kStopReasonCount; ++i) {
+      o << (i ? ", " : "") << '"' << stopReasonName(static_cast<StopReason>(i)) << "\": " << h[static_cast<std::size_t>(i)];
+    }
+    o << "}";
+    return o.str();
+  };
+  out << "  \"stop\": {\"masters\": " << histogram(masterStops) << ",\n           \"members\": "
+      << histogram(memberStops) << "},\n";
+  out << "  \"seconds\": {";
+  double total = 0.0;
+  for (int s = 0; s < kStageCount; ++s) {
+    out << (s ? ", " : "") << '"' << stageName(static_cast<Stage>(s)) << "\": " << result.seconds[static_cast<std::size_t>(s)];
+    total += result.seconds[static_cast<std::size_t>(s)];
+  }
+  out << ", \"total\": " << total << "}\n}\n";
+  return out.str();
+}
+
+int runCli(int argc, char** argv, const RenderFunction& render) {
+  CLI::App cli{"HairFlow: sketch-based vector-field hairstyling (Wang, Sun and Zhang 2009)", "hairflow"};
+  cli.require_subcommand(1);
+
+  std::string document;
+  std::vector<std::string> outputs;
+  std::string report;
+  GenerateOverrides overrides;
+  auto* generate = cli.add_subcommand("generate", "Grow the hairstyle of a document and write strands and field");
+  generate->add_option("document", document, "Hairstyle document (.json)")->required();
+  generate->add_option("--out,-o", outputs, "Output files: .vtp .obj .hair .usda (strands), .vti (field)");
+  generate->add_option("--report", report, "Write a JSON report: counts, stop reasons, stage times");
+  generate->add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
+  generate->add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
+  generate->add_option("--seed", overrides.seed, "Override the random seed");
+
+  std::string renderDoc, png, view = "front";
+  int width = 1200, height = 900;
+  auto* renderCmd = cli.add_subcommand("render", "Render head and hair offscreen to a PNG");
+  renderCmd->add_option("document", renderDoc, "Hairstyle document (.json)")->required();
+  renderCmd->add_option("--out,-o", png, "PNG file to write")->required();
+  renderCmd->add_option("--view", view, "front, side, back or top")
+      ->check(CLI::IsMember({"front", "side", "back", "top"}));
+  renderCmd->add_option("--width", width, "Image width in pixels")->check(CLI::Range(16, 8192));
+  renderCmd->add_option("--height", height, "Image height in pixels")->check(CLI::Range(16, 8192));
+
+  std::string headOut;
+  auto* headCmd = cli.add_subcommand("head", "Write the built-in mannequin head as OBJ (groups scalp, skin)");
+  headCmd->add_option("--out,-o", headOut, "OBJ file to write")->required();
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+
+  try {
+    if (*generate) {
+      std::vector<std::pair<std::filesystem::path, ExportFormat>> targets;
+      for (const auto& o : outputs) {
+        auto format = exportFormatFor(o);
+        if (!format) return fail(format.error().message);
+        targets.emplace_back(o, *format);
+      }
+      HairstyleDocument used;
+      auto result = runDocument(document, overrides, &used);
+      if (!result) return fail(document + ": " + result.error().message);
+      const StrandSet all = result->allStrands();
+      for (const auto& [path, format] : targets) {
+        const auto written = format == ExportFormat::Vti ? writeField(*result->field, path) : writeStrands(all, path);
+        if (!written) return fail(written.error().message);
+      }
+      const std::string text = formatReport(*result, used);
+      if (!report.empty()) {
+        if (auto ok = writeFileAtomically(report, text); !ok) return fail(ok.error().message);
+      }
+      std::cout << "hairflow: " << result->masters->strandCount() << " wisps, " << all.strandCount()
+                << " strands, " << all.pointCount() << " nodes";
+      for (const auto& [path, format] : targets) std::cout << "; wrote " << path.string();
+      std::cout << '\n';
+      return 0;
+    }
+    if (*renderCmd) {
+      if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
+      auto result = runDocument(renderDoc, {});
+      if (!result) return fail(renderDoc + ": " + result.error().message);
+      if (auto ok = render(*result, view, width, height, png); !ok) return fail(ok.error().message);
+      std::cout << "hairflow: rendered " << view << " view to " << png << '\n';
+      return 0;
+    }
+    if (*headCmd) {
+      if (auto ok = writeObjMesh(mannequinHead(), headOut); !ok) return fail(ok.error().message);
+      std::cout << "hairflow: wrote the mannequin head to " << headOut << '\n';
+      return 0;
+    }
+  } catch (const hf::Exception& e) {
+    return fail(e.what());
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory: lower wisps.count, wisps.strands or the grid resolution");
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what());
+  }
+  return 0;
+}
+
+}  // namespace hf::app

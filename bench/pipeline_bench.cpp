@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Google Benchmark targets for every stage and the whole pipeline, on the built-in head and the
+// shared lps_head.obj, on a 64^3 grid. Run: build/release/bench/hf_bench (see README).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "hf/constraints/constraint_set.h"
+#include "hf/field/vector_field.h"
+#include "hf/geometry/head_samples.h"
+#include "hf/geometry/mannequin.h"
+#include "hf/io/mesh_io.h"
+#include "hf/strands/growth.h"
+#include "hf/strands/members.h"
+#include "hf/strands/wisp_regions.h"
+#include "support/builders.h"
+
+namespace {
+
+using namespace hf;
+
+constexpr int kGridNodes = 64;  // nodes along the grid's longest axis
+
+enum HeadId { kMannequin = 0, kLps = 1 };
+
+/// The head, its 64^3 grid samples and a four-curve hairstyle's field: built once per head,
+/// as the application caches them.
+struct Fixture {
+  std::shared_ptr<const HeadModel> head;
+  std::shared_ptr<const HeadSamples> samples;
+  std::vector<CurveGeometry> curves;
+  std::shared_ptr<const ConstraintSet> constraints;
+  std::shared_ptr<const VectorField> field;
+  HairstyleDocument doc;
+};
+
+Grid grid64(const HeadModel& head, double padding) {
+  const Box3 box = head.scalpBounds();
+  const double longest = box.size().maxCoeff() + 2.0 * padding;
+  return Grid::covering(box, longest / (kGridNodes - 1) * 1.0001, padding);
+}
+
+const Fixture& fixture(HeadId id) {
+  static std::map<HeadId, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[id];
+  if (!slot) {
+    slot = std::make_unique<Fixture>();
+    Fixture& f = *slot;
+    f.head = id == kMannequin ? test::mannequinHeadModel() : test::sharedHeadModel("lps_head.obj");
+    f.doc = test::documentWith({test::fallingCurve(*f.head, 0), test::fallingCurve(*f.head, 90),
+                                test::fallingCurve(*f.head, -90), test::fallingCurve(*f.head, 180, 45, 0.08)},
+                               100, 100);
+    f.samples = std::make_shared<const HeadSamples>(f.head, grid64(*f.head, f.doc.grid.padding));
+    for (std::size_t i = 0; i < f.doc.curves.size(); ++i) {
+      f.curves.push_back(buildCurveGeometry(f.doc.curves[i], i, *f.head, f.doc.field).value());
+    }
+    ConstraintOptions options;
+    options.endMagnitude = f.doc.growth.stop;
+    f.constraints = std::make_shared<const ConstraintSet>(buildConstraints(f.curves, *f.samples, options));
+    f.field = std::make_shared<const VectorField>(solveField(*f.constraints, *f.samples, FieldOptions{f.doc.field.sigma}));
+  }
+  return *slot;
+}
+
+GrowOptions growOptions(const HairstyleDocument& doc) {
+  GrowOptions g;
+  g.step = doc.growth.step;
+  g.stop = doc.growth.stop;
+  g.maxNodes = doc.growth.maxNodes;
+  g.sampling = doc.field.sampling;
+  return g;
+}
+
+MemberOptions memberOptions(const HairstyleDocument& doc) {
+  MemberOptions m;
+  m.lengthSpread = doc.wisps.lengthSpread;
+  m.deviation = doc.wisps.deviation;
+  m.twistDegrees = doc.wisps.twist;
+  m.seed = doc.seed;
+  return m;
+}
+
+std::vector<std::int32_t> iota(std::size_t n) {
+  std::vector<std::int32_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int32_t>(i);
+  return ids;
+}
+
+void headPrecompute(benchmark::State& state) {
+  const auto id = static_cast<HeadId>(state.range(0));
+  TriangleMesh mesh = id == kMannequin ? mannequinHead() : readMesh(test::sharedHead("lps_head.obj")).value();
+  for (auto _ : state) {
+    auto head = std::make_shared<const HeadModel>(HeadModel::withScalpGroupOrRule(mesh));
+    HeadSamples samples(head, grid64(*head, 0.12));
+    benchmark::DoNotOptimize(samples.headDistance(0));
+  }
+  state.counters["grid_nodes"] = static_cast<double>(grid64(*fixture(id).head, 0.12).nodeCount());
+}
+
+void curvesAndConstraints(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  for (auto _ : state) {
+    std::vector<CurveGeometry> curves;
+    for (std::size_t i = 0; i < f.doc.curves.size(); ++i) {
+      curves.push_back(buildCurveGeometry(f.doc.curves[i], i, *f.head, f.doc.field).value());
+    }
+    benchmark::DoNotOptimize(buildConstraints(curves, *f.samples).nodes.size());
+  }
+}
+
+void fieldFill(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solveField(*f.constraints, *f.samples, FieldOptions{f.doc.field.sigma}).vectors.data());
+  }
+  state.counters["nodes"] = static_cast<double>(f.samples->grid().nodeCount());
+  state.counters["constrained"] = static_cast<double>(f.constraints->nodes.size());
+}
+
+void regions(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  RegionOptions options;
+  options.count = static_cast<int>(state.range(1));
+  options.membersPerWisp = 99;
+  for (auto _ : state) benchmark::DoNotOptimize(partitionScalp(*f.head, options).memberRoots.size());
+}
+
+void masters(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  RegionOptions options;
+  options.count = static_cast<int>(state.range(1));
+  options.membersPerWisp = 0;
+  const WispRegions r = partitionScalp(*f.head, options);
+  const auto ids = iota(r.centres.size());
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptions(f.doc));
+    nodes = m.pointCount();
+    benchmark::DoNotOptimize(m.points.data());
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+
+void members(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  RegionOptions options;
+  options.count = static_cast<int>(state.range(1));
+  options.membersPerWisp = 99;
+  const WispRegions r = partitionScalp(*f.head, options);
+  const StrandSet m = growMasters(*f.field, *f.samples, r.centres, iota(r.centres.size()), growOptions(f.doc));
+  std::size_t nodes = 0, bytes = 0;
+  for (auto _ : state) {
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    nodes = s.pointCount();
+    bytes = s.memoryBytes();
+    benchmark::DoNotOptimize(s.points.data());
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["bytes_per_node"] = static_cast<double>(bytes) / static_cast<double>(nodes);
+}
+
+/// Masters and members together: "K x N strands".
+void strands(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  RegionOptions options;
+  options.count = static_cast<int>(state.range(1));
+  options.membersPerWisp = 99;
+  const WispRegions r = partitionScalp(*f.head, options);
+  const auto ids = iota(r.centres.size());
+  std::size_t nodes = 0, bytes = 0;
+  for (auto _ : state) {
+    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptions(f.doc));
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    nodes = m.pointCount() + s.pointCount();
+    bytes = m.memoryBytes() + s.memoryBytes();
+    benchmark::DoNotOptimize(s.points.data());
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["bytes_per_node"] = static_cast<double>(bytes) / static_cast<double>(nodes);
+}
+
+/// Everything after the cached head precomputation: curves, constraints, field, regions,
+/// masters, members.
+void pipeline(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  RegionOptions options;
+  options.count = static_cast<int>(state.range(1));
+  options.membersPerWisp = 99;
+  ConstraintOptions constraintOptions;
+  constraintOptions.endMagnitude = f.doc.growth.stop;
+  for (auto _ : state) {
+    std::vector<CurveGeometry> curves;
+    for (std::size_t i = 0; i < f.doc.curves.size(); ++i) {
+      curves.push_back(buildCurveGeometry(f.doc.curves[i], i, *f.head, f.doc.field).value());
+    }
+    const ConstraintSet c = buildConstraints(curves, *f.samples, constraintOptions);
+    const VectorField field = solveField(c, *f.samples, FieldOptions{f.doc.field.sigma});
+    const WispRegions r = partitionScalp(*f.head, options);
+    const StrandSet m = growMasters(field, *f.samples, r.centres, iota(r.centres.size()), growOptions(f.doc));
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    benchmark::DoNotOptimize(s.points.data());
+  }
+}
+
+void headArgs(benchmark::internal::Benchmark* b) { b->ArgNames({"head"})->Arg(kMannequin)->Arg(kLps); }
+void sizeArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"head", "wisps"});
+  for (const int head : {kMannequin, kLps}) {
+    for (const int wisps : {100, 1000}) b->Args({head, wisps});
+  }
+}
+
+BENCHMARK(headPrecompute)->Apply(headArgs)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(curvesAndConstraints)->Apply(headArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(fieldFill)->Apply(headArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(regions)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(masters)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(members)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(strands)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(pipeline)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

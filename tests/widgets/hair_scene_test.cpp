@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The scene is built and framed without a window, so these tests need no OpenGL context.
+#include "hf/widgets/hair_scene.h"
+
+#include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+#include "widgets/tiny_result.h"
+
+namespace {
+
+constexpr double kDirectionTolerance = 1e-9;
+
+int visibleActors(vtkRenderer* renderer) {
+  int count = 0;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor()) count += actor->GetVisibility();
+  return count;
+}
+
+Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+}  // namespace
+
+TEST(HairScene, BuildsActorsForEveryLayer) {
+  hf::widgets::HairScene scene;
+  EXPECT_TRUE(scene.bounds().empty());
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Head), 1);
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Scalp), 1);
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Masters), 1);
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Members), 1);
+  // straight: 1 tube; ponytail: tail, circle, tie sphere; curl: centre and wavy tubes.
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Curves), 6);
+  EXPECT_EQ(scene.renderer()->GetActors()->GetNumberOfItems(), 10);
+  EXPECT_FALSE(scene.bounds().empty());
+}
+
+TEST(HairScene, SetResultReplacesActors) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  hf::PipelineResult headOnly;
+  headOnly.head = hf::test::sphereHead(2);
+  scene.setResult(headOnly);
+  EXPECT_EQ(scene.renderer()->GetActors()->GetNumberOfItems(), 2);
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Members), 0);
+  EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Curves), 0);
+}
+
+TEST(HairScene, LayerTogglesHideTheirActorsAndPersistAcrossResults) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_EQ(visibleActors(scene.renderer()), 10);
+  scene.setLayerVisible(hf::widgets::Layer::Curves, false);
+  EXPECT_FALSE(scene.layerVisible(hf::widgets::Layer::Curves));
+  EXPECT_EQ(visibleActors(scene.renderer()), 4);
+  scene.setLayerVisible(hf::widgets::Layer::Members, false);
+  EXPECT_EQ(visibleActors(scene.renderer()), 3);
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_EQ(visibleActors(scene.renderer()), 3);
+  scene.setLayerVisible(hf::widgets::Layer::Curves, true);
+  EXPECT_EQ(visibleActors(scene.renderer()), 9);
+}
+
+TEST(HairScene, UnknownViewIsRejected) {
+  hf::widgets::HairScene scene;
+  const auto framed = scene.setView("diagonal");
+  ASSERT_FALSE(framed.has_value());
+  EXPECT_EQ(framed.error().code, hf::ErrorCode::BadParameter);
+}
+
+TEST(HairScene, ViewsLookAlongTheirAxes) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  struct Case {
+    const char* view;
+    Eigen::Vector3d direction;
+    Eigen::Vector3d up;
+  };
+  const Case cases[] = {{"front", -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()},
+                        {"side", -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()},
+                        {"back", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()},
+                        {"top", -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ()}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.view);
+    ASSERT_TRUE(scene.setView(c.view).has_value());
+    vtkCamera* camera = scene.renderer()->GetActiveCamera();
+    const Eigen::Vector3d direction =
+        (toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition())).normalized();
+    EXPECT_NEAR(direction.dot(c.direction), 1.0, kDirectionTolerance);
+    EXPECT_NEAR(toVector(camera->GetViewUp()).dot(c.up), 1.0, kDirectionTolerance);
+  }
+}
+
+TEST(HairScene, FrontViewFramesEveryStrandPoint) {
+  const hf::PipelineResult result = hf::test::tinyResult();
+  hf::widgets::HairScene scene;
+  scene.setResult(result);
+  ASSERT_TRUE(scene.setView("front").has_value());
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  const Eigen::Vector3d position = toVector(camera->GetPosition());
+  const Eigen::Vector3d direction = (toVector(camera->GetFocalPoint()) - position).normalized();
+  const Eigen::Vector3d up = toVector(camera->GetViewUp());
+  const Eigen::Vector3d right = direction.cross(up);
+  // Without a window the scene frames for a 4:3 viewport.
+  const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0);
+  double widest = 0.0;
+  for (const auto& p : result.members->points) {
+    const Eigen::Vector3d rel = p - position;
+    const double depth = rel.dot(direction);
+    ASSERT_GT(depth, 0.0);
+    const double x = std::abs(rel.dot(right)) / (depth * tanHalf * 4.0 / 3.0);
+    const double y = std::abs(rel.dot(up)) / (depth * tanHalf);
+    EXPECT_LE(x, 1.0);
+    EXPECT_LE(y, 1.0);
+    widest = std::max({widest, x, y});
+  }
+  EXPECT_GT(widest, 0.6);  // framed, not lost in the distance
+}
