@@ -8,6 +8,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "widgets/tiny_result.h"
@@ -66,6 +67,21 @@ TEST(HairScene, LayerTogglesHideTheirActorsAndPersistAcrossResults) {
   EXPECT_EQ(visibleActors(scene.renderer()), 3);
   scene.setLayerVisible(hf::widgets::Layer::Curves, true);
   EXPECT_EQ(visibleActors(scene.renderer()), 9);
+}
+
+TEST(HairScene, OverlayHoldsCurveGhostsAndAHeadOccluder) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  vtkRenderer* overlay = scene.overlayRenderer();
+  EXPECT_EQ(overlay->GetLayer(), 1);
+  EXPECT_EQ(overlay->GetActiveCamera(), scene.renderer()->GetActiveCamera());
+  EXPECT_EQ(overlay->GetActors()->GetNumberOfItems(), 7);  // 6 curve ghosts + the occluder
+  scene.setLayerVisible(hf::widgets::Layer::Curves, false);
+  EXPECT_EQ(visibleActors(overlay), 1);
+  scene.setLayerVisible(hf::widgets::Layer::Head, false);
+  EXPECT_EQ(visibleActors(overlay), 0);
+  scene.setLayerVisible(hf::widgets::Layer::Curves, true);
+  EXPECT_EQ(visibleActors(overlay), 6);
 }
 
 TEST(HairScene, UnknownViewIsRejected) {

@@ -88,13 +88,17 @@ bool canRender() {
     if (!canRender()) GTEST_SKIP() << "no X display and no Xvfb on PATH"; \
   } while (false)
 
+hf::Expected<void> renderTiny(const std::string& view, int width, int height, const fs::path& png) {
+  return hf::widgets::renderResultToPng(hf::test::tinyResult(), view, width, height, png);
+}
+
 }  // namespace
 
 TEST(OffscreenRender, WritesPngOfRequestedSizeThatIsNotFlat) {
   HF_SKIP_WITHOUT_DISPLAY();
   TempFolder folder;
   const fs::path png = folder.path() / "tiny.png";
-  const auto rendered = hf::widgets::renderResultToPng(hf::test::tinyResult(), "side", 160, 120, png);
+  const auto rendered = renderTiny("side", 160, 120, png);
   ASSERT_TRUE(rendered.has_value()) << rendered.error().message;
   ASSERT_TRUE(fs::is_regular_file(png));
   // Only the PNG is left: the temporary file was renamed over it.
@@ -125,16 +129,15 @@ TEST(OffscreenRender, ReplacesAnExistingFile) {
   HF_SKIP_WITHOUT_DISPLAY();
   TempFolder folder;
   const fs::path png = folder.path() / "again.png";
-  ASSERT_TRUE(hf::widgets::renderResultToPng(hf::test::tinyResult(), "top", 64, 48, png).has_value());
+  ASSERT_TRUE(renderTiny("top", 64, 48, png).has_value());
   const auto first = fs::file_size(png);
-  ASSERT_TRUE(hf::widgets::renderResultToPng(hf::test::tinyResult(), "front", 96, 64, png).has_value());
+  ASSERT_TRUE(renderTiny("front", 96, 64, png).has_value());
   EXPECT_NE(fs::file_size(png), first);
 }
 
 TEST(OffscreenRender, UnknownViewIsBadParameter) {
   TempFolder folder;
-  const auto rendered =
-      hf::widgets::renderResultToPng(hf::test::tinyResult(), "sideways", 64, 48, folder.path() / "x.png");
+  const auto rendered = renderTiny("sideways", 64, 48, folder.path() / "x.png");
   ASSERT_FALSE(rendered.has_value());
   EXPECT_EQ(rendered.error().code, hf::ErrorCode::BadParameter);
   EXPECT_FALSE(fs::exists(folder.path() / "x.png"));
@@ -142,16 +145,14 @@ TEST(OffscreenRender, UnknownViewIsBadParameter) {
 
 TEST(OffscreenRender, BadSizeIsBadParameter) {
   TempFolder folder;
-  const auto rendered =
-      hf::widgets::renderResultToPng(hf::test::tinyResult(), "front", 0, 48, folder.path() / "x.png");
+  const auto rendered = renderTiny("front", 0, 48, folder.path() / "x.png");
   ASSERT_FALSE(rendered.has_value());
   EXPECT_EQ(rendered.error().code, hf::ErrorCode::BadParameter);
 }
 
 TEST(OffscreenRender, MissingFolderIsWriteFailed) {
   TempFolder folder;
-  const auto rendered = hf::widgets::renderResultToPng(hf::test::tinyResult(), "front", 64, 48,
-                                                       folder.path() / "no" / "such" / "x.png");
+  const auto rendered = renderTiny("front", 64, 48, folder.path() / "no" / "such" / "x.png");
   ASSERT_FALSE(rendered.has_value());
   EXPECT_EQ(rendered.error().code, hf::ErrorCode::WriteFailed);
   EXPECT_NE(rendered.error().message.find("does not exist"), std::string::npos);

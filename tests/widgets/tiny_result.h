@@ -58,8 +58,8 @@ inline PipelineResult tinyResult(int wisps = 12, int members = 8) {
   curves[2].type = CurveType::Curl;
   curves[2].points = strand(-1.2, 0.4, 0.15);
   for (std::size_t k = 0; k < curves[2].points.size(); ++k) {
-    curves[2].wavy.push_back(curves[2].points[k] +
-                             0.01 * std::sin(0.8 * static_cast<double>(k)) * Eigen::Vector3d::UnitX());
+    const double offset = 0.01 * std::sin(0.8 * static_cast<double>(k));
+    curves[2].wavy.push_back(curves[2].points[k] + offset * Eigen::Vector3d::UnitX());
   }
   result.curves = std::make_shared<const std::vector<CurveGeometry>>(std::move(curves));
   return result;

@@ -86,7 +86,9 @@ TEST(VtkConvert, MeshBecomesTrianglesWithScalpFlagAndOutwardNormals) {
   auto ids = vtkSmartPointer<vtkIdList>::New();
   polyData->GetPolys()->GetCellAtId(5, ids);
   ASSERT_EQ(ids->GetNumberOfIds(), 3);
-  for (vtkIdType c = 0; c < 3; ++c) EXPECT_EQ(ids->GetId(c), mesh.faces[5][static_cast<std::size_t>(c)]);
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(ids->GetId(static_cast<vtkIdType>(c)), mesh.faces[5][c]);
+  }
 
   auto* scalp = vtkUnsignedCharArray::SafeDownCast(polyData->GetCellData()->GetArray("scalp"));
   ASSERT_NE(scalp, nullptr);

@@ -135,7 +135,7 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
   const std::vector<double> s = arcLengths(points);
   const double total = s.back();
   if (!(total > 0.0)) return {points.front()};
-  const auto segments = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(total / spacing)));
+  const auto segments = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(total / spacing - 1e-9)));
   std::vector<Eigen::Vector3d> out;
   out.reserve(segments + 1);
   std::size_t j = 0;

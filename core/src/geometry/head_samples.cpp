@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 
 #include "hf/exception.h"
 
@@ -103,6 +104,27 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
   return out;
 }
 
+/// For each face, the faces across its three edges (-1 on a boundary or non-manifold edge).
+std::vector<std::array<std::int32_t, 3>> edgeNeighbours(const TriangleMesh& mesh) {
+  std::vector<std::array<std::int32_t, 3>> out(mesh.faces.size(), {-1, -1, -1});
+  std::unordered_map<std::uint64_t, std::pair<std::int32_t, int>> open;
+  open.reserve(mesh.faces.size() * 2);
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    for (int e = 0; e < 3; ++e) {
+      const auto a = static_cast<std::uint32_t>(mesh.faces[f][static_cast<std::size_t>(e)]);
+      const auto b = static_cast<std::uint32_t>(mesh.faces[f][static_cast<std::size_t>((e + 1) % 3)]);
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::max(a, b)) << 32) | std::min(a, b);
+      const auto [it, inserted] = open.try_emplace(key, static_cast<std::int32_t>(f), e);
+      if (!inserted) {
+        out[f][static_cast<std::size_t>(e)] = it->second.first;
+        out[static_cast<std::size_t>(it->second.first)][static_cast<std::size_t>(it->second.second)] =
+            static_cast<std::int32_t>(f);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid)
@@ -121,6 +143,7 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
   headDistance_.resize(n);
   headNormal_.resize(n);
   headFace_.resize(n);
+  faceNeighbours_ = edgeNeighbours(model.mesh());
   scalpDistance_.resize(n);
   scalpNormal_.resize(n);
   scalpPoint_.resize(n);
@@ -232,18 +255,28 @@ SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
     h = head_->closestHeadPoint(p);
   } else {
     // The nearest face of p is, but for rare cases, the nearest face of one of its cell's
-    // corners: an exact distance for the price of eight point-triangle tests.
-    std::array<std::int32_t, 8> faces{};
+    // corners or a face sharing an edge with one: an exact distance for a few dozen
+    // point-triangle tests instead of a tree traversal.
+    std::array<std::int32_t, 32> faces{};
     std::size_t count = 0;
+    auto add = [&](std::int32_t f) {
+      if (f >= 0 && std::find(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count), f) ==
+                        faces.begin() + static_cast<std::ptrdiff_t>(count)) {
+        faces[count++] = f;
+      }
+    };
     for (int c = 0; c < 8; ++c) {
       const auto idx = static_cast<std::size_t>(grid_.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)));
       const std::int32_t f = headFace_[idx];
-      if (std::find(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count), f) ==
-          faces.begin() + static_cast<std::ptrdiff_t>(count)) {
-        faces[count++] = f;
+      add(f);
+      if (f >= 0) {
+        for (const std::int32_t g : faceNeighbours_[static_cast<std::size_t>(f)]) add(g);
       }
     }
     h = head_->headIndex().closestPointAmong(p, faces.data(), count);
+    // The candidates bound the distance from above; the tree, started from that bound, finds
+    // the true nearest face even where the surface folds (ears) or the mesh is open.
+    h = head_->headIndex().closestPoint(p, h);
   }
   return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
 }
@@ -251,7 +284,7 @@ SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
 Eigen::Vector3d HeadSamples::pushOut(const Eigen::Vector3d& p, double clearance) const {
   // Far from the head the interpolated distance decides alone; within a band of the surface,
   // where interpolation error could matter, the exact distance to the candidate faces does.
-  const double band = clearance + 0.25 * grid_.cell;
+  const double band = clearance + 0.15 * grid_.cell;
   if (distance(p) >= band) return p;
   Eigen::Vector3d q = p;
   for (int iteration = 0; iteration < 4; ++iteration) {

@@ -16,13 +16,16 @@
 
 // The mannequin is a star-shaped surface: every vertex is centre + r(d) * d for a unit direction
 // d, where r(d) is the outermost zero of a smooth implicit head function along the ray from the
-// centre. Since each triangle lies in the cone its three directions span, and those cones tile
-// space without overlap, the mesh is closed, genus 0, outward oriented and free of
-// self-intersections by construction, whatever the implicit function looks like.
+// centre. Each triangle lies in the cone its three directions span, and those cones tile space
+// without overlap, so the mesh is closed, genus 0, outward oriented and free of
+// self-intersections by construction, whatever the implicit function looks like. The implicit
+// function is a smooth union of ellipsoids and rounded cones placed after adult head landmarks;
+// it is shaped so that the whole surface is visible from the centre (r(d) has no jumps).
 //
-// The directions come from an icosphere whose latitudes are re-spaced (an area-equalising warp
-// of the polar angle) so that the neck, which a central viewpoint sees under a small solid
-// angle, still gets triangles about as large as the face's.
+// The directions are an icosphere's, moved twice: a conformal zoom toward the face puts more,
+// equally shaped triangles where the features are, and a warp of the polar angle undoes the
+// radial projection's stretch band by band, so the neck and the crown, which the centre sees
+// under small solid angles, are not starved of triangles.
 
 namespace hf {
 namespace {
@@ -73,7 +76,8 @@ Vec3 mirrored(const Vec3& p) { return {std::abs(p.x()), p.y(), p.z()}; }
 
 // Landmarks (metres), after adult anthropometric profiles: crown y = 0.30, forehead hairline
 // 0.255, brow 0.205, eyes 0.185, nose tip 0.152, nose base 0.138, mouth 0.114, chin 0.07; ears
-// from 0.135 to 0.195 at the sides; the neck from the jaw down to the cut at y = 0.
+// from 0.13 up to 0.186, where the default hairline rule ends at the sides; the neck from the
+// jaw down to the cut at y = 0.
 const Ellipsoid kCranium{{0.0, 0.1985, -0.012}, {0.083, 0.100, 0.097}};
 constexpr double kCraniumHalfWidth = 0.0785;  // parietal sides are flattened to this
 const Ellipsoid kForehead{{0.0, 0.234, 0.028}, {0.061, 0.060, 0.063}};

@@ -51,7 +51,9 @@ Expected<PolygonSoup> readPolygonSoup(const std::filesystem::path& path) {
     return makeError(ErrorCode::BadFormat,
                      name + ": unsupported mesh format '" + ext + "' (use .obj, .ply, .off, .stl)");
   }
-  if (!ok) return makeError(ErrorCode::BadFormat, name + ": not a valid " + ext.substr(1) + " file");
+  if (!ok) {
+    return makeError(ErrorCode::BadFormat, name + ": not a valid " + ext.substr(1) + " file");
+  }
 
   PolygonSoup soup;
   soup.points.reserve(points.size());

@@ -815,6 +815,10 @@ Expected<HairstyleDocument> parseDocument(const std::string& json) {
   Reader reader;
   HairstyleDocument document;
   if (!readDocumentJson(reader, root, document)) return Unexpected{reader.error()};
+  // Cross-key rules (such as the total strand budget) live with the document itself.
+  if (auto valid = validateDocument(document); !valid) {
+    return makeError(ErrorCode::BadDocument, valid.error().message);
+  }
   return document;
 }
 

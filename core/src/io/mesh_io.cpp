@@ -1,1 +1,349 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/io/mesh_io.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "geometry/polygon_soup.h"
+
+namespace hf {
+namespace {
+
+constexpr std::string_view kDefaultGroup = "default";
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+/// Splits off the next whitespace-separated token of `rest`.
+std::string_view nextToken(std::string_view& rest) {
+  rest = trim(rest);
+  std::size_t end = 0;
+  while (end < rest.size() && !isBlank(rest[end])) ++end;
+  const std::string_view token = rest.substr(0, end);
+  rest.remove_prefix(end);
+  return token;
+}
+
+bool parseDouble(std::string_view token, double& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+bool parseIndex(std::string_view token, long long& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+Unexpected lineError(ErrorCode code, const std::filesystem::path& path, std::size_t line,
+                     const std::string& what) {
+  return makeError(code, path.string() + ":" + std::to_string(line) + ": " + what);
+}
+
+// === OBJ
+
+/// A triangle as read: 0-based vertex references, range-checked once all vertices are known.
+struct ObjFace {
+  std::array<long long, 3> corners;  ///< 0-based; may be out of range
+  std::size_t line;
+  std::int32_t group;
+};
+
+Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(ErrorCode::FileNotFound, path.string() + ": no such readable file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+
+  TriangleMesh mesh;
+  std::vector<ObjFace> faces;
+  std::string currentGroup(kDefaultGroup);
+  std::int32_t currentGroupIndex = -1;  // resolved lazily so unused names leave no empty group
+  std::vector<long long> polygon;
+
+  std::size_t lineNumber = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    std::string_view rest(text.data() + pos, eol - pos);
+    pos = eol + 1;
+    ++lineNumber;
+
+    if (const auto hash = rest.find('#'); hash != std::string_view::npos) {
+      rest = rest.substr(0, hash);
+    }
+    const std::string_view keyword = nextToken(rest);
+    if (keyword.empty()) continue;
+
+    if (keyword == "v") {
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k) {
+        const std::string_view token = nextToken(rest);
+        if (token.empty()) {
+          return lineError(ErrorCode::BadFormat, path, lineNumber, "vertex needs 3 coordinates");
+        }
+        if (!parseDouble(token, p[k])) {
+          return lineError(ErrorCode::BadFormat, path, lineNumber,
+                           "bad vertex coordinate '" + std::string(token) + "'");
+        }
+      }
+      if (!p.allFinite()) {
+        return lineError(ErrorCode::BadMesh, path, lineNumber, "non-finite vertex coordinate");
+      }
+      mesh.vertices.push_back(p);  // an optional w (or vertex colour) is ignored
+    } else if (keyword == "f") {
+      polygon.clear();
+      for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest)) {
+        // v, v/vt, v//vn or v/vt/vn: only the position index matters here.
+        const std::string_view position = token.substr(0, token.find('/'));
+        long long index = 0;
+        if (!parseIndex(position, index) || index == 0) {
+          return lineError(ErrorCode::BadFormat, path, lineNumber,
+                           "bad face vertex '" + std::string(token) + "'");
+        }
+        // Negative indices count back from the latest vertex.
+        const long long resolved =
+            index > 0 ? index - 1 : static_cast<long long>(mesh.vertices.size()) + index;
+        if (resolved < 0) {
+          return lineError(ErrorCode::BadMesh, path, lineNumber,
+                           "vertex index " + std::to_string(index) + " out of range");
+        }
+        polygon.push_back(resolved);
+      }
+      if (polygon.size() < 3) {
+        return lineError(ErrorCode::BadFormat, path, lineNumber, "face needs at least 3 vertices");
+      }
+      if (currentGroupIndex < 0) {
+        currentGroupIndex = mesh.groupIndex(currentGroup);
+        if (currentGroupIndex < 0) {
+          currentGroupIndex = static_cast<std::int32_t>(mesh.groupNames.size());
+          mesh.groupNames.push_back(currentGroup);
+        }
+      }
+      for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {  // fan triangulation
+        faces.push_back({{polygon[0], polygon[k], polygon[k + 1]}, lineNumber, currentGroupIndex});
+      }
+    } else if (keyword == "g" || keyword == "o") {
+      // A later `g` overrides an `o`, so `o` names the faces only when no `g` follows it.
+      const std::string_view name = trim(rest);
+      currentGroup = name.empty() ? std::string(kDefaultGroup) : std::string(name);
+      currentGroupIndex = -1;
+    }
+    // vt, vn, vp, s, l, p, usemtl, mtllib and other records carry nothing a head needs.
+  }
+
+  const auto vertexCount = static_cast<long long>(mesh.vertices.size());
+  mesh.faces.reserve(faces.size());
+  mesh.groups.reserve(faces.size());
+  for (const ObjFace& f : faces) {
+    std::array<std::int32_t, 3> t{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (f.corners[k] >= vertexCount) {
+        return lineError(ErrorCode::BadMesh, path, f.line,
+                         "vertex index " + std::to_string(f.corners[k] + 1) + " out of range (" +
+                             std::to_string(vertexCount) + " vertices)");
+      }
+      t[k] = static_cast<std::int32_t>(f.corners[k]);
+    }
+    mesh.faces.push_back(t);
+    mesh.groups.push_back(f.group);
+  }
+  return mesh;
+}
+
+// === PLY, OFF, STL
+
+Expected<TriangleMesh> readSoup(const std::filesystem::path& path) {
+  auto soup = detail::readPolygonSoup(path);
+  if (!soup) return Unexpected{soup.error()};
+  TriangleMesh mesh;
+  mesh.vertices = std::move(soup->points);
+  const std::size_t vertexCount = mesh.vertices.size();
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      return makeError(ErrorCode::BadMesh,
+                       path.string() + ": vertex " + std::to_string(i) + " is not finite");
+    }
+  }
+  for (std::size_t p = 0; p < soup->polygons.size(); ++p) {
+    const auto& polygon = soup->polygons[p];
+    if (polygon.size() < 3) {
+      return makeError(ErrorCode::BadMesh, path.string() + ": polygon " + std::to_string(p) +
+                                               " has fewer than 3 vertices");
+    }
+    for (const std::size_t v : polygon) {
+      if (v >= vertexCount) {
+        return makeError(ErrorCode::BadMesh, path.string() + ": polygon " + std::to_string(p) +
+                                                 " has vertex index " + std::to_string(v) +
+                                                 " out of range (" + std::to_string(vertexCount) +
+                                                 " vertices)");
+      }
+    }
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+      mesh.faces.push_back({static_cast<std::int32_t>(polygon[0]),
+                            static_cast<std::int32_t>(polygon[k]),
+                            static_cast<std::int32_t>(polygon[k + 1])});
+    }
+  }
+  mesh.groupNames = {std::string(kDefaultGroup)};
+  mesh.groups.assign(mesh.faces.size(), 0);
+  return mesh;
+}
+
+// === Writing
+
+void appendNumber(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);  // shortest exact
+  out.append(buffer, result.ptr);
+}
+
+/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so readers
+/// never see a half-written file.
+Expected<void> writeAtomically(const std::filesystem::path& path, const std::string& bytes) {
+  static std::atomic<unsigned> counter{0};
+  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+  std::filesystem::path temp = path;
+  temp += ".tmp-" + std::to_string(stamp) + "-" + std::to_string(counter++);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) return makeError(ErrorCode::WriteFailed, path.string() + ": cannot create file");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      return makeError(ErrorCode::WriteFailed, path.string() + ": write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    return makeError(ErrorCode::WriteFailed, path.string() + ": " + ec.message());
+  }
+  return {};
+}
+
+}  // namespace
+
+Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale) {
+  if (!std::isfinite(scale) || scale <= 0.0) {
+    return makeError(ErrorCode::BadParameter,
+                     path.string() + ": scale must be a positive number");
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return makeError(ErrorCode::FileNotFound, path.string() + ": no such readable file");
+  }
+  const std::string ext = lowerExtension(path);
+  auto mesh = ext == ".obj" ? readObj(path) : readSoup(path);
+  if (!mesh) return mesh;
+  if (mesh->faces.empty()) return makeError(ErrorCode::BadMesh, path.string() + ": no faces");
+  if (scale != 1.0) {
+    for (auto& v : mesh->vertices) {
+      v *= scale;
+      if (!v.allFinite()) {
+        return makeError(ErrorCode::BadMesh,
+                         path.string() + ": coordinates overflow when scaled");
+      }
+    }
+  }
+  return mesh;
+}
+
+Expected<void> writeObjMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
+  const std::size_t faceCount = mesh.faces.size();
+  if (!mesh.groups.empty() && mesh.groups.size() != faceCount) {
+    return makeError(ErrorCode::BadMesh, path.string() + ": mesh has " +
+                                             std::to_string(mesh.groups.size()) +
+                                             " group entries for " + std::to_string(faceCount) +
+                                             " faces");
+  }
+  const std::size_t groupCount = std::max<std::size_t>(mesh.groupNames.size(), 1);
+  for (const std::int32_t g : mesh.groups) {
+    if (g < 0 || static_cast<std::size_t>(g) >= groupCount) {
+      return makeError(ErrorCode::BadMesh,
+                       path.string() + ": face group " + std::to_string(g) + " has no name");
+    }
+  }
+  const auto vertexCount = static_cast<std::int64_t>(mesh.vertices.size());
+  for (const auto& t : mesh.faces) {
+    for (const std::int32_t v : t) {
+      if (v < 0 || v >= vertexCount) {
+        return makeError(ErrorCode::BadMesh, path.string() + ": vertex index " +
+                                                 std::to_string(v) + " out of range");
+      }
+    }
+  }
+
+  std::string out;
+  out.reserve(mesh.vertices.size() * 40 + faceCount * 24);
+  out += "# HairFlow mesh: metres, +Y up, face toward +Z\n";
+  for (const auto& v : mesh.vertices) {
+    out += "v ";
+    appendNumber(out, v.x());
+    out += ' ';
+    appendNumber(out, v.y());
+    out += ' ';
+    appendNumber(out, v.z());
+    out += '\n';
+  }
+  // One `g` record per group, in group order; faces keep their relative order within a group.
+  for (std::size_t g = 0; g < groupCount; ++g) {
+    bool any = false;
+    for (std::size_t f = 0; f < faceCount; ++f) {
+      const std::size_t group = mesh.groups.empty() ? 0 : static_cast<std::size_t>(mesh.groups[f]);
+      if (group != g) continue;
+      if (!any) {
+        std::string name = g < mesh.groupNames.size() && !mesh.groupNames[g].empty()
+                               ? mesh.groupNames[g]
+                               : std::string(kDefaultGroup);
+        // Characters that would end the record or start a comment cannot survive a re-read.
+        std::replace_if(
+            name.begin(), name.end(), [](char c) { return c == '\n' || c == '\r' || c == '#'; },
+            '_');
+        out += "g " + name + "\n";
+        any = true;
+      }
+      const auto& t = mesh.faces[f];
+      out += "f " + std::to_string(t[0] + 1) + ' ' + std::to_string(t[1] + 1) + ' ' +
+             std::to_string(t[2] + 1) + '\n';
+    }
+  }
+  return writeAtomically(path, out);
+}
+
+}  // namespace hf

@@ -138,9 +138,22 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
   const std::size_t poolSize = K * static_cast<std::size_t>(std::max(4, options.samplesPerRegion));
   regions.samples.reserve(poolSize);
   for (std::size_t i = 0; i < poolSize; ++i) regions.samples.push_back(sampler(rng));
-  // Seed the centres with distinct pool samples, then Lloyd iterations (a centroidal Voronoi
-  // tessellation of the scalp samples: cells of roughly equal area).
-  std::vector<Eigen::Vector3d> centres(regions.samples.begin(), regions.samples.begin() + static_cast<std::ptrdiff_t>(K));
+  // Seed the centres by farthest-point sampling of the pool (well spread, deterministic), then
+  // Lloyd iterations: a centroidal Voronoi tessellation of the scalp, cells of about equal area.
+  std::vector<Eigen::Vector3d> centres{regions.samples.front()};
+  {
+    std::vector<double> gap(poolSize, std::numeric_limits<double>::infinity());
+    std::size_t last = 0;
+    while (centres.size() < K) {
+      std::size_t far = 0;
+      for (std::size_t i = 0; i < poolSize; ++i) {
+        gap[i] = std::min(gap[i], (regions.samples[i] - regions.samples[last]).squaredNorm());
+        if (gap[i] > gap[far]) far = i;
+      }
+      centres.push_back(regions.samples[far]);
+      last = far;
+    }
+  }
   // About one centre per bucket: a region's diameter is about sqrt(area / K).
   const double cell = std::max(1e-4, std::sqrt(head.scalpArea() / static_cast<double>(K)));
   regions.sampleRegion.assign(poolSize, 0);

@@ -20,8 +20,15 @@ TEST(HeadSamples, GridLookupMatchesTreeQueries) {
     const Eigen::Vector3d p = grid.origin + Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(grid.extent() - grid.origin);
     const SurfaceSample s = samples.sample(p);
     const double exact = head->signedDistance(p);
-    // Trilinear signed distance is within a fraction of the cell of the exact one here.
-    EXPECT_NEAR(s.signedDistance, exact, 0.25 * grid.cell);
+    if (std::abs(exact) < 2.0 * grid.cell) {
+      // Near the surface, trilinear signed distance is within a fraction of a cell of the truth.
+      EXPECT_NEAR(s.signedDistance, exact, 0.25 * grid.cell);
+      EXPECT_NEAR(samples.sampleNearSurface(p).signedDistance, exact, 1e-9);
+    } else {
+      // Farther out, the samples keep the side and bound the distance from below.
+      EXPECT_EQ(s.signedDistance < 0.0, exact < 0.0);
+      EXPECT_LE(std::abs(s.signedDistance), std::abs(exact) + 0.25 * grid.cell);
+    }
   }
 }
 
@@ -34,7 +41,12 @@ TEST(HeadSamples, NodesKnowScalpDistanceAndBlocking) {
     const Eigen::Vector3d p = grid.position(i);
     EXPECT_EQ(samples.blocked(i), head->inside(p));
     blocked += samples.blocked(i) ? 1 : 0;
-    EXPECT_NEAR(samples.scalpDistance(i), (head->closestScalpPoint(p).point - p).norm(), 1e-5);
+    const double scalp = (head->closestScalpPoint(p).point - p).norm();
+    if (scalp < 2.0 * grid.cell) {
+      EXPECT_NEAR(samples.scalpDistance(i), scalp, 1e-5);
+    } else {
+      EXPECT_GE(samples.scalpDistance(i), 2.0 * grid.cell);  // beyond the band: only "far"
+    }
   }
   EXPECT_GT(blocked, 0u);
 }

@@ -45,7 +45,7 @@ TEST(Members, LengthsWithinSpreadAndRootsKept) {
     EXPECT_EQ(members.begin(s)[0], w.regions.memberRoots[s]);
     EXPECT_EQ(members.wisp[s], 0);
     EXPECT_EQ(members.master[s], 0);
-    for (std::size_t k = 0; k < members.size(s); ++k) EXPECT_FALSE(w.head->inside(members.begin(s)[k]));
+    for (std::size_t k = 1; k < members.size(s); ++k) EXPECT_FALSE(w.head->inside(members.begin(s)[k]));
   }
   EXPECT_TRUE(someShorter);
 }

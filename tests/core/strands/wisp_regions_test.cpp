@@ -36,6 +36,7 @@ TEST(WispRegions, RegionsHaveRoughlyEqualArea) {
   RegionOptions options;
   options.count = 100;
   options.membersPerWisp = 0;
+  options.samplesPerRegion = 200;  // enough samples per region to measure its area
   const WispRegions regions = partitionScalp(*head, options);
   std::vector<int> count(100, 0);
   for (const auto r : regions.sampleRegion) ++count[static_cast<std::size_t>(r)];

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "hf/geometry/grid.h"
@@ -62,6 +63,7 @@ class HeadSamples {
   std::vector<float> headDistance_;
   std::vector<Eigen::Vector3f> headNormal_;
   std::vector<std::int32_t> headFace_;
+  std::vector<std::array<std::int32_t, 3>> faceNeighbours_;
   std::vector<float> scalpDistance_;
   std::vector<Eigen::Vector3f> scalpNormal_;
   std::vector<Eigen::Vector3f> scalpPoint_;
