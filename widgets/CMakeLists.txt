@@ -1,1 +1,27 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The VTK/Qt layer: core results -> VTK data and scenes, offscreen rendering.
+add_library(hf_widgets STATIC
+  src/vtk_convert.cpp
+  src/hair_scene.cpp
+  src/virtual_display.cpp
+  src/offscreen_render.cpp
+)
+add_library(hf::widgets ALIAS hf_widgets)
+target_include_directories(hf_widgets PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(hf_widgets PUBLIC cxx_std_20)
+set_target_properties(hf_widgets PROPERTIES AUTOMOC ON)
 
+set(hf_widgets_vtk_private
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::FiltersSources
+  VTK::IOImage
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+)
+target_link_libraries(hf_widgets
+  PUBLIC hf::core Qt5::Widgets VTK::GUISupportQt
+  PRIVATE ${hf_widgets_vtk_private} ${CMAKE_DL_LIBS} hf_warnings)
+vtk_module_autoinit(TARGETS hf_widgets MODULES VTK::GUISupportQt ${hf_widgets_vtk_private})

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "hf/expected.h"
+#include "hf/geometry/mesh.h"
+#include "hf/pipeline.h"
+
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace hf::widgets {
+
+// === Options
+
+/// \brief Colours (RGB in [0, 1]) and sizes of a hair scene. Sizes in head space are
+/// metres; line widths are pixels.
+struct HairSceneStyle {
+  std::array<double, 3> backgroundTop{1.0, 1.0, 1.0};
+  std::array<double, 3> backgroundBottom{0.80, 0.82, 0.85};
+  std::array<double, 3> skin{0.86, 0.76, 0.69};
+  std::array<double, 3> scalp{0.74, 0.62, 0.55};
+  std::array<double, 3> hair{0.30, 0.16, 0.08};    ///< dark brown with an auburn cast
+  std::array<double, 3> master{0.50, 0.27, 0.12};  ///< master strands, a lighter auburn
+  std::array<double, 3> straightCurve{0.0, 0.80, 1.0};
+  std::array<double, 3> ponytailCurve{1.0, 0.10, 0.80};
+  std::array<double, 3> curlCurve{1.0, 0.85, 0.0};
+  double hairVariation = 0.18;       ///< per-wisp brightness spread, fraction of the hair colour
+  double rootShade = 0.6;            ///< brightness at the root relative to the tip, in (0, 1]
+  double memberLineWidth = 1.4;      ///< pixels
+  double masterTubeRadius = 0.0006;  ///< metres
+  double curveTubeRadius = 0.0016;   ///< metres
+  double wavyTubeRadius = 0.0008;    ///< curl curves' wavy line, metres
+  double tieSphereRadius = 0.003;    ///< ponytail tie point marker, metres
+  double curveGhostOpacity = 0.45;   ///< curves seen through hair (not the head), in [0, 1]
+};
+
+/// \brief The groups of actors a `HairScene` can show or hide.
+enum class Layer { Head, Scalp, Masters, Members, Curves };
+inline constexpr int kLayerCount = 5;
+
+// === Scene
+
+/// \brief Owns a vtkRenderer and the actors that draw one `PipelineResult`: the head (smooth
+/// skin), the scalp (a darker tint over it), master strands as tubes, member strands as lit
+/// lines with a per-wisp tint, and the hairstyle curves as bright tubes (straight cyan,
+/// ponytail magenta with its circle and tie point, curl yellow with its thinner wavy line).
+///
+/// Curves are also drawn faintly in an overlay renderer, so they show through the hair that
+/// grows along them (a depth-only copy of the head there still hides the ones behind it); use
+/// `addToWindow` to put both renderers in a window.
+///
+/// The scene owns no window and does no file I/O, so offscreen rendering and the GUI viewport
+/// share it. It sets its own lights and background. Touch it on the GUI thread only.
+class HairScene {
+ public:
+  /// \brief An empty scene with `style`.
+  explicit HairScene(const HairSceneStyle& style = {});
+  ~HairScene();
+  HairScene(const HairScene&) = delete;
+  HairScene& operator=(const HairScene&) = delete;
+
+  /// \brief Replaces every actor with ones built from `result` (missing members are skipped).
+  /// Keeps the layer visibilities and the camera; call `setView` to reframe.
+  void setResult(const PipelineResult& result);
+
+  /// \brief Adds the scene's two renderers to `window`: the main one on layer 0 and the
+  /// overlay on layer 1 (raising the window's layer count to 2 if needed).
+  void addToWindow(vtkRenderWindow* window);
+
+  /// \brief The main renderer: head, strands and curves, its background and lights.
+  vtkRenderer* renderer() const noexcept;
+  /// \brief The overlay renderer (layer 1, sharing the main camera): faint copies of the
+  /// curves drawn over the hair, so the parts of a curve inside it still show.
+  vtkRenderer* overlayRenderer() const noexcept;
+
+  /// \brief Points the camera along a named axis and frames the head and hair with a small
+  /// margin: "front" (from +Z looking at -Z), "side" (from +X), "back" (from -Z) or "top" (from
+  /// +Y, view up -Z). Uses the renderer's viewport aspect when it is in a window, else 4:3.
+  /// \returns ErrorCode::BadParameter for any other name.
+  Expected<void> setView(const std::string& view);
+
+  /// \brief Shows or hides one layer; takes effect on the next render.
+  void setLayerVisible(Layer layer, bool visible);
+  /// \brief Whether `layer` is shown.
+  bool layerVisible(Layer layer) const;
+
+  /// \brief Bounds of the head, strands and curves (empty before `setResult`), metres.
+  Box3 bounds() const;
+  /// \brief Actors currently in `layer` (one per curve piece for `Layer::Curves`).
+  int actorCount(Layer layer) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hf::widgets
