@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/field/vector_field.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hf/exception.h"
@@ -130,6 +131,32 @@ VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samp
     }
   }
   return field;
+}
+
+}  // namespace hf
+
+namespace hf {
+
+FieldProbe probeField(const VectorField& field, const Eigen::Vector3d& p, Sampling sampling) {
+  FieldProbe probe;
+  probe.position = p;
+  const Grid& grid = field.grid;
+  probe.insideGrid = grid.contains(p);
+  if (!probe.insideGrid) return probe;
+  probe.vector = field.sample(p, sampling);
+  probe.magnitude = probe.vector.norm();
+  const Eigen::Vector3d q = (p - grid.origin) / grid.cell;
+  const int i = std::clamp(static_cast<int>(std::lround(q.x())), 0, grid.dims[0] - 1);
+  const int j = std::clamp(static_cast<int>(std::lround(q.y())), 0, grid.dims[1] - 1);
+  const int k = std::clamp(static_cast<int>(std::lround(q.z())), 0, grid.dims[2] - 1);
+  probe.node = grid.index(i, j, k);
+  const auto idx = static_cast<std::size_t>(probe.node);
+  probe.nodePosition = grid.position(i, j, k);
+  probe.nodeVector = field.vectors[idx].cast<double>();
+  probe.constrained = field.constrained[idx] != 0;
+  probe.curve = field.curve[idx];
+  probe.hops = field.hops[idx];
+  return probe;
 }
 
 }  // namespace hf

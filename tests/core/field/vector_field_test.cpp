@@ -85,3 +85,34 @@ TEST(VectorField, SamplingInterpolatesAndHitsNodesExactly) {
 
 }  // namespace
 }  // namespace hf
+
+namespace hf {
+namespace {
+
+TEST(VectorField, ProbeReportsTheNearestNodesProvenance) {
+  FreeSpace s;
+  ConstraintSet set;
+  set.grid = s.samples.grid();
+  const std::int64_t node = set.grid.index(1, 2, 3);
+  set.nodes = {node};
+  set.vectors = {Eigen::Vector3f(0, 0, 2)};
+  set.curves = {4};
+  const VectorField field = solveField(set, s.samples, FieldOptions{0.5});
+  const Eigen::Vector3d nearNode = set.grid.position(1, 2, 3) + Eigen::Vector3d(0.2, -0.1, 0.3) * set.grid.cell;
+  const FieldProbe probe = probeField(field, nearNode, Sampling::Trilinear);
+  ASSERT_TRUE(probe.insideGrid);
+  EXPECT_EQ(probe.node, node);
+  EXPECT_TRUE(probe.constrained);
+  EXPECT_EQ(probe.curve, 4);
+  EXPECT_EQ(probe.hops, 0);
+  EXPECT_NEAR(probe.nodeVector.z(), 2.0, kTol);
+  EXPECT_NEAR((probe.vector - field.sample(nearNode, Sampling::Trilinear)).norm(), 0.0, kTol);
+  const FieldProbe neighbour = probeField(field, set.grid.position(2, 2, 3), Sampling::Trilinear);
+  EXPECT_FALSE(neighbour.constrained);
+  EXPECT_EQ(neighbour.hops, 1);
+  EXPECT_NEAR(neighbour.nodeVector.z(), 1.0, kTol);  // sigma * mean of the one set neighbour
+  EXPECT_FALSE(probeField(field, set.grid.origin - Eigen::Vector3d::Ones(), Sampling::Trilinear).insideGrid);
+}
+
+}  // namespace
+}  // namespace hf

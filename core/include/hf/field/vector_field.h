@@ -48,3 +48,26 @@ VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samp
                        const FieldOptions& options, ProgressSink* progress = nullptr);
 
 }  // namespace hf
+
+namespace hf {
+
+// === Inspection
+
+/// \brief What the field holds at a point, for the probe tool.
+struct FieldProbe {
+  bool insideGrid = false;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the probed point, metres
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();    ///< v(p), sampled as requested
+  double magnitude = 0.0;                              ///< |v(p)|
+  std::int64_t node = -1;                              ///< the grid node nearest p
+  Eigen::Vector3d nodePosition = Eigen::Vector3d::Zero();
+  Eigen::Vector3d nodeVector = Eigen::Vector3d::Zero();  ///< V at that node
+  bool constrained = false;                            ///< whether a curve set that node
+  std::int32_t curve = -1;                             ///< the curve that set it, or -1
+  std::int32_t hops = VectorField::kUnreached;         ///< its layer of equation (1)
+};
+
+/// \brief Samples `field` at `p` and reports the nearest node's provenance.
+FieldProbe probeField(const VectorField& field, const Eigen::Vector3d& p, Sampling sampling);
+
+}  // namespace hf
