@@ -31,3 +31,24 @@ gtest_discover_tests(hf_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cor
 if(HF_BUILD_WIDGETS)
   add_subdirectory(widgets)
 endif()
+if(HF_BUILD_APP)
+  add_subdirectory(app)
+endif()
+
+# The command line, as a user runs it: exit status 0 and files on success, 1 and one line on
+# stderr naming the problem otherwise.
+set(hf_cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${hf_cli_out})
+add_test(NAME cli.generate_writes_every_format
+  COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json
+          --wisps 20 --strands 5 --out ${hf_cli_out}/s.vtp ${hf_cli_out}/s.obj ${hf_cli_out}/s.hair
+          ${hf_cli_out}/s.usda ${hf_cli_out}/f.vti --report ${hf_cli_out}/r.json)
+set_tests_properties(cli.generate_writes_every_format PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "20 wisps, 100 strands.*wrote.*f.vti")
+add_test(NAME cli.missing_document_is_a_user_error
+  COMMAND hairflow generate ${hf_cli_out}/no_such.json --out ${hf_cli_out}/x.vtp)
+set_tests_properties(cli.missing_document_is_a_user_error PROPERTIES LABELS cli WILL_FAIL ON)
+add_test(NAME cli.unknown_format_names_the_extension
+  COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
+set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "unknown output format '.xyz'")

@@ -72,6 +72,7 @@ struct Pipeline::Cache {
 
   GrowthSpec growth;
   Sampling sampling = Sampling::InverseDistance;
+  std::shared_ptr<const StrandSet> grownMasters;
   std::shared_ptr<const StrandSet> masters;
   std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
 
@@ -200,7 +201,10 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       grow.sampling = doc.field.sampling;
       std::vector<std::int32_t> wispIds(c.regions->centres.size());
       for (std::size_t w = 0; w < wispIds.size(); ++w) wispIds[w] = static_cast<std::int32_t>(w);
-      StrandSet masters = growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress);
+      auto grownSet = std::make_shared<const StrandSet>(
+          growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress));
+      c.grownMasters = grownSet;
+      StrandSet masters = *grownSet;
       auto owner = std::make_shared<std::vector<std::int32_t>>(wispIds.size(), -1);
       const auto& curves = *c.curves;
       bool anyCurl = false;
@@ -231,6 +235,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     c.sampling = doc.field.sampling;
     c.members.reset();
   }
+  r.grownMasters = c.grownMasters;
   r.masters = c.masters;
   r.curlOwner = c.curlOwner;
   checkCancel();

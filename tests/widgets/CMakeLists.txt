@@ -5,6 +5,8 @@ add_executable(hf_widgets_tests
   vtk_convert_test.cpp
   hair_scene_test.cpp
   offscreen_render_test.cpp
+  field_layers_test.cpp
+  hair_viewport_test.cpp
   tiny_result.h
 )
 target_include_directories(hf_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -16,7 +18,7 @@ set(hf_widgets_tests_vtk
   VTK::RenderingOpenGL2
 )
 target_link_libraries(hf_widgets_tests PRIVATE
-  hf::widgets ${hf_widgets_tests_vtk} GTest::gtest GTest::gtest_main hf_warnings)
+  hf::widgets ${hf_widgets_tests_vtk} Qt5::Test GTest::gtest GTest::gtest_main hf_warnings)
 target_compile_features(hf_widgets_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_widgets_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

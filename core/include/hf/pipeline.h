@@ -35,6 +35,8 @@ struct PipelineResult {
   std::shared_ptr<const ConstraintSet> constraints;
   std::shared_ptr<const VectorField> field;
   std::shared_ptr<const WispRegions> regions;
+  /// Masters as grown from the field, before curl curves curl them.
+  std::shared_ptr<const StrandSet> grownMasters;
   /// Masters after curl curves were applied, one per wisp in wisp order.
   std::shared_ptr<const StrandSet> masters;
   std::shared_ptr<const StrandSet> members;
