@@ -360,11 +360,14 @@ TEST(FieldLayers, SetFieldRebuildsEveryCount) {
   EXPECT_EQ(layers.weakNodeCount(), e.weak);
   const auto linesB = layers.streamlines();
   EXPECT_EQ(linesB.size(), b.roots.size());
-  ASSERT_FALSE(linesA.empty());
-  ASSERT_FALSE(linesB.empty());
-  EXPECT_GT((linesA.front().back() - linesB.front().back()).norm() +
-                std::abs(polylineLength(linesA.front()) - polylineLength(linesB.front())),
-            0.0);
+  // The second curve bends the field, so some root's streamline changes with it.
+  ASSERT_EQ(linesA.size(), linesB.size());
+  bool anyChanged = false;
+  for (std::size_t r = 0; r < linesA.size(); ++r) {
+    anyChanged = anyChanged || linesA[r].size() != linesB[r].size() ||
+                 (linesA[r].back() - linesB[r].back()).norm() > kPointTolerance;
+  }
+  EXPECT_TRUE(anyChanged);
 
   layers.setField(nullptr, kStop, {}, {});
   EXPECT_EQ(layers.constraintArrowCount(), 0);

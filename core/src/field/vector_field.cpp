@@ -9,17 +9,10 @@
 namespace hf {
 
 Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling) const {
-  const Eigen::Vector3d q = (p - grid.origin) / grid.cell;
-  const int i = static_cast<int>(std::floor(q.x()));
-  const int j = static_cast<int>(std::floor(q.y()));
-  const int k = static_cast<int>(std::floor(q.z()));
-  if (i < 0 || j < 0 || k < 0 || i >= grid.dims[0] || j >= grid.dims[1] || k >= grid.dims[2]) {
-    return Eigen::Vector3d::Zero();
-  }
-  // On the far faces of the grid the cell is the last one.
-  const int i0 = std::min(i, grid.dims[0] - 2), j0 = std::min(j, grid.dims[1] - 2),
-            k0 = std::min(k, grid.dims[2] - 2);
-  const double fx = q.x() - i0, fy = q.y() - j0, fz = q.z() - k0;
+  const auto at = grid.locate(p);
+  if (!at) return Eigen::Vector3d::Zero();
+  const auto [i0, j0, k0] = at->corner;
+  const double fx = at->fraction.x(), fy = at->fraction.y(), fz = at->fraction.z();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weights = 0.0;
   for (int c = 0; c < 8; ++c) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/geometry/grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -35,6 +36,18 @@ Grid Grid::covering(const Box3& box, double cell, double padding, std::int64_t m
       cell * Eigen::Vector3d(grid.dims[0] - 1, grid.dims[1] - 1, grid.dims[2] - 1);
   grid.origin = lo - 0.5 * (span - size);
   return grid;
+}
+
+std::optional<Grid::CellLocation> Grid::locate(const Eigen::Vector3d& p) const noexcept {
+  const Eigen::Vector3d q = (p - origin) / cell;
+  CellLocation at;
+  for (int a = 0; a < 3; ++a) {
+    const auto axis = static_cast<std::size_t>(a);
+    if (!(q[a] >= 0.0) || q[a] > dims[axis] - 1) return std::nullopt;
+    at.corner[axis] = std::min(static_cast<int>(q[a]), dims[axis] - 2);
+    at.fraction[a] = q[a] - at.corner[axis];
+  }
+  return at;
 }
 
 bool Grid::contains(const Eigen::Vector3d& p) const noexcept {

@@ -200,16 +200,13 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
 }
 
 SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
-  const int i = static_cast<int>(std::floor(q.x()));
-  const int j = static_cast<int>(std::floor(q.y()));
-  const int k = static_cast<int>(std::floor(q.z()));
-  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
-      k >= grid_.dims[2] - 1) {
+  const auto at = grid_.locate(p);
+  if (!at) {
     const ClosestPoint h = head_->closestHeadPoint(p);
     return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
   }
-  const double fx = q.x() - i, fy = q.y() - j, fz = q.z() - k;
+  const auto [i, j, k] = at->corner;
+  const double fx = at->fraction.x(), fy = at->fraction.y(), fz = at->fraction.z();
   double d = 0.0;
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   for (int c = 0; c < 8; ++c) {
@@ -224,15 +221,10 @@ SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
 }
 
 double HeadSamples::distance(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
-  const int i = static_cast<int>(std::floor(q.x()));
-  const int j = static_cast<int>(std::floor(q.y()));
-  const int k = static_cast<int>(std::floor(q.z()));
-  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
-      k >= grid_.dims[2] - 1) {
-    return head_->signedDistance(p);
-  }
-  const double fx = q.x() - i, fy = q.y() - j, fz = q.z() - k;
+  const auto at = grid_.locate(p);
+  if (!at) return head_->signedDistance(p);
+  const auto [i, j, k] = at->corner;
+  const double fx = at->fraction.x(), fy = at->fraction.y(), fz = at->fraction.z();
   const std::size_t nx = static_cast<std::size_t>(grid_.dims[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(grid_.dims[1]);
   const float* d = headDistance_.data() + grid_.index(i, j, k);
@@ -245,15 +237,12 @@ double HeadSamples::distance(const Eigen::Vector3d& p) const {
 }
 
 SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d q = (p - grid_.origin) / grid_.cell;
-  const int i = static_cast<int>(std::floor(q.x()));
-  const int j = static_cast<int>(std::floor(q.y()));
-  const int k = static_cast<int>(std::floor(q.z()));
+  const auto at = grid_.locate(p);
   ClosestPoint h;
-  if (i < 0 || j < 0 || k < 0 || i >= grid_.dims[0] - 1 || j >= grid_.dims[1] - 1 ||
-      k >= grid_.dims[2] - 1) {
+  if (!at) {
     h = head_->closestHeadPoint(p);
   } else {
+    const auto [i, j, k] = at->corner;
     // The nearest face of p is, but for rare cases, the nearest face of one of its cell's
     // corners or a face sharing an edge with one: an exact distance for a few dozen
     // point-triangle tests instead of a tree traversal.

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/io/mesh_io.h"
 
+#include "hf/io/document_io.h"
+
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cctype>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -228,35 +228,6 @@ void appendNumber(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
-/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so readers
-/// never see a half-written file.
-Expected<void> writeAtomically(const std::filesystem::path& path, const std::string& bytes) {
-  static std::atomic<unsigned> counter{0};
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  std::filesystem::path temp = path;
-  temp += ".tmp-" + std::to_string(stamp) + "-" + std::to_string(counter++);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return makeError(ErrorCode::WriteFailed, path.string() + ": cannot create file");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      return makeError(ErrorCode::WriteFailed, path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    return makeError(ErrorCode::WriteFailed, path.string() + ": " + ec.message());
-  }
-  return {};
-}
-
 }  // namespace
 
 Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale) {
@@ -343,7 +314,7 @@ Expected<void> writeObjMesh(const TriangleMesh& mesh, const std::filesystem::pat
              std::to_string(t[2] + 1) + '\n';
     }
   }
-  return writeAtomically(path, out);
+  return writeFileAtomically(path, out);
 }
 
 }  // namespace hf

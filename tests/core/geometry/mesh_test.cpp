@@ -45,6 +45,25 @@ TEST(Grid, CoveringPadsAndCentresTheBox) {
   EXPECT_EQ(ijk[2], 5);
 }
 
+TEST(Grid, LocateFindsTheCellAndFraction) {
+  Box3 box;
+  box.extend(Eigen::Vector3d(0, 0, 0));
+  box.extend(Eigen::Vector3d(1, 1, 1));
+  const Grid grid = Grid::covering(box, 0.25, 0.0);
+  const auto at = grid.locate(grid.position(1, 2, 3) + Eigen::Vector3d(0.1, 0.2, 0.3) * grid.cell);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_EQ(at->corner, (std::array<int, 3>{1, 2, 3}));
+  EXPECT_NEAR(at->fraction.x(), 0.1, kTol);
+  EXPECT_NEAR(at->fraction.z(), 0.3, kTol);
+  // The far corner belongs to the last cell; beyond it there is no cell.
+  const auto last = grid.locate(grid.extent());
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(last->corner[0], grid.dims[0] - 2);
+  EXPECT_NEAR(last->fraction.x(), 1.0, kTol);
+  EXPECT_FALSE(grid.locate(grid.extent() + Eigen::Vector3d(1e-6, 0, 0)).has_value());
+  EXPECT_FALSE(grid.locate(grid.origin - Eigen::Vector3d(0, 1e-6, 0)).has_value());
+}
+
 TEST(Grid, AbsurdSizesAreRejected) {
   Box3 box;
   box.extend(Eigen::Vector3d(0, 0, 0));

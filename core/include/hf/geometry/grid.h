@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "hf/geometry/mesh.h"
 
@@ -48,6 +49,15 @@ struct Grid {
   }
   /// \brief Whether `p` lies in the closed box spanned by the nodes.
   bool contains(const Eigen::Vector3d& p) const noexcept;
+
+  /// \brief The cell holding `p`: its lowest corner node and p's fractional position in it.
+  struct CellLocation {
+    std::array<int, 3> corner{0, 0, 0};
+    Eigen::Vector3d fraction = Eigen::Vector3d::Zero();  ///< each in [0, 1]
+  };
+  /// \brief The cell whose eight corner nodes surround `p`, or nullopt outside the grid. Points
+  /// on the far faces belong to the last cell.
+  std::optional<CellLocation> locate(const Eigen::Vector3d& p) const noexcept;
 
   bool operator==(const Grid& other) const {
     return origin == other.origin && cell == other.cell && dims == other.dims;
