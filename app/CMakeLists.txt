@@ -12,3 +12,20 @@ if(HF_BUILD_WIDGETS)
   target_compile_definitions(hairflow PRIVATE HF_HAVE_WIDGETS)
   vtk_module_autoinit(TARGETS hairflow MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
 endif()
+
+# The GUI: a library of the window, its commands and the pipeline runner (so QtTest can drive
+# the real window), and a thin executable.
+if(HF_BUILD_APP)
+  add_library(hf_app_lib STATIC
+    main_window.cpp main_window.h
+    commands.cpp commands.h
+    pipeline_runner.cpp pipeline_runner.h)
+  target_include_directories(hf_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(hf_app_lib PUBLIC hf::widgets hf::core hf_cli Qt5::Widgets Qt5::Concurrent PRIVATE hf_warnings)
+  target_compile_features(hf_app_lib PUBLIC cxx_std_20)
+  set_target_properties(hf_app_lib PROPERTIES AUTOMOC ON AUTOUIC ON AUTORCC ON)
+
+  add_executable(hairflow-gui main.cpp)
+  target_link_libraries(hairflow-gui PRIVATE hf_app_lib hf_warnings)
+  vtk_module_autoinit(TARGETS hairflow-gui hf_app_lib MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
+endif()

@@ -140,6 +140,12 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
                 << " strands, " << all.pointCount() << " nodes";
       for (const auto& [path, format] : targets) std::cout << "; wrote " << path.string();
       std::cout << '\n';
+      if (result->masters->pointCount() == result->masters->strandCount()) {
+        std::cerr << "hairflow: note: every master stopped at its root"
+                  << (used.curves.empty() ? " because the document has no curves (the field is empty)"
+                                          : " (the field is weaker than growth.stop at every root)")
+                  << '\n';
+      }
       return 0;
     }
     if (*renderCmd) {

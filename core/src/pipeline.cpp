@@ -15,6 +15,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// The largest field grid a document may ask for (about 0.6 GB of samples and field).
+constexpr std::int64_t kMaxGridNodes = 8LL * 1024 * 1024;
+
 double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -116,9 +119,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   if (!c.samples || !(c.gridSpec == doc.grid)) {
     Grid grid;
     try {
-      grid = Grid::covering(c.head->scalpBounds(), doc.grid.cell, doc.grid.padding, 16LL * 1024 * 1024);
+      grid = Grid::covering(c.head->scalpBounds(), doc.grid.cell, doc.grid.padding, kMaxGridNodes);
     } catch (const InvalidInput& e) {
-      return makeError(ErrorCode::BadParameter, std::string("grid: ") + e.what());
+      return makeError(ErrorCode::BadParameter, std::string("grid.cell: ") + e.what());
     }
     timed(Stage::Samples, [&] { c.samples = std::make_shared<const HeadSamples>(c.head, grid); });
     c.gridSpec = doc.grid;

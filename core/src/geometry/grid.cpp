@@ -27,7 +27,7 @@ Grid Grid::covering(const Box3& box, double cell, double padding, std::int64_t m
     total *= grid.dims[static_cast<std::size_t>(a)];
   }
   if (total > maxNodes) {
-    throw InvalidInput("grid of " + std::to_string(grid.dims[0]) + "x" + std::to_string(grid.dims[1]) +
+    throw InvalidInput("a grid of " + std::to_string(grid.dims[0]) + "x" + std::to_string(grid.dims[1]) +
                        "x" + std::to_string(grid.dims[2]) + " nodes exceeds the limit of " +
                        std::to_string(maxNodes) + " nodes: use a larger cell");
   }

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pipeline_runner.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <atomic>
+#include <chrono>
+#include <new>
+#include <utility>
+
+#include "hf/exception.h"
+
+namespace hf::app {
+
+/// The job's progress sink: core's stages report a fraction and poll the cancel flag.
+class PipelineRunner::Sink : public ProgressSink {
+ public:
+  void progress(double fraction) override { fraction_.store(fraction, std::memory_order_relaxed); }
+  double fraction() const noexcept { return fraction_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<double> fraction_{0.0};
+};
+
+PipelineRunner::PipelineRunner(QObject* parent)
+    : QObject(parent), pipeline_(std::make_unique<Pipeline>()) {
+  qRegisterMetaType<std::shared_ptr<const hf::PipelineResult>>();
+  qRegisterMetaType<hf::HairstyleDocument>();
+  connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &PipelineRunner::onJobDone);
+}
+
+PipelineRunner::~PipelineRunner() {
+  pending_.reset();
+  if (sink_) sink_->cancel();
+  watcher_.waitForFinished();
+}
+
+void PipelineRunner::submit(const HairstyleDocument& document, const std::filesystem::path& baseDir) {
+  Job job{document, baseDir};
+  if (running_) {
+    pending_ = std::move(job);
+    userCancelled_ = false;
+    if (sink_) sink_->cancel();
+    return;
+  }
+  start(std::move(job));
+}
+
+void PipelineRunner::cancel() {
+  if (!running_) return;
+  pending_.reset();
+  userCancelled_ = true;
+  if (sink_) sink_->cancel();
+}
+
+double PipelineRunner::progress() const noexcept { return sink_ ? sink_->fraction() : 0.0; }
+
+qint64 PipelineRunner::elapsedMilliseconds() const {
+  return running_ && clock_.isValid() ? clock_.elapsed() : 0;
+}
+
+void PipelineRunner::start(Job job) {
+  sink_ = std::make_shared<Sink>();
+  userCancelled_ = false;
+  const bool wasRunning = running_;
+  running_ = true;
+  clock_.start();
+  Pipeline* pipeline = pipeline_.get();
+  watcher_.setFuture(QtConcurrent::run([pipeline, sink = sink_, job = std::move(job)]() {
+    Outcome out;
+    out.document = job.document;
+    const auto begin = std::chrono::steady_clock::now();
+    // The one place (with the command executor) where core's exceptions are caught.
+    try {
+      auto result = pipeline->run(job.document, job.baseDir, sink.get());
+      if (result) {
+        out.result = std::make_shared<const PipelineResult>(std::move(*result));
+      } else {
+        out.error = result.error().message;
+      }
+    } catch (const Cancelled&) {
+      out.wasCancelled = true;
+    } catch (const Exception& e) {
+      out.error = e.what();
+    } catch (const std::bad_alloc&) {
+      out.error = "out of memory: lower wisps.count, wisps.strands or the grid resolution";
+    } catch (const std::exception& e) {
+      out.error = std::string("internal error: ") + e.what();
+    }
+    out.wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return out;
+  }));
+  emit started();
+  if (!wasRunning) emit busyChanged(true);
+}
+
+void PipelineRunner::onJobDone() {
+  const Outcome out = watcher_.result();
+  const bool superseded = pending_.has_value();
+  // A superseded job's result is still newer than what is on screen; its failures are not
+  // reported because the queued document may already fix them.
+  if (out.result) emit resultReady(out.result, out.document, out.wallSeconds);
+  if (superseded) {
+    Job next = std::move(*pending_);
+    pending_.reset();
+    start(std::move(next));
+    return;
+  }
+  running_ = false;
+  sink_.reset();
+  if (out.error) emit failed(QString::fromStdString(*out.error));
+  if (out.wasCancelled && userCancelled_) emit cancelled();
+  userCancelled_ = false;
+  emit busyChanged(false);
+  emit finished(out.result != nullptr);
+}
+
+}  // namespace hf::app
