@@ -127,6 +127,9 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
       HairstyleDocument used;
       auto result = runDocument(document, overrides, &used);
       if (!result) return fail(document + ": " + result.error().message);
+      for (const auto& edit : *result->editReports) {
+        if (!edit.applied) std::cerr << "hairflow: warning: " << edit.message << " (edit skipped)\n";
+      }
       const StrandSet all = result->allStrands();
       for (const auto& [path, format] : targets) {
         const auto written = format == ExportFormat::Vti ? writeField(*result->field, path) : writeStrands(all, path);

@@ -11,6 +11,7 @@
 #include "hf/geometry/head_samples.h"
 #include "hf/geometry/mannequin.h"
 #include "hf/io/mesh_io.h"
+#include "hf/pipeline.h"
 #include "hf/strands/growth.h"
 #include "hf/strands/members.h"
 #include "hf/strands/wisp_regions.h"
@@ -203,6 +204,40 @@ void pipeline(benchmark::State& state) {
   }
 }
 
+/// One wisp edit on a cached 100 x 100 hairstyle: the pipeline re-runs only the edit stage
+/// (edited masters, the touched wisps' members, the splice). Alternates two drags so every
+/// iteration recomputes.
+void editUpdate(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  HairstyleDocument doc = f.doc;
+  doc.head.mesh = state.range(0) == kMannequin ? "" : test::sharedHead("lps_head.obj").string();
+  doc.grid.cell = f.samples->grid().cell;
+  Pipeline pipeline;
+  if (!pipeline.run(doc, ".")) state.SkipWithError("pipeline failed");
+  WispEdit drag;
+  drag.type = static_cast<EditType>(state.range(1));
+  drag.wisps = {10, 11, 12};
+  drag.node = 8;
+  drag.translation = Eigen::Vector3d(0.01, 0.0, 0.0);
+  if (drag.type == EditType::Cut) {
+    drag.stroke.camera.position = Eigen::Vector3d(1.0, 0.2, 0.0);
+    drag.stroke.camera.focalPoint = Eigen::Vector3d(0.0, 0.2, 0.0);
+    drag.stroke.points = {{0, 300}, {800, 300}};
+  }
+  int flip = 0;
+  for (auto _ : state) {
+    drag.translation.x() = (flip++ % 2) ? 0.01 : 0.012;
+    if (drag.type == EditType::Cut) drag.stroke.points[1].y() = (flip % 2) ? 300 : 301;
+    doc.edits = {drag};
+    const auto r = pipeline.run(doc, ".");
+    if (!r || !r->editReports->front().applied) {
+      state.SkipWithError("the edit did not apply");
+      break;
+    }
+    benchmark::DoNotOptimize(r->members->points.data());
+  }
+}
+
 void headArgs(benchmark::internal::Benchmark* b) { b->ArgNames({"head"})->Arg(kMannequin)->Arg(kLps); }
 void sizeArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"head", "wisps"});
@@ -219,6 +254,11 @@ BENCHMARK(masters)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(members)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(strands)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(pipeline)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(editUpdate)
+    ->ArgNames({"head", "edit"})
+    ->Args({kMannequin, static_cast<int>(EditType::Drag)})
+    ->Args({kMannequin, static_cast<int>(EditType::Cut)})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

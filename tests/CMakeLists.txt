@@ -18,6 +18,7 @@ add_executable(hf_core_tests
   core/strands/growth_test.cpp
   core/strands/members_test.cpp
   core/strands/curl_test.cpp
+  core/strands/edits_test.cpp
   core/pipeline_test.cpp
 )
 target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

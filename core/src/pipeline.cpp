@@ -8,6 +8,7 @@
 #include "hf/io/head_io.h"
 #include "hf/strands/curl.h"
 #include "hf/strands/growth.h"
+#include "hf/strands/edits.h"
 #include "hf/strands/members.h"
 
 namespace hf {
@@ -39,6 +40,7 @@ const char* stageName(Stage stage) {
     case Stage::Regions: return "regions";
     case Stage::Masters: return "masters";
     case Stage::Members: return "members";
+    case Stage::Edits: return "edits";
     case Stage::Count: break;
   }
   return "unknown";
@@ -81,7 +83,13 @@ struct Pipeline::Cache {
 
   WispSpec wisps;
   std::uint64_t seed = 0;
+  std::shared_ptr<const StrandSet> baseMembers;  // members of the unedited masters
+
+  std::vector<WispEdit> edits;
+  std::shared_ptr<const StrandSet> editedMasters;
   std::shared_ptr<const StrandSet> members;
+  std::shared_ptr<const std::vector<EditReport>> editReports;
+  std::shared_ptr<const std::vector<bool>> edited;
 };
 
 Expected<void> Pipeline::validate(const HairstyleDocument& document) {
@@ -236,25 +244,63 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     });
     c.growth = doc.growth;
     c.sampling = doc.field.sampling;
-    c.members.reset();
+    c.baseMembers.reset();
   }
   r.grownMasters = c.grownMasters;
   r.masters = c.masters;
   r.curlOwner = c.curlOwner;
   checkCancel();
 
-  if (!c.members || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
+  MemberOptions memberOptions;
+  memberOptions.lengthSpread = doc.wisps.lengthSpread;
+  memberOptions.deviation = doc.wisps.deviation;
+  memberOptions.twistDegrees = doc.wisps.twist;
+  memberOptions.seed = doc.seed;
+  if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
     timed(Stage::Members, [&] {
-      MemberOptions options;
-      options.lengthSpread = doc.wisps.lengthSpread;
-      options.deviation = doc.wisps.deviation;
-      options.twistDegrees = doc.wisps.twist;
-      options.seed = doc.seed;
-      c.members = std::make_shared<const StrandSet>(buildMembers(*c.masters, *c.regions, *c.samples, options, progress));
+      c.baseMembers = std::make_shared<const StrandSet>(
+          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress));
     });
     c.wisps = doc.wisps;
     c.seed = doc.seed;
+    c.members.reset();
   }
+  checkCancel();
+
+  // The edit list (§2.2), replayed on the masters; only touched wisps get new members.
+  if (!c.members || c.edits != doc.edits) {
+    timed(Stage::Edits, [&] {
+      if (doc.edits.empty()) {
+        c.editedMasters = c.masters;
+        c.members = c.baseMembers;
+        c.editReports = std::make_shared<const std::vector<EditReport>>();
+        c.edited = std::make_shared<const std::vector<bool>>(c.masters->strandCount(), false);
+        return;
+      }
+      EditContext context;
+      context.samples = c.samples.get();
+      context.regions = c.regions.get();
+      context.grow.step = doc.growth.step;
+      context.grow.stop = doc.growth.stop;
+      context.grow.maxNodes = doc.growth.maxNodes;
+      context.grow.sampling = doc.field.sampling;
+      context.field = doc.field;
+      context.sigma = doc.field.sigma;
+      context.upTarget = c.head->scalpCentroid();
+      EditResult edited = applyEdits(*c.masters, doc.edits, context);
+      auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
+      const StrandSet rebuilt = buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched);
+      c.members = std::make_shared<const StrandSet>(
+          spliceMembers(*c.baseMembers, rebuilt, edited.touched, masters->strandCount()));
+      c.editedMasters = std::move(masters);
+      c.editReports = std::make_shared<const std::vector<EditReport>>(std::move(edited.reports));
+      c.edited = std::make_shared<const std::vector<bool>>(std::move(edited.touched));
+    });
+    c.edits = doc.edits;
+  }
+  r.masters = c.editedMasters;
+  r.editReports = c.editReports;
+  r.edited = c.edited;
   r.members = c.members;
   return r;
 }

@@ -172,7 +172,8 @@ TEST(FieldLayers, StartsHiddenAndEmpty) {
 
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   layers.attach(renderer);
-  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 5);  // 4 actors and the colour bar
+  // Constraints, glyphs, the slice outline, weak nodes, streamlines and the colour bar.
+  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 6);
   EXPECT_EQ(visibleProps(renderer), 0);
 }
 
@@ -399,6 +400,11 @@ TEST(FieldLayers, LayerTogglesShowTheirActors) {
   auto other = vtkSmartPointer<vtkRenderer>::New();
   layers.attach(other);
   EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 0);
-  EXPECT_EQ(other->GetViewProps()->GetNumberOfItems(), 5);
+  EXPECT_EQ(other->GetViewProps()->GetNumberOfItems(), 6);
   EXPECT_EQ(visibleProps(other), shown - 1);
+
+  // Slice glyphs come with the slice plane's outline.
+  layers.setLayerVisible(FieldLayer::Glyphs, true);
+  layers.setGlyphMode(GlyphMode::Slice);
+  EXPECT_EQ(visibleProps(other), shown + 1);
 }

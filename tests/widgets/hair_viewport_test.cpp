@@ -1,1 +1,723 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// HairViewport tests drive a shown viewport with mouse events delivered through Qt's window
+// system layer (so moves carry the held button, as real ones do). They need an X display (ctest
+// runs under xvfb-run) and skip without one. The HairScene tests here cover what the viewport
+// added to the scene (colouring, regions, curve highlight) and need no OpenGL context.
+
+// Before QtTest: route QTest's widget mouse events through QWindow, so mouse moves carry the
+// buttons held since QTest::mousePress instead of moving the system cursor.
+#define QTEST_QPA_MOUSE_HANDLING
+
+#include "hf/widgets/hair_viewport.h"
+
+#include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCamera.h>
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkIntArray.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hf/constraints/curve_geometry.h"
+#include "hf/widgets/virtual_display.h"
+#include "support/builders.h"
+#include "widgets/tiny_result.h"
+
+namespace {
+
+using hf::widgets::Layer;
+using hf::widgets::StrandColoring;
+using hf::widgets::Tool;
+using Viewport = hf::widgets::HairViewport;
+
+constexpr double kRayTolerance = 1e-6;    // unit direction difference
+constexpr double kOnSurface = 1e-6;       // metres
+constexpr double kColourTolerance = 1.5 / 255.0;
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+
+Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+/// The process's QApplication, made on first use with VTK's surface format set beforehand.
+/// Never destroyed: tearing Qt down in static destruction, after VTK, gains nothing.
+QApplication& application() {
+  if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance())) return *app;
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  static int argc = 1;
+  static char name[] = "hf_widgets_tests";
+  static char* argv[] = {name, nullptr};
+  static auto* app = new QApplication(argc, argv);
+  return *app;
+}
+
+/// A small pipeline run (20 wisps of 5 strands from one falling curve), shared by the tests.
+struct Fixture {
+  hf::HairstyleDocument document;
+  std::shared_ptr<const hf::PipelineResult> result;
+};
+
+const Fixture& pipelineFixture() {
+  static const Fixture fixture = [] {
+    Fixture f;
+    f.document =
+        hf::test::documentWith({hf::test::fallingCurve(*hf::test::mannequinHeadModel(), 0)}, 20, 5);
+    hf::Pipeline pipeline;
+    auto run = pipeline.run(f.document, hf::test::dataPath("styles"));
+    if (run) f.result = std::make_shared<const hf::PipelineResult>(std::move(*run));
+    return f;
+  }();
+  return fixture;
+}
+
+/// Every stroke (and ponytail circle) the viewport emits.
+struct StrokeLog {
+  struct Entry {
+    hf::CurveType type;
+    hf::Stroke stroke;
+    std::optional<hf::Stroke> circle;
+  };
+  std::vector<Entry> entries;
+  std::vector<QString> messages;
+
+  explicit StrokeLog(Viewport& viewport) {
+    QObject::connect(&viewport, &Viewport::strokeDrawn,
+                     [this](hf::CurveType type, const hf::Stroke& stroke,
+                            const std::optional<hf::Stroke>& circle) {
+                       entries.push_back({type, stroke, circle});
+                     });
+    QObject::connect(&viewport, &Viewport::statusMessage,
+                     [this](const QString& message) { messages.push_back(message); });
+  }
+};
+
+class HairViewport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!hf::widgets::hasReachableDisplay()) GTEST_SKIP() << "no X display";
+    application();
+    const Fixture& fixture = pipelineFixture();
+    ASSERT_NE(fixture.result, nullptr) << "the pipeline failed on the test document";
+    result_ = fixture.result;
+    viewport_ = std::make_unique<Viewport>();
+    viewport_->resize(kWidth, kHeight);
+    viewport_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(viewport_.get()));
+    viewport_->showResult(result_, fixture.document);
+    ASSERT_EQ(viewport_->width(), kWidth);
+    ASSERT_EQ(viewport_->height(), kHeight);
+  }
+
+  void TearDown() override { viewport_.reset(); }
+
+  const hf::HeadModel& head() const { return *result_->head; }
+
+  /// A pixel whose eye ray meets the scalp, near the projection of the scalp's centroid.
+  QPoint scalpPixel() const {
+    const hf::Camera camera = viewport_->camera();
+    const Eigen::Vector2d aim = hf::projectToPixel(camera, head().scalpCentroid());
+    std::optional<QPoint> best;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (int y = 10; y < kHeight - 10; y += 10) {
+      for (int x = 10; x < kWidth - 10; x += 10) {
+        const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(x, y));
+        if (!head().scalpRayHit(origin, direction)) continue;
+        const double d = (Eigen::Vector2d(x, y) - aim).norm();
+        if (d < bestDistance) {
+          bestDistance = d;
+          best = QPoint(x, y);
+        }
+      }
+    }
+    EXPECT_TRUE(best.has_value()) << "no pixel sees the scalp";
+    return best.value_or(QPoint(kWidth / 2, kHeight / 4));
+  }
+
+  /// Presses at `points.front()`, moves through the rest and releases at the last point.
+  void drag(const std::vector<QPoint>& points) {
+    QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, points.front());
+    for (std::size_t i = 1; i < points.size(); ++i) QTest::mouseMove(viewport_.get(), points[i]);
+    QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, points.back());
+  }
+
+  /// `count` points from `start`, `step` apart.
+  static std::vector<QPoint> line(QPoint start, QPoint step, int count) {
+    std::vector<QPoint> points;
+    for (int i = 0; i < count; ++i) points.push_back(start + i * step);
+    return points;
+  }
+
+  void hideScene() {
+    for (Layer layer : {Layer::Head, Layer::Scalp, Layer::Masters, Layer::Members, Layer::Curves}) {
+      viewport_->scene().setLayerVisible(layer, false);
+    }
+  }
+
+  /// The pixel nearest to where `camera()` sees `p`.
+  QPoint pixelOf(const Eigen::Vector3d& p) const {
+    const Eigen::Vector2d px = hf::projectToPixel(viewport_->camera(), p);
+    return QPoint(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+  }
+
+  std::shared_ptr<const hf::PipelineResult> result_;
+  std::unique_ptr<Viewport> viewport_;
+};
+
+/// A camera the tests can compare field by field.
+void expectSameCamera(const hf::Camera& a, const hf::Camera& b) {
+  EXPECT_NEAR((a.position - b.position).norm(), 0.0, kOnSurface);
+  EXPECT_NEAR((a.focalPoint - b.focalPoint).norm(), 0.0, kOnSurface);
+  EXPECT_NEAR((a.viewUp - b.viewUp).norm(), 0.0, kRayTolerance);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+}
+
+}  // namespace
+
+// === Viewport
+
+TEST_F(HairViewport, StraightStrokeFromTheScalpEmitsItsSamplesAndCamera) {
+  StrokeLog log(*viewport_);
+  viewport_->setTool(Tool::Straight);
+  const QPoint start = scalpPixel();
+  const auto points = line(start, QPoint(3, 9), 8);
+  const hf::Camera before = viewport_->camera();
+  drag(points);
+
+  ASSERT_EQ(log.entries.size(), 1U);
+  const auto& entry = log.entries.front();
+  EXPECT_EQ(entry.type, hf::CurveType::Straight);
+  EXPECT_FALSE(entry.circle.has_value());
+  ASSERT_EQ(entry.stroke.points.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(entry.stroke.points[i], Eigen::Vector2d(points[i].x(), points[i].y()));
+  }
+  EXPECT_EQ(entry.stroke.camera, viewport_->camera());
+  expectSameCamera(entry.stroke.camera, before);  // sketching never moved the camera
+  EXPECT_EQ(entry.stroke.camera.width, kWidth);
+  EXPECT_EQ(entry.stroke.camera.height, kHeight);
+
+  const auto curve = hf::unprojectStroke(entry.stroke, head());
+  ASSERT_TRUE(curve.has_value()) << curve.error().message;
+  EXPECT_LT(head().closestScalpPoint(curve->front()).distance, kOnSurface);
+  EXPECT_FALSE(viewport_->sketching());
+}
+
+TEST_F(HairViewport, StrokeIsDrawnOverTheSceneWhileTheButtonIsHeld) {
+  viewport_->setTool(Tool::Curl);
+  const QPoint start(kWidth / 4, kHeight / 2);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, start);
+  for (int i = 1; i <= 10; ++i) QTest::mouseMove(viewport_.get(), start + QPoint(10 * i, 0));
+  EXPECT_TRUE(viewport_->sketching());
+  const QImage frame = viewport_->grabFrame();
+  // The middle of the stroke, in the curl curve's yellow.
+  const QColor colour = frame.pixelColor(start.x() + 50, start.y());
+  const auto yellow = hf::widgets::HairSceneStyle{}.curlCurve;
+  EXPECT_NEAR(colour.redF(), yellow[0], 0.1);
+  EXPECT_NEAR(colour.greenF(), yellow[1], 0.1);
+  EXPECT_NEAR(colour.blueF(), yellow[2], 0.1);
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(100, 0));
+  const QColor after = viewport_->grabFrame().pixelColor(start.x() + 50, start.y());
+  EXPECT_GT(std::abs(after.blueF() - colour.blueF()) + std::abs(after.redF() - colour.redF()),
+            0.1);  // the stroke is gone once emitted
+}
+
+TEST_F(HairViewport, ClickWithoutDraggingIsIgnored) {
+  StrokeLog log(*viewport_);
+  viewport_->setTool(Tool::Straight);
+  const QPoint start = scalpPixel();
+  drag({start, start});
+  EXPECT_TRUE(log.entries.empty());
+  ASSERT_FALSE(log.messages.empty());
+  EXPECT_TRUE(log.messages.back().contains("ignored"));
+}
+
+TEST_F(HairViewport, PonytailNeedsTheCircleThenTheTail) {
+  StrokeLog log(*viewport_);
+  viewport_->setTool(Tool::Ponytail);
+  const QPoint centre = scalpPixel();
+  std::vector<QPoint> circle;
+  for (int i = 0; i < 12; ++i) {
+    const double a = 2.0 * M_PI * i / 12.0;
+    circle.push_back(centre + QPoint(static_cast<int>(std::lround(20.0 * std::cos(a))),
+                                     static_cast<int>(std::lround(12.0 * std::sin(a)))));
+  }
+  drag(circle);
+  EXPECT_TRUE(log.entries.empty());
+  EXPECT_TRUE(viewport_->ponytailPending());
+  ASSERT_FALSE(log.messages.empty());
+  EXPECT_TRUE(log.messages.back().contains("tail"));
+
+  const auto tail = line(centre, QPoint(0, 10), 6);
+  drag(tail);
+  ASSERT_EQ(log.entries.size(), 1U);
+  const auto& entry = log.entries.front();
+  EXPECT_EQ(entry.type, hf::CurveType::Ponytail);
+  EXPECT_EQ(entry.stroke.points.size(), tail.size());
+  ASSERT_TRUE(entry.circle.has_value());
+  EXPECT_EQ(entry.circle->points.size(), circle.size());
+  EXPECT_EQ(entry.circle->points.front(), Eigen::Vector2d(circle.front().x(), circle.front().y()));
+  EXPECT_EQ(entry.circle->camera, entry.stroke.camera);
+  EXPECT_TRUE(hf::projectStrokeOnScalp(*entry.circle, head()).has_value());
+  EXPECT_FALSE(viewport_->ponytailPending());
+}
+
+TEST_F(HairViewport, EscapeOrAnotherToolCancelsAHalfDrawnPonytail) {
+  StrokeLog log(*viewport_);
+  viewport_->setTool(Tool::Ponytail);
+  const QPoint centre = scalpPixel();
+  const std::vector<QPoint> circle{centre + QPoint(-15, 0), centre + QPoint(0, -10),
+                                   centre + QPoint(15, 0), centre + QPoint(0, 10)};
+  drag(circle);
+  ASSERT_TRUE(viewport_->ponytailPending());
+  QTest::keyClick(viewport_.get(), Qt::Key_Escape);
+  EXPECT_FALSE(viewport_->ponytailPending());
+  drag(circle);  // a circle again, not a tail
+  EXPECT_TRUE(log.entries.empty());
+  ASSERT_TRUE(viewport_->ponytailPending());
+  viewport_->setTool(Tool::Straight);
+  EXPECT_FALSE(viewport_->ponytailPending());
+  viewport_->setTool(Tool::Ponytail);
+  drag(line(centre, QPoint(0, 10), 6));
+  EXPECT_TRUE(log.entries.empty());
+  EXPECT_TRUE(viewport_->ponytailPending());
+}
+
+TEST_F(HairViewport, LeftDragTurnsTheCameraOnlyInNavigate) {
+  const hf::Camera before = viewport_->camera();
+  viewport_->setTool(Tool::Probe);
+  drag(line(QPoint(200, 200), QPoint(20, 5), 6));
+  expectSameCamera(viewport_->camera(), before);
+  viewport_->setTool(Tool::Navigate);
+  drag(line(QPoint(200, 200), QPoint(20, 5), 6));
+  EXPECT_GT((viewport_->camera().position - before.position).norm(), 1e-3);
+}
+
+TEST_F(HairViewport, CameraMatchesVtkDisplayToWorld) {
+  vtkRenderer* renderer = viewport_->scene().renderer();
+  renderer->GetActiveCamera()->Azimuth(35.0);
+  renderer->GetActiveCamera()->Elevation(20.0);
+  renderer->GetActiveCamera()->OrthogonalizeViewUp();
+  viewport_->renderNow();
+  const hf::Camera camera = viewport_->camera();
+  const int* size = renderer->GetSize();
+  ASSERT_EQ(size[0], kWidth);
+  ASSERT_EQ(size[1], kHeight);
+  for (const Eigen::Vector2d& px : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(123.0, 401.0),
+                                   Eigen::Vector2d(600.5, 37.25)}) {
+    SCOPED_TRACE(testing::Message() << "pixel " << px.transpose());
+    renderer->SetDisplayPoint(px.x(), size[1] - px.y(), 0.0);
+    renderer->DisplayToWorld();
+    double world[4];
+    renderer->GetWorldPoint(world);
+    const Eigen::Vector3d onNearPlane = Eigen::Vector3d(world[0], world[1], world[2]) / world[3];
+    const Eigen::Vector3d vtkDirection = (onNearPlane - camera.position).normalized();
+    const auto [origin, direction] = hf::pixelRay(camera, px);
+    EXPECT_NEAR((origin - camera.position).norm(), 0.0, kOnSurface);
+    EXPECT_NEAR((direction - vtkDirection).norm(), 0.0, kRayTolerance);
+  }
+}
+
+TEST_F(HairViewport, ProbeReportsTheNodeUnderThePointer) {
+  const hf::VectorField& field = *result_->field;
+  std::optional<std::size_t> constrained, filled;
+  for (std::size_t i = 0; i < field.hops.size(); ++i) {
+    if (!constrained && field.constrained[i] != 0) constrained = i;
+    if (!filled && field.hops[i] == 3) filled = i;
+  }
+  ASSERT_TRUE(constrained && filled);
+  hideScene();  // nothing to hit: the probe uses the plane through the focal point
+  std::vector<hf::FieldProbe> probes;
+  QObject::connect(viewport_.get(), &Viewport::probed,
+                   [&](const hf::FieldProbe& probe) { probes.push_back(probe); });
+  viewport_->setTool(Tool::Probe);
+  const auto sampling = pipelineFixture().document.field.sampling;
+  for (const std::size_t node : {*constrained, *filled}) {
+    SCOPED_TRACE(testing::Message() << "node " << node);
+    const auto ijk = field.grid.ijk(static_cast<std::int64_t>(node));
+    const Eigen::Vector3d p = field.grid.position(ijk[0], ijk[1], ijk[2]);
+    // Slide the camera so the node is on the focal plane.
+    vtkCamera* vtk = viewport_->scene().renderer()->GetActiveCamera();
+    const Eigen::Vector3d shift = p - toVector(vtk->GetFocalPoint());
+    const Eigen::Vector3d position = toVector(vtk->GetPosition()) + shift;
+    vtk->SetFocalPoint(p.data());
+    vtk->SetPosition(position.data());
+    viewport_->renderNow();
+
+    probes.clear();
+    QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier, pixelOf(p));
+    ASSERT_EQ(probes.size(), 1U);
+    const hf::FieldProbe& probe = probes.front();
+    const hf::FieldProbe expected = hf::probeField(field, probe.position, sampling);
+    EXPECT_TRUE(probe.insideGrid);
+    EXPECT_EQ(probe.node, static_cast<std::int64_t>(node));
+    EXPECT_EQ(probe.hops, field.hops[node]);
+    EXPECT_EQ(probe.constrained, field.constrained[node] != 0);
+    EXPECT_EQ(probe.curve, field.curve[node]);
+    EXPECT_EQ(probe.node, expected.node);
+    EXPECT_NEAR((probe.vector - expected.vector).norm(), 0.0, 1e-12);
+  }
+}
+
+TEST_F(HairViewport, ProbeOnTheHeadReadsTheFieldAtTheSurface) {
+  viewport_->scene().setLayerVisible(Layer::Members, false);
+  viewport_->scene().setLayerVisible(Layer::Masters, false);
+  viewport_->scene().setLayerVisible(Layer::Curves, false);
+  viewport_->renderNow();
+  const hf::Camera camera = viewport_->camera();
+  const QPoint px(kWidth / 2, kHeight / 2);
+  const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(px.x(), px.y()));
+  const auto hit = head().headRayHit(origin, direction);
+  ASSERT_TRUE(hit.has_value());
+  const hf::FieldProbe probe = viewport_->probeAt(px);
+  EXPECT_LT((probe.position - hit->point).norm(), 1e-3);  // the mesh VTK draws is in floats
+  const hf::FieldProbe expected =
+      hf::probeField(*result_->field, probe.position, pipelineFixture().document.field.sampling);
+  EXPECT_EQ(probe.node, expected.node);
+  EXPECT_EQ(probe.hops, expected.hops);
+}
+
+TEST_F(HairViewport, PickReportsTheStrandUnderThePointer) {
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::StrandSet& members = *result_->members;
+  const hf::StrandSet all = result_->allStrands();
+  const Eigen::Vector3d eye = viewport_->camera().position;
+  // The strand whose middle node is nearest the eye, so nothing else is in front of it.
+  auto nearest = [&](const hf::StrandSet& set) {
+    std::size_t best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < set.strandCount(); ++i) {
+      const double d = (set.begin(i)[set.size(i) / 2] - eye).norm();
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = i;
+      }
+    }
+    return best;
+  };
+  std::vector<hf::widgets::StrandReport> reports;
+  QObject::connect(viewport_.get(), &Viewport::strandPicked,
+                   [&](const hf::widgets::StrandReport& report) { reports.push_back(report); });
+  viewport_->setTool(Tool::Pick);
+
+  viewport_->scene().setLayerVisible(Layer::Members, false);
+  const std::size_t m = nearest(masters);
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier,
+                    pixelOf(masters.begin(m)[masters.size(m) / 2]));
+  ASSERT_EQ(reports.size(), 1U);
+  EXPECT_TRUE(reports[0].master);
+  EXPECT_EQ(reports[0].strand, m);
+  EXPECT_EQ(reports[0].wisp, masters.wisp[m]);
+  EXPECT_EQ(reports[0].nodes, masters.size(m));
+  EXPECT_EQ(reports[0].stop, masters.stop[m]);
+
+  viewport_->scene().setLayerVisible(Layer::Members, true);
+  viewport_->scene().setLayerVisible(Layer::Masters, false);
+  const std::size_t j = nearest(members);
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier,
+                    pixelOf(members.begin(j)[members.size(j) / 2]));
+  ASSERT_EQ(reports.size(), 2U);
+  const auto& member = reports[1];
+  EXPECT_FALSE(member.master);
+  ASSERT_GE(member.strand, masters.strandCount());
+  ASSERT_LT(member.strand, all.strandCount());
+  // Another member may pass through the same pixel; the report must describe the one it names.
+  EXPECT_EQ(member.wisp, all.wisp[member.strand]);
+  EXPECT_EQ(member.nodes, all.size(member.strand));
+  EXPECT_EQ(all.master[member.strand], 0);
+
+  // Empty background: no report, a status message instead.
+  std::vector<QString> messages;
+  QObject::connect(viewport_.get(), &Viewport::statusMessage,
+                   [&](const QString& message) { messages.push_back(message); });
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier, QPoint(5, 5));
+  EXPECT_EQ(reports.size(), 2U);
+  EXPECT_EQ(messages.size(), 1U);
+}
+
+TEST_F(HairViewport, ColoringAndLayerTogglesChangeTheActors) {
+  hf::widgets::HairScene& scene = viewport_->scene();
+  vtkMapper* masters = scene.mastersActor()->GetMapper();
+  vtkMapper* members = scene.membersActor()->GetMapper();
+  viewport_->setStrandColoring(StrandColoring::StopReason);
+  EXPECT_EQ(viewport_->strandColoring(), StrandColoring::StopReason);
+  for (vtkMapper* mapper : {masters, members}) {
+    EXPECT_TRUE(mapper->GetScalarVisibility());
+    EXPECT_EQ(mapper->GetScalarMode(), VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+    EXPECT_STREQ(mapper->GetArrayName(), "stop");
+  }
+  viewport_->setStrandColoring(StrandColoring::Parameter);
+  EXPECT_EQ(members->GetScalarMode(), VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  EXPECT_STREQ(members->GetArrayName(), "s");
+  viewport_->setStrandColoring(StrandColoring::Wisp);
+  EXPECT_FALSE(masters->GetScalarVisibility());
+  EXPECT_STREQ(members->GetArrayName(), "colours");
+
+  ASSERT_EQ(scene.actorCount(Layer::Regions), 1);
+  EXPECT_FALSE(scene.layerVisible(Layer::Regions));
+  scene.setLayerVisible(Layer::Regions, true);
+  viewport_->renderNow();
+  EXPECT_TRUE(scene.layerVisible(Layer::Regions));
+  // A new result keeps the colouring and the layer switches.
+  viewport_->setStrandColoring(StrandColoring::WispFalseColor);
+  viewport_->showResult(result_, pipelineFixture().document);
+  EXPECT_EQ(scene.strandColoring(), StrandColoring::WispFalseColor);
+  EXPECT_STREQ(scene.membersActor()->GetMapper()->GetArrayName(), "wispColours");
+  EXPECT_TRUE(scene.layerVisible(Layer::Regions));
+
+  viewport_->highlightCurve(0);
+  EXPECT_EQ(scene.highlightedCurve(), 0);
+  viewport_->setCurveHidden(0, true);
+  for (vtkActor* actor : scene.curveActors(0)) EXPECT_FALSE(actor->GetVisibility());
+}
+
+TEST_F(HairViewport, EveryRenderReportsItsFrameTime) {
+  std::vector<double> frames;
+  QObject::connect(viewport_.get(), &Viewport::frameRendered,
+                   [&](double milliseconds) { frames.push_back(milliseconds); });
+  viewport_->renderNow();
+  viewport_->renderNow();
+  ASSERT_GE(frames.size(), 2U);
+  for (const double ms : frames) {
+    EXPECT_GT(ms, 0.0);
+    EXPECT_LT(ms, 60000.0);
+  }
+}
+
+TEST_F(HairViewport, GrabFrameIsTheRenderedView) {
+  const QImage frame = viewport_->grabFrame();
+  ASSERT_FALSE(frame.isNull());
+  const double ratio = viewport_->devicePixelRatioF();
+  EXPECT_EQ(frame.width(), static_cast<int>(std::lround(kWidth * ratio)));
+  EXPECT_EQ(frame.height(), static_cast<int>(std::lround(kHeight * ratio)));
+  // The head is drawn in the middle, the background gradient at the corner.
+  const QColor corner = frame.pixelColor(2, 2);
+  const QColor middle = frame.pixelColor(frame.width() / 2, frame.height() / 2);
+  EXPECT_EQ(corner.alpha(), 255);
+  EXPECT_GT(std::abs(corner.redF() - middle.redF()) + std::abs(corner.blueF() - middle.blueF()),
+            0.1);
+}
+
+// === Scene additions (no OpenGL)
+
+TEST(HairScene, StrandColoringPicksTheArrayAndPalette) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  vtkMapper* masters = scene.mastersActor()->GetMapper();
+  vtkMapper* members = scene.membersActor()->GetMapper();
+  EXPECT_EQ(scene.strandColoring(), StrandColoring::Wisp);
+  EXPECT_FALSE(masters->GetScalarVisibility());
+  EXPECT_TRUE(members->GetScalarVisibility());
+  EXPECT_EQ(members->GetColorMode(), VTK_COLOR_MODE_DIRECT_SCALARS);
+  EXPECT_STREQ(members->GetArrayName(), "colours");
+
+  scene.setStrandColoring(StrandColoring::StopReason);
+  for (vtkMapper* mapper : {masters, members}) {
+    EXPECT_TRUE(mapper->GetScalarVisibility());
+    EXPECT_EQ(mapper->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS);
+    EXPECT_STREQ(mapper->GetArrayName(), "stop");
+  }
+  // Every stop code maps to its fixed legend colour.
+  auto* table = vtkLookupTable::SafeDownCast(members->GetLookupTable());
+  ASSERT_NE(table, nullptr);
+  for (int k = 0; k < hf::kStopReasonCount; ++k) {
+    double rgb[3];
+    table->GetColor(k, rgb);
+    const auto expected = hf::widgets::stopReasonColor(static_cast<hf::StopReason>(k));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(rgb[c], expected[c], kColourTolerance);  // bytes
+  }
+
+  scene.setStrandColoring(StrandColoring::Parameter);
+  EXPECT_EQ(members->GetScalarMode(), VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  EXPECT_STREQ(members->GetArrayName(), "s");
+  EXPECT_EQ(members->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS);
+
+  scene.setStrandColoring(StrandColoring::WispFalseColor);
+  EXPECT_EQ(members->GetScalarMode(), VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+  EXPECT_STREQ(masters->GetArrayName(), "wispColours");
+  // Kept across results, on the new actors.
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_STREQ(scene.membersActor()->GetMapper()->GetArrayName(), "wispColours");
+}
+
+TEST(HairScene, PalettesAreFixedAndDistinct) {
+  for (int a = 0; a < hf::kStopReasonCount; ++a) {
+    for (int b = a + 1; b < hf::kStopReasonCount; ++b) {
+      const auto ca = hf::widgets::stopReasonColor(static_cast<hf::StopReason>(a));
+      const auto cb = hf::widgets::stopReasonColor(static_cast<hf::StopReason>(b));
+      EXPECT_GT(std::abs(ca[0] - cb[0]) + std::abs(ca[1] - cb[1]) + std::abs(ca[2] - cb[2]), 0.2);
+    }
+  }
+  for (std::size_t i = 0; i < 100; ++i) {
+    const auto c0 = hf::widgets::categoricalColor(i);
+    const auto c1 = hf::widgets::categoricalColor(i + 1);
+    EXPECT_GT(std::abs(c0[0] - c1[0]) + std::abs(c0[1] - c1[1]) + std::abs(c0[2] - c1[2]), 0.15);
+    for (const double channel : c0) {
+      EXPECT_GE(channel, 0.0);
+      EXPECT_LE(channel, 1.0);
+    }
+  }
+  const auto root = hf::widgets::parameterColor(0.0);
+  const auto tip = hf::widgets::parameterColor(1.0);
+  EXPECT_NEAR(root[0], 0.267, 1e-9);  // viridis ends: dark purple to yellow
+  EXPECT_NEAR(tip[1], 0.906, 1e-9);
+}
+
+TEST(HairScene, MasterTubeCellsNameTheirStrand) {
+  const hf::PipelineResult result = hf::test::tinyResult(12, 8);
+  hf::widgets::HairScene scene;
+  scene.setResult(result);
+  auto* tube = vtkTubeFilter::SafeDownCast(scene.mastersActor()->GetMapper()->GetInputAlgorithm());
+  ASSERT_NE(tube, nullptr);
+  tube->Update();
+  auto* ids = vtkIntArray::SafeDownCast(tube->GetOutput()->GetCellData()->GetArray("strand"));
+  ASSERT_NE(ids, nullptr);
+  EXPECT_GT(ids->GetNumberOfTuples(), static_cast<vtkIdType>(result.masters->strandCount()));
+  std::vector<int> seen(result.masters->strandCount(), 0);
+  for (vtkIdType c = 0; c < ids->GetNumberOfTuples(); ++c) {
+    const int strand = ids->GetValue(c);
+    ASSERT_GE(strand, 0);
+    ASSERT_LT(static_cast<std::size_t>(strand), seen.size());
+    ++seen[static_cast<std::size_t>(strand)];
+  }
+  for (const int count : seen) EXPECT_GT(count, 0);
+  auto* members = vtkDataSet::SafeDownCast(scene.membersActor()->GetMapper()->GetInput());
+  ASSERT_NE(members, nullptr);
+  auto* memberIds = vtkIntArray::SafeDownCast(members->GetCellData()->GetArray("strand"));
+  ASSERT_NE(memberIds, nullptr);
+  for (vtkIdType c = 0; c < memberIds->GetNumberOfTuples(); ++c) {
+    EXPECT_EQ(memberIds->GetValue(c), static_cast<int>(c));
+  }
+}
+
+TEST(HairScene, RegionsLayerColoursTheScalpByNearestMasterRoot) {
+  hf::PipelineResult result = hf::test::tinyResult(12, 8);
+  auto regions = std::make_shared<hf::WispRegions>();
+  for (std::size_t m = 0; m < result.masters->strandCount(); ++m) {
+    regions->centres.push_back(result.masters->begin(m)[0]);
+  }
+  result.regions = regions;
+  hf::widgets::HairScene scene;
+  scene.setResult(result);
+  ASSERT_EQ(scene.actorCount(Layer::Regions), 1);
+  EXPECT_FALSE(scene.layerVisible(Layer::Regions));  // starts hidden
+
+  vtkActor* actor = nullptr;
+  auto* actors = scene.renderer()->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* a = actors->GetNextActor()) {
+    auto* data = vtkDataSet::SafeDownCast(a->GetMapper()->GetInput());
+    if (data != nullptr && data->GetCellData()->GetArray("regions") != nullptr) actor = a;
+  }
+  ASSERT_NE(actor, nullptr);
+  EXPECT_FALSE(actor->GetVisibility());
+  scene.setLayerVisible(Layer::Regions, true);
+  EXPECT_TRUE(actor->GetVisibility());
+  EXPECT_STREQ(actor->GetMapper()->GetArrayName(), "regions");
+
+  auto* data = vtkDataSet::SafeDownCast(actor->GetMapper()->GetInput());
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetArray("regions"));
+  ASSERT_NE(colours, nullptr);
+  ASSERT_GT(data->GetNumberOfCells(), 0);
+  const auto& centres = regions->centres;
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); c += 7) {
+    vtkPoints* corners = data->GetCell(c)->GetPoints();
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (vtkIdType k = 0; k < corners->GetNumberOfPoints(); ++k) {
+      centroid += toVector(corners->GetPoint(k));
+    }
+    centroid /= static_cast<double>(corners->GetNumberOfPoints());
+    std::vector<double> distance;
+    for (const auto& centre : centres) distance.push_back((centre - centroid).norm());
+    const auto order = std::min_element(distance.begin(), distance.end()) - distance.begin();
+    auto sorted = distance;
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted[1] - sorted[0] < 1e-4) continue;  // too near a boundary to judge in floats
+    const auto expected = hf::widgets::categoricalColor(static_cast<std::size_t>(order));
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(colours->GetComponent(c, k) / 255.0, expected[static_cast<std::size_t>(k)],
+                  kColourTolerance);
+    }
+  }
+
+  // Results without regions have no region actor.
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_EQ(scene.actorCount(Layer::Regions), 0);
+}
+
+TEST(HairScene, HighlightedCurveIsThickerAndHiddenCurvesStayHidden) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  const auto tubeRadius = [](vtkActor* actor) {
+    auto* tube = vtkTubeFilter::SafeDownCast(actor->GetMapper()->GetInputAlgorithm());
+    return tube != nullptr ? tube->GetRadius() : -1.0;
+  };
+  ASSERT_EQ(scene.curveActors(0).size(), 1U);  // straight: its tube
+  ASSERT_EQ(scene.curveActors(1).size(), 3U);  // ponytail: tail, circle, tie point
+  ASSERT_EQ(scene.curveActors(2).size(), 2U);  // curl: centre and wavy line
+  EXPECT_TRUE(scene.curveActors(3).empty());
+  const double straight = tubeRadius(scene.curveActors(0)[0]);
+  const double tail = tubeRadius(scene.curveActors(1)[0]);
+  double before[3];
+  scene.curveActors(1)[0]->GetProperty()->GetColor(before);
+
+  scene.highlightCurve(1);
+  EXPECT_EQ(scene.highlightedCurve(), 1);
+  EXPECT_GT(tubeRadius(scene.curveActors(1)[0]), 1.5 * tail);
+  EXPECT_NEAR(tubeRadius(scene.curveActors(0)[0]), straight, 1e-12);
+  double lit[3];
+  scene.curveActors(1)[0]->GetProperty()->GetColor(lit);
+  EXPECT_GT(lit[0] + lit[1] + lit[2], before[0] + before[1] + before[2] + 0.2);
+  scene.highlightCurve(-1);
+  EXPECT_NEAR(tubeRadius(scene.curveActors(1)[0]), tail, 1e-12);
+
+  scene.setCurveHidden(2, true);
+  EXPECT_TRUE(scene.curveHidden(2));
+  for (vtkActor* actor : scene.curveActors(2)) EXPECT_FALSE(actor->GetVisibility());
+  for (vtkActor* actor : scene.curveActors(1)) EXPECT_TRUE(actor->GetVisibility());
+  // The layer switch and a new result keep the curve hidden.
+  scene.setLayerVisible(Layer::Curves, false);
+  scene.setLayerVisible(Layer::Curves, true);
+  scene.setResult(hf::test::tinyResult());
+  for (vtkActor* actor : scene.curveActors(2)) EXPECT_FALSE(actor->GetVisibility());
+  for (vtkActor* actor : scene.curveActors(0)) EXPECT_TRUE(actor->GetVisibility());
+  int visibleGhosts = 0;
+  auto* ghosts = scene.overlayRenderer()->GetActors();
+  ghosts->InitTraversal();
+  while (vtkActor* ghost = ghosts->GetNextActor()) visibleGhosts += ghost->GetVisibility();
+  EXPECT_EQ(visibleGhosts, 4 + 1);  // curves 0 and 1, and the head occluder
+  scene.setCurveHidden(2, false);
+  for (vtkActor* actor : scene.curveActors(2)) EXPECT_TRUE(actor->GetVisibility());
+}
+
+TEST(HairScene, ResetCameraKeepsTheDirectionAndFramesTheHair) {
+  hf::widgets::HairScene scene;
+  scene.setResult(hf::test::tinyResult());
+  ASSERT_TRUE(scene.setView("side").has_value());
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  const Eigen::Vector3d framedPosition = toVector(camera->GetPosition());
+  camera->Dolly(3.0);  // far too close
+  camera->SetFocalPoint(1.0, 1.0, 1.0);
+  camera->SetPosition(2.0, 1.0, 1.0);  // still looking along -x
+  scene.resetCamera();
+  EXPECT_NEAR((toVector(camera->GetPosition()) - framedPosition).norm(), 0.0, 1e-9);
+}

@@ -14,6 +14,7 @@
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
 #include "hf/progress.h"
+#include "hf/strands/edits.h"
 #include "hf/strands/strand_set.h"
 #include "hf/strands/wisp_regions.h"
 
@@ -22,7 +23,7 @@ namespace hf {
 // === Stages and their results
 
 /// \brief The stages of the method in data-flow order (§1.4).
-enum class Stage { Head, Samples, Curves, Constraints, Field, Regions, Masters, Members, Count };
+enum class Stage { Head, Samples, Curves, Constraints, Field, Regions, Masters, Members, Edits, Count };
 inline constexpr int kStageCount = static_cast<int>(Stage::Count);
 /// \brief Lower-case stage name ("head", "samples", ...).
 const char* stageName(Stage stage);
@@ -37,9 +38,14 @@ struct PipelineResult {
   std::shared_ptr<const WispRegions> regions;
   /// Masters as grown from the field, before curl curves curl them.
   std::shared_ptr<const StrandSet> grownMasters;
-  /// Masters after curl curves were applied, one per wisp in wisp order.
+  /// Masters after curl curves and the edit list, one per wisp in wisp order.
   std::shared_ptr<const StrandSet> masters;
+  /// Members of every wisp, built from `masters` (wisps an edit touched are rebuilt).
   std::shared_ptr<const StrandSet> members;
+  /// One report per document edit: applied, or why not (the hairstyle is then as before it).
+  std::shared_ptr<const std::vector<EditReport>> editReports;
+  /// Per wisp: whether an edit changed its master.
+  std::shared_ptr<const std::vector<bool>> edited;
   /// For each wisp, the index of the curl curve that governs it, or -1.
   std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
 
@@ -54,12 +60,13 @@ struct PipelineResult {
 
 // === Pipeline
 
-/// \brief Runs document -> constraints -> field -> masters -> members, caching every stage by
+/// \brief Runs document -> constraints -> field -> masters -> members -> edits, caching every stage by
 /// its inputs: a stage is recomputed only when an input it reads changed since the last run.
 ///
 /// A curl curve governs the wisps whose master root is nearer to its root (first point) than to
 /// the root of any other curve; their masters are curled by its fitted A and P before members
-/// are built.
+/// are built. The edit list is replayed on the masters last; only the members of the wisps it
+/// touches are rebuilt, the others come from the cached unedited members.
 class Pipeline {
  public:
   /// \brief Runs the pipeline for `document`, whose relative paths are resolved in `baseDir`.

@@ -113,6 +113,18 @@ Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, con
   return points;
 }
 
+std::vector<Eigen::Vector3d> unprojectAtDepth(const Stroke& stroke, const Eigen::Vector3d& depthPoint) {
+  const CameraFrame f = frameOf(stroke.camera);
+  const double depth = (depthPoint - f.eye).dot(f.forward);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(stroke.points.size());
+  for (const auto& px : stroke.points) {
+    const auto [o, d] = pixelRay(stroke.camera, px);
+    points.push_back(o + d * (depth / d.dot(f.forward)));
+  }
+  return points;
+}
+
 Expected<std::vector<Eigen::Vector3d>> projectStrokeOnScalp(const Stroke& stroke,
                                                             const HeadModel& head) {
   if (auto ok = checkCamera(stroke.camera); !ok) return Unexpected{ok.error()};

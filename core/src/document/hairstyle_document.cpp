@@ -28,6 +28,16 @@ const char* curveTypeName(CurveType type) {
   return "straight";
 }
 
+const char* editTypeName(EditType type) {
+  switch (type) {
+    case EditType::Cut: return "cut";
+    case EditType::Curl: return "curl";
+    case EditType::Drag: return "drag";
+    case EditType::Regenerate: return "regenerate";
+  }
+  return "cut";
+}
+
 Expected<void> validateDocument(const HairstyleDocument& d) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(d.head.scale)) return bad("head.scale", "must be a positive number, got " + show(d.head.scale));
@@ -78,6 +88,17 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     if (i > 0 && !(k.x() > d.wisps.deviation[i - 1].x())) return bad(key, "s values must ascend strictly");
   }
   if (!std::isfinite(d.wisps.twist)) return bad("wisps.twist", "must be a finite angle in degrees");
+  for (std::size_t e = 0; e < d.edits.size(); ++e) {
+    const WispEdit& edit = d.edits[e];
+    const std::string key = "edits[" + std::to_string(e) + "]";
+    for (std::size_t w = 0; w < edit.wisps.size(); ++w) {
+      if (edit.wisps[w] < 0) return bad(key + ".wisps[" + std::to_string(w) + "]", "must not be negative");
+    }
+    if (edit.type == EditType::Drag) {
+      if (edit.node < 0) return bad(key + ".node", "must not be negative");
+      if (!edit.translation.allFinite()) return bad(key + ".translation", "must be finite");
+    }
+  }
   return {};
 }
 

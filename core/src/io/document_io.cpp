@@ -480,6 +480,72 @@ bool readCurve(Reader& reader, const Json& value, const std::string& path, HairC
                             curve.points, curve.stroke);
 }
 
+bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEdit& edit) {
+  if (!reader.object(value, path, {"type", "wisps", "enabled", "stroke", "node", "translation", "curves"})) {
+    return false;
+  }
+  const Json* type = member(value, "type");
+  if (type == nullptr) return reader.fail(path, "an edit needs a \"type\" (cut, curl, drag or regenerate)");
+  std::string name;
+  if (!reader.string(*type, childPath(path, "type"), name)) return false;
+  if (name == "cut") {
+    edit.type = EditType::Cut;
+  } else if (name == "curl") {
+    edit.type = EditType::Curl;
+  } else if (name == "drag") {
+    edit.type = EditType::Drag;
+  } else if (name == "regenerate") {
+    edit.type = EditType::Regenerate;
+  } else {
+    return reader.fail(childPath(path, "type"), "unknown edit type " + quoteValue(*type) +
+                                                    " (expected cut, curl, drag or regenerate)");
+  }
+  const Json* wisps = member(value, "wisps");
+  if (wisps == nullptr) return reader.fail(path, "an edit needs \"wisps\", the wisps it applies to");
+  if (!reader.array(*wisps, childPath(path, "wisps"))) return false;
+  for (std::size_t i = 0; i < wisps->size(); ++i) {
+    std::int64_t w = 0;
+    if (!reader.integer((*wisps)[i], indexPath(childPath(path, "wisps"), i), 0, 100000, w)) return false;
+    edit.wisps.push_back(static_cast<std::int32_t>(w));
+  }
+  if (const Json* enabled = member(value, "enabled")) {
+    if (!enabled->is_boolean()) return reader.fail(childPath(path, "enabled"), "expected true or false");
+    edit.enabled = enabled->get<bool>();
+  }
+  const bool needsStroke = edit.type == EditType::Cut || edit.type == EditType::Curl;
+  const std::string what = std::string("a ") + editTypeName(edit.type) + " edit";
+  if (const Json* stroke = member(value, "stroke")) {
+    if (!needsStroke) return reader.fail(childPath(path, "stroke"), what + " takes no stroke");
+    if (!readStroke(reader, *stroke, childPath(path, "stroke"), 2, edit.stroke)) return false;
+  } else if (needsStroke) {
+    return reader.fail(path, what + " needs a \"stroke\"");
+  }
+  if (edit.type == EditType::Drag) {
+    const Json* node = member(value, "node");
+    const Json* translation = member(value, "translation");
+    if (node == nullptr || translation == nullptr) {
+      return reader.fail(path, "a drag edit needs \"node\" and \"translation\"");
+    }
+    std::int64_t k = 0;
+    if (!reader.integer(*node, childPath(path, "node"), 0, 100000, k)) return false;
+    edit.node = static_cast<std::int32_t>(k);
+    if (!reader.vector<3>(*translation, childPath(path, "translation"), edit.translation)) return false;
+  } else if (member(value, "node") != nullptr || member(value, "translation") != nullptr) {
+    return reader.fail(path, "only a drag edit takes \"node\" and \"translation\"");
+  }
+  if (const Json* curves = member(value, "curves")) {
+    if (edit.type != EditType::Regenerate) return reader.fail(childPath(path, "curves"), what + " takes no curves");
+    if (!reader.array(*curves, childPath(path, "curves"))) return false;
+    edit.curves.resize(curves->size());
+    for (std::size_t i = 0; i < curves->size(); ++i) {
+      if (!readCurve(reader, (*curves)[i], indexPath(childPath(path, "curves"), i), edit.curves[i])) return false;
+    }
+  } else if (edit.type == EditType::Regenerate) {
+    return reader.fail(path, "a regenerate edit needs \"curves\", the new straight curves");
+  }
+  return true;
+}
+
 bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& document) {
   if (!root.is_object()) {
     return reader.fail("", std::string("expected an object, got ") + root.type_name());
@@ -546,7 +612,10 @@ bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& docum
   }
   if (const Json* edits = member(root, "edits")) {
     if (!reader.array(*edits, "edits")) return false;
-    for (const Json& edit : *edits) document.edits.push_back(edit.dump());
+    document.edits.resize(edits->size());
+    for (std::size_t i = 0; i < edits->size(); ++i) {
+      if (!readEdit(reader, (*edits)[i], indexPath("edits", i), document.edits[i])) return false;
+    }
   }
   return true;
 }
@@ -645,11 +714,22 @@ Json documentJson(const HairstyleDocument& document) {
   root["curves"] = std::move(curves);
 
   Json edits = Json::array();
-  for (const std::string& text : document.edits) {
-    Json edit = Json::parse(text, nullptr, false);
-    HF_ASSERT(!edit.is_discarded(), "document edits hold JSON text");
-    // Keep unparsable text (a caller's bug) as a string rather than lose it.
-    edits.push_back(edit.is_discarded() ? Json(text) : std::move(edit));
+  for (const WispEdit& edit : document.edits) {
+    Json e = Json::object();
+    e["type"] = editTypeName(edit.type);
+    e["wisps"] = edit.wisps;
+    e["enabled"] = edit.enabled;
+    if (edit.type == EditType::Cut || edit.type == EditType::Curl) e["stroke"] = strokeJson(edit.stroke);
+    if (edit.type == EditType::Drag) {
+      e["node"] = edit.node;
+      e["translation"] = vectorJson(edit.translation);
+    }
+    if (edit.type == EditType::Regenerate) {
+      Json newCurves = Json::array();
+      for (const HairCurve& c : edit.curves) newCurves.push_back(curveJson(c));
+      e["curves"] = std::move(newCurves);
+    }
+    edits.push_back(std::move(e));
   }
   root["edits"] = std::move(edits);
   return root;

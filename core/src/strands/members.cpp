@@ -84,7 +84,7 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s) {
 
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
-                       ProgressSink* progress) {
+                       ProgressSink* progress, const std::vector<bool>* onlyWisps) {
   const std::size_t wisps = masters.strandCount();
   if (regions.memberOffsets.size() != wisps + 1) {
     throw InvalidInput("buildMembers: one master per wisp region");
@@ -93,7 +93,11 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
   // Pass 1 (sequential, cheap): every member's node count, so the output is laid out once and
   // filled in parallel without changing with thread scheduling.
   StrandSet set;
+  std::vector<std::uint32_t> firstMember(wisps + 1, 0);  // per wisp, its first strand in `set`
+  auto wanted = [&](std::size_t w) { return onlyWisps == nullptr || (w < onlyWisps->size() && (*onlyWisps)[w]); };
   for (std::size_t w = 0; w < wisps; ++w) {
+    firstMember[w] = static_cast<std::uint32_t>(set.strandCount());
+    if (!wanted(w)) continue;
     std::mt19937_64 rng(mix(options.seed, w));
     const auto n = static_cast<int>(masters.size(w));
     std::uniform_int_distribution<int> length(std::max(1, n - options.lengthSpread), n);
@@ -105,11 +109,13 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       set.stop.push_back(count < n ? StopReason::MemberLength : masters.stop[w]);
     }
   }
+  firstMember[wisps] = static_cast<std::uint32_t>(set.strandCount());
   set.points.resize(set.offsets.back());
   // Pass 2: equation (3) in a rotation-minimising frame, wisp by wisp.
   const double twist = options.twistDegrees * kPi / 180.0;
   tbb::parallel_for(std::size_t{0}, wisps, [&](std::size_t w) {
     if (progress && progress->cancelled()) return;
+    if (!wanted(w)) return;
     const std::size_t n = masters.size(w);
     const Eigen::Vector3d* P = masters.begin(w);
     const Eigen::Vector3d hint = w < regions.centreNormals.size() ? regions.centreNormals[w] : Eigen::Vector3d::UnitY();
@@ -129,8 +135,9 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       const Eigen::Vector3d& root = regions.memberRoots[m];
       const Eigen::Vector3d r = root - P[0];
       const double a = r.dot(frames.normal[0]), b = r.dot(frames.binormal[0]), c = r.dot(frames.tangent[0]);
-      Eigen::Vector3d* out = set.points.data() + set.offsets[m];
-      const std::size_t count = set.offsets[m + 1] - set.offsets[m];
+      const std::size_t strand = firstMember[w] + (m - regions.memberOffsets[w]);
+      Eigen::Vector3d* out = set.points.data() + set.offsets[strand];
+      const std::size_t count = set.offsets[strand + 1] - set.offsets[strand];
       out[0] = root;
       for (std::size_t k = 1; k < count; ++k) {
         const double ra = cosT[k] * a - sinT[k] * b, rb = sinT[k] * a + cosT[k] * b;
@@ -144,6 +151,38 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
   });
   if (progress && progress->cancelled()) throw Cancelled();
   return set;
+}
+
+StrandSet spliceMembers(const StrandSet& base, const StrandSet& rebuilt, const std::vector<bool>& replaced,
+                        std::size_t wispCount) {
+  StrandSet out;
+  out.points.reserve(base.points.size());
+  std::size_t b = 0, r = 0;  // next strand of base and rebuilt
+  auto copyWisp = [&](const StrandSet& from, std::size_t& s, std::int32_t w) {
+    const std::size_t start = s;
+    while (s < from.strandCount() && from.wisp[s] == w) ++s;
+    if (s == start) return;
+    const auto base0 = static_cast<std::uint32_t>(out.points.size());
+    out.points.insert(out.points.end(), from.points.begin() + from.offsets[start], from.points.begin() + from.offsets[s]);
+    for (std::size_t i = start; i < s; ++i) {
+      out.offsets.push_back(base0 + (from.offsets[i + 1] - from.offsets[start]));
+      out.wisp.push_back(from.wisp[i]);
+      out.master.push_back(from.master[i]);
+      out.stop.push_back(from.stop[i]);
+    }
+  };
+  for (std::size_t w = 0; w < wispCount; ++w) {
+    const auto id = static_cast<std::int32_t>(w);
+    if (w < replaced.size() && replaced[w]) {
+      std::size_t skip = b;
+      while (skip < base.strandCount() && base.wisp[skip] == id) ++skip;
+      b = skip;
+      copyWisp(rebuilt, r, id);
+    } else {
+      copyWisp(base, b, id);
+    }
+  }
+  return out;
 }
 
 }  // namespace hf

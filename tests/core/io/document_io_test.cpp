@@ -68,7 +68,25 @@ HairstyleDocument fullDocument() {
   curl.type = CurveType::Curl;
   curl.points = {{0.1, 0.2, 0.0}, {0.12, 0.1, 0.01}};
   doc.curves = {straight, stroked, ponytail, drawnPonytail, curl};
-  doc.edits = {R"({"op":"cut","strands":[1,2,3],"at":0.75})", "[1,\"two\",null]", "42"};
+  WispEdit cut;
+  cut.type = EditType::Cut;
+  cut.wisps = {1, 2, 3};
+  cut.stroke = sampleStroke(3.0, 2);
+  WispEdit drag;
+  drag.type = EditType::Drag;
+  drag.wisps = {7};
+  drag.node = 12;
+  drag.translation = {0.01, -0.02, 0.005};
+  WispEdit regenerate;
+  regenerate.type = EditType::Regenerate;
+  regenerate.wisps = {4, 5};
+  regenerate.curves = {straight};
+  WispEdit curlEdit;
+  curlEdit.type = EditType::Curl;
+  curlEdit.wisps = {9};
+  curlEdit.enabled = false;
+  curlEdit.stroke = sampleStroke(4.0, 6);
+  doc.edits = {cut, drag, regenerate, curlEdit};
   return doc;
 }
 
@@ -206,16 +224,28 @@ TEST(DocumentIo, IntegralFloatsAreAcceptedAsIntegers) {
   EXPECT_EQ(doc->seed, 7U);
 }
 
-TEST(DocumentIo, EditsAreKeptVerbatim) {
-  const auto doc =
-      parseDocument(withVersion(R"("edits": [{"op": "cut", "z": [1, 2], "a": 0.5}, "x"])"));
+TEST(DocumentIo, EditsRoundTripAndBadEditsNameTheirKey) {
+  const auto doc = parseDocument(withVersion(
+      R"("edits": [{"type": "drag", "wisps": [3, 4], "node": 5, "translation": [0.01, 0, 0]},
+                   {"type": "cut", "wisps": [1], "enabled": false,
+                    "stroke": {"points": [[10, 10], [200, 20]]}}])"));
   ASSERT_TRUE(doc.has_value()) << doc.error().message;
   ASSERT_EQ(doc->edits.size(), 2U);
-  EXPECT_EQ(doc->edits[0], R"({"op":"cut","z":[1,2],"a":0.5})");
-  EXPECT_EQ(doc->edits[1], "\"x\"");
+  EXPECT_EQ(doc->edits[0].type, EditType::Drag);
+  EXPECT_EQ(doc->edits[0].wisps, (std::vector<std::int32_t>{3, 4}));
+  EXPECT_EQ(doc->edits[0].node, 5);
+  EXPECT_FALSE(doc->edits[1].enabled);
   const auto again = parseDocument(formatDocument(*doc));
   ASSERT_TRUE(again.has_value()) << again.error().message;
   EXPECT_EQ(again->edits, doc->edits);
+  expectDocumentError(withVersion(R"("edits": [{"type": "snip", "wisps": [1]}])"),
+                      "edits[0].type: unknown edit type \"snip\" (expected cut, curl, drag or regenerate)");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1]}])"),
+                      "edits[0]: a cut edit needs a \"stroke\"");
+  expectDocumentError(withVersion(R"("edits": [{"type": "drag", "wisps": [1], "node": 2}])"),
+                      "edits[0]: a drag edit needs \"node\" and \"translation\"");
+  expectDocumentError(withVersion(R"("edits": [{"type": "regenerate", "wisps": [-1], "curves": []}])"),
+                      "edits[0].wisps[0]: must be in [0, 100000], got -1");
 }
 
 // === Errors name the key path

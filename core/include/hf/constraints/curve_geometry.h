@@ -46,6 +46,10 @@ struct CurveGeometry {
 ///   scalp, or fewer than two samples are given.
 Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, const HeadModel& head);
 
+/// \brief Unprojects every sample of a stroke onto the plane facing the camera through
+/// `depthPoint` (for edit strokes, which need not start on the scalp).
+std::vector<Eigen::Vector3d> unprojectAtDepth(const Stroke& stroke, const Eigen::Vector3d& depthPoint);
+
 /// \brief Projects every sample of a circle stroke onto the scalp along its eye ray (§2.1.2).
 /// Samples whose rays miss the scalp are dropped.
 /// \returns an error when fewer than three samples hit the scalp.

@@ -49,6 +49,26 @@ struct HairCurve {
   bool operator==(const HairCurve&) const = default;
 };
 
+/// \brief The wisp edits of §2.2, replayed in order after growth.
+enum class EditType { Cut, Curl, Drag, Regenerate };
+
+/// \brief One entry of the document's edit list: an operation on the master strands of the
+/// wisps it names (their members are rebuilt from the edited masters).
+struct WispEdit {
+  EditType type = EditType::Cut;
+  std::vector<std::int32_t> wisps;  ///< the selected wisps (scalp region indices)
+  bool enabled = true;              ///< disabled edits are kept but not applied
+  /// Cut (§2.2.1): the roughly straight cutting stroke; curl (§2.2.2): the wavy stroke.
+  Stroke stroke;
+  std::int32_t node = 0;  ///< drag (§2.2.3): index of the grabbed node on each master
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< drag: v = p' - p, metres
+  std::vector<HairCurve> curves;  ///< regenerate (§2.2.4): the new straight curves
+  bool operator==(const WispEdit&) const = default;
+};
+
+/// \brief Text name of an edit type as the document spells it ("cut", "curl", ...).
+const char* editTypeName(EditType type);
+
 /// \brief How a scalp is chosen when the mesh has no `scalp` group.
 struct ScalpSpec {
   std::string mesh;  ///< separate scalp mesh file, relative to the document; empty: none
@@ -110,8 +130,8 @@ struct HairstyleDocument {
   WispSpec wisps;
   std::uint64_t seed = 1;
   std::vector<HairCurve> curves;
-  /// Edit list (issue #4); kept verbatim as JSON text for now so nothing is lost on save.
-  std::vector<std::string> edits;
+  /// Wisp edits (§2.2), replayed in order after growth.
+  std::vector<WispEdit> edits;
   bool operator==(const HairstyleDocument&) const = default;
 };
 

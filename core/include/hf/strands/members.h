@@ -33,8 +33,15 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// of the head by the precomputed samples. Deterministic per seed: each wisp draws from its own
 /// std::mt19937_64 seeded by (seed, wisp), so results do not depend on thread scheduling.
 /// \param masters one master strand per wisp, in wisp order (strand w is wisp w).
+/// \param onlyWisps when given, members are built for the wisps marked true only (in wisp
+///   order); a wisp's members do not depend on the others, so they equal a full build's.
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
-                       ProgressSink* progress = nullptr);
+                       ProgressSink* progress = nullptr, const std::vector<bool>* onlyWisps = nullptr);
+
+/// \brief `base` (members of every wisp, in wisp order) with the members of the wisps marked in
+/// `replaced` taken from `rebuilt` (members of those wisps only, in wisp order).
+StrandSet spliceMembers(const StrandSet& base, const StrandSet& rebuilt, const std::vector<bool>& replaced,
+                        std::size_t wispCount);
 
 }  // namespace hf

@@ -1,0 +1,607 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End-to-end tests of the real main window: they sketch in the viewport with mouse events, click
+// the panels, undo and redo, save and open, and wait for the pipeline runner's results. They need
+// an X display (ctest runs them under xvfb-run) and skip without one.
+
+// Before QtTest: route QTest's widget mouse events through QWindow, so mouse moves carry the
+// buttons held since QTest::mousePress, as real ones do.
+#define QTEST_QPA_MOUSE_HANDLING
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hf/constraints/curve_geometry.h"
+#include "hf/io/document_io.h"
+#include "hf/widgets/curves_panel.h"
+#include "hf/widgets/hair_viewport.h"
+#include "hf/widgets/layers_panel.h"
+#include "hf/widgets/parameters_panel.h"
+#include "hf/widgets/statistics_panel.h"
+#include "hf/widgets/virtual_display.h"
+#include "main_window.h"
+#include "pipeline_runner.h"
+
+namespace {
+
+using hf::widgets::Tool;
+
+constexpr int kRunTimeoutMs = 120000;  // a cold run loads the head and its grid samples
+constexpr double kVectorTolerance = 1e-12;
+constexpr int kWisps = 30;
+constexpr int kStrands = 10;
+
+QString dataFile(const char* relative) { return QDir(QStringLiteral(HF_TEST_DATA_DIR)).filePath(relative); }
+
+std::vector<QPoint> line(QPoint start, QPoint step, int count) {
+  std::vector<QPoint> points;
+  for (int i = 0; i < count; ++i) points.push_back(start + i * step);
+  return points;
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void init();
+  void cleanup();
+
+  void opensTheDocumentAndGenerates();
+  void startsOnTheExampleHairstyle();
+  void straightStrokeAddsACurveAndRegenerates();
+  void ponytailCircleThenTailAddsACurve();
+  void curlStrokeAddsACurveWithFittedWaves();
+  void strokeOffTheScalpIsRefusedWithCoresReason();
+  void undoAndRedoRegenerate();
+  void deletingACurveFromThePanelIsUndoable();
+  void parameterEditsAreMergedUndoableCommands();
+  void failedRunKeepsTheLastResultAndNamesTheKey();
+  void layerTogglesReachTheSceneAndFieldLayers();
+  void saveThenOpenRoundTrips();
+  void probeReportsTheFieldAtAGridNode();
+  void pickShowsTheStrandInTheInspector();
+  void exportsStrandsFieldAndScreenshot();
+  void runnerComputesOnlyTheNewestDocument();
+
+ private:
+  /// Waits until the runner is idle; false on timeout.
+  bool settle(QSignalSpy& finished);
+  /// Presses at the first point, moves through the rest and releases at the last.
+  void drag(const std::vector<QPoint>& points);
+  /// A pixel whose eye ray meets the scalp, nearest the projection of `target` (head space).
+  std::optional<QPoint> scalpPixel(const Eigen::Vector3d& target) const;
+  std::optional<QPoint> scalpPixel() const;
+  /// Draws `strokes` with `tool` and waits for the run; true when a run finished.
+  bool sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes);
+  QPoint pixelOf(const Eigen::Vector3d& p) const;
+
+  QTemporaryDir folder_;
+  QString smallDocument_;
+  std::unique_ptr<hf::app::MainWindow> window_;
+  bool haveDisplay_ = false;
+};
+
+void MainWindowTest::initTestCase() {
+  haveDisplay_ = !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
+  if (!haveDisplay_) QSKIP("no X display");
+  qRegisterMetaType<hf::FieldProbe>();
+  qRegisterMetaType<hf::widgets::StrandReport>();
+  QVERIFY(folder_.isValid());
+  // A small copy of the Fig. 10 example: its nine straight strokes, few wisps.
+  auto example = hf::readDocument(dataFile("styles/fig10_straight.json").toStdString());
+  QVERIFY2(example.has_value(), example.has_value() ? "" : example.error().message.c_str());
+  example->wisps.count = kWisps;
+  example->wisps.strands = kStrands;
+  smallDocument_ = QDir(folder_.path()).filePath("small.json");
+  QVERIFY(hf::writeDocument(*example, smallDocument_.toStdString()).has_value());
+}
+
+void MainWindowTest::init() {
+  if (!haveDisplay_) QSKIP("no X display");
+  window_ = std::make_unique<hf::app::MainWindow>();
+  window_->resize(1400, 900);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QApplication::setActiveWindow(window_.get());
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  QVERIFY(window_->openDocument(smallDocument_));
+  QVERIFY(settle(finished));
+  QVERIFY2(window_->lastResult() != nullptr, qPrintable(window_->lastError()));
+}
+
+void MainWindowTest::cleanup() { window_.reset(); }
+
+bool MainWindowTest::settle(QSignalSpy& finished) {
+  QElapsedTimer clock;
+  clock.start();
+  while (window_ ? window_->runner()->busy() : false) {
+    const int left = kRunTimeoutMs - static_cast<int>(clock.elapsed());
+    if (left <= 0 || !finished.wait(left)) return !window_->runner()->busy();
+  }
+  QCoreApplication::processEvents();
+  return true;
+}
+
+void MainWindowTest::drag(const std::vector<QPoint>& points) {
+  hf::widgets::HairViewport* viewport = window_->viewport();
+  QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, points.front());
+  for (std::size_t i = 1; i < points.size(); ++i) QTest::mouseMove(viewport, points[i]);
+  QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, points.back());
+}
+
+std::optional<QPoint> MainWindowTest::scalpPixel(const Eigen::Vector3d& target) const {
+  const hf::HeadModel& head = *window_->lastResult()->head;
+  const hf::Camera camera = window_->viewport()->camera();
+  const Eigen::Vector2d aim = hf::projectToPixel(camera, target);
+  std::optional<QPoint> best;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (int y = 8; y < camera.height - 8; y += 6) {
+    for (int x = 8; x < camera.width - 8; x += 6) {
+      const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(x, y));
+      if (!head.scalpRayHit(origin, direction)) continue;
+      const double d = (Eigen::Vector2d(x, y) - aim).norm();
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = QPoint(x, y);
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<QPoint> MainWindowTest::scalpPixel() const {
+  return scalpPixel(window_->lastResult()->head->scalpCentroid());
+}
+
+bool MainWindowTest::sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes) {
+  // The tool's key, as a user would press it.
+  const Qt::Key key = tool == Tool::Straight ? Qt::Key_S : tool == Tool::Ponytail ? Qt::Key_T : Qt::Key_C;
+  QTest::keyClick(window_->viewport(), key);
+  if (window_->viewport()->tool() != tool) return false;
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  for (const auto& stroke : strokes) drag(stroke);
+  if (!settle(finished)) return false;
+  return !finished.isEmpty();
+}
+
+QPoint MainWindowTest::pixelOf(const Eigen::Vector3d& p) const {
+  const Eigen::Vector2d px = hf::projectToPixel(window_->viewport()->camera(), p);
+  return QPoint(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+}
+
+// === Documents and generation
+
+void MainWindowTest::opensTheDocumentAndGenerates() {
+  const auto expected = hf::readDocument(smallDocument_.toStdString());
+  QVERIFY(expected.has_value());
+  QCOMPARE(window_->document() == *expected, true);
+  QCOMPARE(window_->documentPath(), QFileInfo(smallDocument_).absoluteFilePath());
+  QVERIFY(window_->undoStack()->isClean());
+  QCOMPARE(window_->undoStack()->count(), 0);
+  const auto result = window_->lastResult();
+  QCOMPARE(window_->viewport()->result(), result);
+  QCOMPARE(static_cast<int>(result->masters->strandCount()), kWisps);
+  QCOMPARE(result->curves->size(), expected->curves.size());
+  QCOMPARE(window_->curvesPanel()->curveCount(), static_cast<int>(expected->curves.size()));
+  QVERIFY(window_->curvesPanel()->fitText(0).contains("cm"));
+  const std::size_t strands = result->masters->strandCount() + result->members->strandCount();
+  QCOMPARE(window_->statisticsPanel()->valueText("strands"), QLocale().toString(static_cast<qulonglong>(strands)));
+  QVERIFY(window_->windowTitle().contains("small.json"));
+}
+
+void MainWindowTest::startsOnTheExampleHairstyle() {
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->openExample();
+  QVERIFY(settle(finished));
+  const auto example = hf::readDocument(dataFile("styles/fig10_straight.json").toStdString());
+  QVERIFY(example.has_value());
+  QCOMPARE(window_->document() == *example, true);
+  QVERIFY(window_->documentPath().isEmpty());  // untitled: Save never overwrites the example
+  QVERIFY2(window_->lastResult() != nullptr, qPrintable(window_->lastError()));
+  QCOMPARE(static_cast<int>(window_->lastResult()->masters->strandCount()), example->wisps.count);
+}
+
+// === Sketching
+
+void MainWindowTest::straightStrokeAddsACurveAndRegenerates() {
+  const std::size_t before = window_->document().curves.size();
+  const auto oldResult = window_->lastResult();
+  const auto start = scalpPixel();
+  QVERIFY(start);
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-5, 9), 24)}), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().curves.size(), before + 1);
+  const hf::HairCurve& curve = window_->document().curves.back();
+  QCOMPARE(curve.type, hf::CurveType::Straight);
+  QVERIFY(curve.stroke.has_value());
+  QCOMPARE(curve.stroke->camera.width, window_->viewport()->width());
+  QVERIFY(window_->lastResult() != oldResult);
+  QCOMPARE(window_->lastResult()->curves->size(), before + 1);
+  QCOMPARE(window_->viewport()->result(), window_->lastResult());
+  QCOMPARE(window_->undoStack()->count(), 1);
+  QVERIFY(!window_->undoStack()->isClean());
+  QVERIFY(window_->isWindowModified());
+  QCOMPARE(window_->curvesPanel()->curveCount(), static_cast<int>(before + 1));
+}
+
+void MainWindowTest::ponytailCircleThenTailAddsACurve() {
+  const std::size_t before = window_->document().curves.size();
+  const auto centre = scalpPixel();
+  QVERIFY(centre);
+  std::vector<QPoint> circle;
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 2.0 * M_PI * i / 24.0;
+    circle.push_back(*centre + QPoint(static_cast<int>(std::lround(14.0 * std::cos(a))),
+                                      static_cast<int>(std::lround(8.0 * std::sin(a)))));
+  }
+  QVERIFY2(sketch(Tool::Ponytail, {circle, line(*centre, QPoint(2, 10), 20)}), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().curves.size(), before + 1);
+  const hf::HairCurve& curve = window_->document().curves.back();
+  QCOMPARE(curve.type, hf::CurveType::Ponytail);
+  QVERIFY(curve.stroke.has_value());
+  QVERIFY(curve.circleStroke.has_value());
+  QCOMPARE(window_->lastResult()->curves->size(), before + 1);
+  const hf::CurveGeometry& fitted = window_->lastResult()->curves->back();
+  QVERIFY(!fitted.circle.empty());
+  QVERIFY(window_->curvesPanel()->fitText(static_cast<int>(before)).contains("tie O"));
+}
+
+void MainWindowTest::curlStrokeAddsACurveWithFittedWaves() {
+  const std::size_t before = window_->document().curves.size();
+  const auto start = scalpPixel();
+  QVERIFY(start);
+  std::vector<QPoint> wave;
+  for (int i = 0; i < 48; ++i) {
+    const double x = 16.0 * std::sin(2.0 * M_PI * i / 12.0);
+    wave.push_back(*start + QPoint(static_cast<int>(std::lround(x)) - i, 6 * i));
+  }
+  QVERIFY2(sketch(Tool::Curl, {wave}), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().curves.size(), before + 1);
+  QCOMPARE(window_->document().curves.back().type, hf::CurveType::Curl);
+  const hf::CurveGeometry& fitted = window_->lastResult()->curves->back();
+  QVERIFY(fitted.curl.amplitude > 0.0);
+  QVERIFY(fitted.curl.frequency > 0.0);
+  QVERIFY(window_->curvesPanel()->fitText(static_cast<int>(before)).contains("A "));
+}
+
+void MainWindowTest::strokeOffTheScalpIsRefusedWithCoresReason() {
+  const std::size_t before = window_->document().curves.size();
+  QTest::keyClick(window_->viewport(), Qt::Key_S);
+  QCOMPARE(window_->viewport()->tool(), Tool::Straight);
+  drag(line(QPoint(12, 12), QPoint(4, 4), 12));  // the corner sees only the background
+  QCOMPARE(window_->document().curves.size(), before);
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->lastError().isEmpty());
+  QVERIFY(!window_->runner()->busy());
+}
+
+// === Undo and redo
+
+void MainWindowTest::undoAndRedoRegenerate() {
+  const std::size_t before = window_->document().curves.size();
+  const auto start = scalpPixel();
+  QVERIFY(start);
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(6, 9), 20)}), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().curves.size(), before + 1);
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  QTest::keySequence(window_.get(), QKeySequence(QStringLiteral("Ctrl+Z")));
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().curves.size(), before);
+  QCOMPARE(window_->lastResult()->curves->size(), before);
+  QVERIFY(window_->undoStack()->isClean());
+
+  finished.clear();
+  QTest::keySequence(window_.get(), QKeySequence(QStringLiteral("Ctrl+Shift+Z")));
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().curves.size(), before + 1);
+  QCOMPARE(window_->lastResult()->curves->size(), before + 1);
+  QCOMPARE(finished.count(), 1);
+}
+
+void MainWindowTest::deletingACurveFromThePanelIsUndoable() {
+  const auto original = window_->document();
+  hf::widgets::CurvesPanel* panel = window_->curvesPanel();
+  panel->selectCurve(2);
+  auto* button = panel->findChild<QPushButton*>("curves.delete");
+  QVERIFY(button && button->isEnabled());
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  QTest::mouseClick(button, Qt::LeftButton);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().curves.size(), original.curves.size() - 1);
+  QCOMPARE(window_->document().curves[2] == original.curves[3], true);
+  QCOMPARE(window_->lastResult()->curves->size(), original.curves.size() - 1);
+  finished.clear();
+  window_->undoStack()->undo();
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document() == original, true);
+}
+
+void MainWindowTest::parameterEditsAreMergedUndoableCommands() {
+  auto* count = window_->parametersPanel()->findChild<QSpinBox*>("param.wisps.count");
+  QVERIFY(count);
+  QCOMPARE(count->value(), kWisps);
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  // Two arrow steps and a typed value: one command, since they edit the same key.
+  count->setFocus();
+  QTest::keyClick(count, Qt::Key_Up);
+  QTest::keyClick(count, Qt::Key_Up);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().wisps.count, kWisps + 2);
+  count->selectAll();
+  QTest::keyClicks(count, "24");
+  QCOMPARE(window_->document().wisps.count, kWisps + 2);  // nothing until editing finishes
+  QTest::keyClick(count, Qt::Key_Return);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().wisps.count, 24);
+  QCOMPARE(static_cast<int>(window_->lastResult()->masters->strandCount()), 24);
+  QCOMPARE(window_->undoStack()->count(), 1);
+  QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Set wisps.count"));
+
+  finished.clear();
+  window_->undoStack()->undo();
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().wisps.count, kWisps);
+  QCOMPARE(count->value(), kWisps);
+  QCOMPARE(static_cast<int>(window_->lastResult()->masters->strandCount()), kWisps);
+}
+
+void MainWindowTest::failedRunKeepsTheLastResultAndNamesTheKey() {
+  const auto good = window_->lastResult();
+  hf::HairstyleDocument bad = window_->document();
+  bad.grid.cell = -1.0;
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  emit window_->parametersPanel()->documentEdited(bad);
+  QVERIFY(settle(finished));
+  QCOMPARE(finished.count(), 1);
+  QCOMPARE(finished.first().first().toBool(), false);
+  QCOMPARE(window_->lastResult(), good);
+  QCOMPARE(window_->viewport()->result(), good);
+  QVERIFY2(window_->lastError().contains("grid.cell"), qPrintable(window_->lastError()));
+  finished.clear();
+  window_->undoStack()->undo();
+  QVERIFY(settle(finished));
+  QVERIFY(window_->lastError().isEmpty());
+  QVERIFY(window_->lastResult() != good);
+}
+
+// === Layers
+
+void MainWindowTest::layerTogglesReachTheSceneAndFieldLayers() {
+  using hf::widgets::FieldLayer;
+  using hf::widgets::Layer;
+  hf::widgets::LayersPanel* panel = window_->layersPanel();
+  hf::widgets::HairViewport* viewport = window_->viewport();
+  const struct {
+    const char* name;
+    Layer layer;
+  } scene[] = {{"layer.head", Layer::Head},       {"layer.scalp", Layer::Scalp},
+               {"layer.masters", Layer::Masters}, {"layer.members", Layer::Members},
+               {"layer.curves", Layer::Curves},   {"layer.regions", Layer::Regions}};
+  for (const auto& entry : scene) {
+    auto* box = panel->findChild<QCheckBox*>(entry.name);
+    QVERIFY2(box, entry.name);
+    QCOMPARE(box->isChecked(), viewport->scene().layerVisible(entry.layer));
+    box->click();
+    QCOMPARE(viewport->scene().layerVisible(entry.layer), box->isChecked());
+    box->click();
+    QCOMPARE(viewport->scene().layerVisible(entry.layer), box->isChecked());
+  }
+  const struct {
+    const char* name;
+    FieldLayer layer;
+  } field[] = {{"field.constraints", FieldLayer::Constraints}, {"field.glyphs", FieldLayer::Glyphs},
+               {"field.weak", FieldLayer::WeakNodes},          {"field.streamlines", FieldLayer::Streamlines},
+               {"field.colorbar", FieldLayer::ColorBar}};
+  for (const auto& entry : field) {
+    auto* box = panel->findChild<QCheckBox*>(entry.name);
+    QVERIFY2(box, entry.name);
+    QCOMPARE(viewport->fieldLayers().layerVisible(entry.layer), false);
+    box->click();
+    QCOMPARE(viewport->fieldLayers().layerVisible(entry.layer), true);
+  }
+  QVERIFY(viewport->fieldLayers().glyphCount() > 0);
+  QVERIFY(viewport->fieldLayers().constraintArrowCount() > 0);
+
+  auto* mode = panel->findChild<QComboBox*>("glyphs.mode");
+  QVERIFY(mode);
+  mode->setCurrentIndex(mode->findData(static_cast<int>(hf::widgets::GlyphMode::Slice)));
+  QCOMPARE(viewport->fieldLayers().glyphMode(), hf::widgets::GlyphMode::Slice);
+  auto* coloring = panel->findChild<QComboBox*>("strands.coloring");
+  QVERIFY(coloring);
+  coloring->setCurrentIndex(coloring->findData(static_cast<int>(hf::widgets::StrandColoring::StopReason)));
+  QCOMPARE(viewport->strandColoring(), hf::widgets::StrandColoring::StopReason);
+  // View state only: the document is untouched.
+  QCOMPARE(window_->undoStack()->count(), 0);
+}
+
+// === Files
+
+void MainWindowTest::saveThenOpenRoundTrips() {
+  const QString saved = QDir(folder_.path()).filePath("saved/round_trip.json");
+  QVERIFY(QDir().mkpath(QFileInfo(saved).absolutePath()));
+  // Make the document differ from the file it came from, then save it elsewhere.
+  const auto start = scalpPixel();
+  QVERIFY(start);
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-6, 8), 20)}), qPrintable(window_->lastError()));
+  QVERIFY(window_->saveDocumentAs(saved));
+  QVERIFY(window_->undoStack()->isClean());
+  QCOMPARE(window_->documentPath(), QFileInfo(saved).absoluteFilePath());
+  const auto read = hf::readDocument(saved.toStdString());
+  QVERIFY2(read.has_value(), read.has_value() ? "" : read.error().message.c_str());
+  QCOMPARE(*read == window_->document(), true);
+  const hf::HairstyleDocument written = window_->document();
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  QVERIFY(window_->openDocument(smallDocument_));
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().curves.size(), written.curves.size() - 1);
+  finished.clear();
+  QVERIFY(window_->openDocument(saved));
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document() == written, true);
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QCOMPARE(window_->lastResult()->curves->size(), written.curves.size());
+
+  // A missing file is reported and changes nothing.
+  QVERIFY(!window_->openDocument(QDir(folder_.path()).filePath("missing.json")));
+  QCOMPARE(window_->document() == written, true);
+  QVERIFY(!window_->lastError().isEmpty());
+}
+
+// === Probe and pick
+
+void MainWindowTest::probeReportsTheFieldAtAGridNode() {
+  // With every scene layer hidden, the probe reads the plane through the focal point; use the
+  // constrained node nearest that plane whose pixel is in the view.
+  for (const char* name : {"layer.head", "layer.scalp", "layer.masters", "layer.members", "layer.curves"}) {
+    auto* box = window_->layersPanel()->findChild<QCheckBox*>(name);
+    QVERIFY(box);
+    if (box->isChecked()) box->click();
+  }
+  const auto result = window_->lastResult();
+  const hf::VectorField& field = *result->field;
+  const hf::Camera camera = window_->viewport()->camera();
+  const Eigen::Vector3d forward = (camera.focalPoint - camera.position).normalized();
+  std::optional<std::int64_t> node;
+  double bestDepth = std::numeric_limits<double>::infinity();
+  for (std::int64_t i = 0; i < field.grid.nodeCount(); ++i) {
+    if (field.constrained[static_cast<std::size_t>(i)] == 0) continue;
+    const Eigen::Vector3d p = field.grid.position(i);
+    const double depth = std::abs((p - camera.focalPoint).dot(forward));
+    const Eigen::Vector2d px = hf::projectToPixel(camera, p);
+    if (px.x() < 5 || px.y() < 5 || px.x() > camera.width - 5 || px.y() > camera.height - 5) continue;
+    if (depth < bestDepth) {
+      bestDepth = depth;
+      node = i;
+    }
+  }
+  QVERIFY(node);
+  QVERIFY2(bestDepth < 0.3 * field.grid.cell, "no constrained node near the focal plane");
+
+  QTest::keyClick(window_->viewport(), Qt::Key_P);
+  QCOMPARE(window_->viewport()->tool(), Tool::Probe);
+  QSignalSpy probed(window_->viewport(), &hf::widgets::HairViewport::probed);
+  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, pixelOf(field.grid.position(*node)));
+  QVERIFY(!probed.isEmpty());
+  const auto probe = probed.last().first().value<hf::FieldProbe>();
+  const hf::FieldProbe expected = hf::probeField(field, probe.position, window_->document().field.sampling);
+  QVERIFY(probe.insideGrid);
+  QCOMPARE(probe.node, *node);
+  QCOMPARE(probe.node, expected.node);
+  QVERIFY(probe.constrained);
+  QCOMPARE(probe.curve, field.curve[static_cast<std::size_t>(*node)]);
+  QCOMPARE(probe.hops, 0);
+  QVERIFY((probe.vector - expected.vector).norm() < kVectorTolerance);
+  QVERIFY(std::abs(probe.magnitude - expected.magnitude) < kVectorTolerance);
+  const hf::widgets::InspectorPanel* inspector = window_->inspectorPanel();
+  QCOMPARE(inspector->valueText("magnitude"), QString::number(expected.magnitude, 'f', 4));
+  QVERIFY2(inspector->valueText("constrained").contains(QStringLiteral("#%1").arg(probe.curve)),
+           qPrintable(inspector->valueText("constrained")));
+  QCOMPARE(inspector->valueText("hops"), QStringLiteral("0"));
+}
+
+void MainWindowTest::pickShowsTheStrandInTheInspector() {
+  auto* members = window_->layersPanel()->findChild<QCheckBox*>("layer.members");
+  QVERIFY(members);
+  members->click();  // masters only
+  const hf::StrandSet& masters = *window_->lastResult()->masters;
+  const Eigen::Vector3d eye = window_->viewport()->camera().position;
+  std::size_t nearest = 0;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    if (masters.size(i) < 4) continue;
+    const double d = (masters.begin(i)[masters.size(i) / 2] - eye).norm();
+    if (d < bestDistance) {
+      bestDistance = d;
+      nearest = i;
+    }
+  }
+  QTest::keyClick(window_->viewport(), Qt::Key_I);
+  QCOMPARE(window_->viewport()->tool(), Tool::Pick);
+  QSignalSpy picked(window_->viewport(), &hf::widgets::HairViewport::strandPicked);
+  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier,
+                    pixelOf(masters.begin(nearest)[masters.size(nearest) / 2]));
+  QVERIFY2(!picked.isEmpty(), "no strand under the pointer");
+  const auto report = picked.last().first().value<hf::widgets::StrandReport>();
+  QVERIFY(report.master);
+  const hf::widgets::InspectorPanel* inspector = window_->inspectorPanel();
+  QCOMPARE(inspector->valueText("wisp"), QString::number(report.wisp));
+  QCOMPARE(inspector->valueText("kind"), QStringLiteral("master"));
+  QCOMPARE(inspector->valueText("nodes"), QString::number(report.nodes));
+  QCOMPARE(inspector->valueText("stop"), QString::fromLatin1(hf::stopReasonName(report.stop)));
+}
+
+void MainWindowTest::exportsStrandsFieldAndScreenshot() {
+  const QDir dir(folder_.path());
+  for (const char* name : {"strands.vtp", "strands.obj", "strands.hair", "strands.usda"}) {
+    QVERIFY2(window_->exportStrands(dir.filePath(name)), qPrintable(window_->lastError()));
+    QVERIFY(QFileInfo(dir.filePath(name)).size() > 0);
+  }
+  QVERIFY(window_->exportField(dir.filePath("field.vti")));
+  QVERIFY(QFileInfo(dir.filePath("field.vti")).size() > 0);
+  QVERIFY(window_->saveScreenshot(dir.filePath("shot.png")));
+  const QImage shot(dir.filePath("shot.png"));
+  QVERIFY(!shot.isNull());
+  QVERIFY(shot.width() >= window_->viewport()->width());
+  QVERIFY(!window_->exportStrands(dir.filePath("strands.unknown")));
+  QVERIFY(window_->lastError().contains("unknown") || window_->lastError().contains("extension"));
+}
+
+// === Runner
+
+void MainWindowTest::runnerComputesOnlyTheNewestDocument() {
+  hf::app::PipelineRunner runner;
+  std::vector<int> computed;
+  QObject::connect(&runner, &hf::app::PipelineRunner::resultReady, &runner,
+                   [&](std::shared_ptr<const hf::PipelineResult>, const hf::HairstyleDocument& document,
+                       double) { computed.push_back(document.wisps.count); });
+  QSignalSpy finished(&runner, &hf::app::PipelineRunner::finished);
+  hf::HairstyleDocument document = window_->document();
+  const std::filesystem::path base = QFileInfo(smallDocument_).absolutePath().toStdString();
+  for (const int count : {11, 12, 13}) {
+    document.wisps.count = count;
+    runner.submit(document, base);
+  }
+  QVERIFY(runner.busy());
+  QVERIFY(finished.wait(kRunTimeoutMs));
+  QCOMPARE(finished.count(), 1);
+  QVERIFY(!runner.busy());
+  QVERIFY(!computed.empty());
+  QCOMPARE(computed.back(), 13);
+  for (const int count : computed) QVERIFY(count != 12);  // replaced while queued, never run
+}
+
+int main(int argc, char** argv) {
+  const bool display = !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
+  if (!display) qputenv("QT_QPA_PLATFORM", "offscreen");  // every test skips
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication application(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("HairFlowTests"));
+  QApplication::setApplicationName(QStringLiteral("hf_app_tests"));
+  QStandardPaths::setTestModeEnabled(true);  // settings and recent files stay out of the user's
+  MainWindowTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "main_window_test.moc"

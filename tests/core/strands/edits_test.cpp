@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/strands/edits.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "hf/constraints/curve_geometry.h"
+#include "hf/io/document_io.h"
+#include "hf/pipeline.h"
+#include "support/builders.h"
+
+namespace hf {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+std::vector<Eigen::Vector3d> straightDown(int nodes) {
+  std::vector<Eigen::Vector3d> s;
+  for (int k = 0; k < nodes; ++k) s.emplace_back(0.1, 0.3 - 0.005 * k, 0.0);
+  return s;
+}
+
+Camera sideCamera() {
+  Camera c;
+  c.position = Eigen::Vector3d(1.0, 0.2, 0.0);
+  c.focalPoint = Eigen::Vector3d(0.0, 0.2, 0.0);
+  c.viewUp = Eigen::Vector3d::UnitY();
+  return c;
+}
+
+/// A horizontal stroke across the screen at the height of head-space point `at`.
+Stroke horizontalStroke(const Camera& camera, const Eigen::Vector3d& at, double halfWidth) {
+  const Eigen::Vector2d centre = projectToPixel(camera, at);
+  return Stroke{camera, {centre - Eigen::Vector2d(halfWidth, 0), centre + Eigen::Vector2d(halfWidth, 0)}};
+}
+
+TEST(Edits, CutEndsTheStrandOnThePlaneAtItsFirstCrossing) {
+  const auto strand = straightDown(40);
+  const Camera cam = sideCamera();
+  const auto plane = cutPlaneOf(horizontalStroke(cam, Eigen::Vector3d(0.1, 0.2123, 0.0), 80));
+  ASSERT_TRUE(plane.has_value());
+  const auto cut = cutStrand(strand, *plane);
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_NEAR(plane->normal.dot(cut->back() - plane->eye), 0.0, 1e-9);  // the end is on the plane
+  EXPECT_NEAR(cut->back().y(), 0.2123, 1e-4);
+  EXPECT_LT(cut->size(), strand.size());
+  for (std::size_t k = 0; k + 1 < cut->size(); ++k) EXPECT_EQ((*cut)[k], strand[k]);
+  // A stroke that misses the strand sideways does not cut it (the wedge bounds the plane).
+  const auto wide = cutPlaneOf(horizontalStroke(cam, Eigen::Vector3d(0.1, 0.2123, 0.3), 20));
+  EXPECT_FALSE(cutStrand(strand, *wide).has_value());
+}
+
+TEST(Edits, DragMovesTheGrabbedNodeByVAndTheRootByNothing) {
+  const auto strand = straightDown(21);  // nodes 0..20, n = 20
+  const Eigen::Vector3d v(0.0, 0.0, 0.03);
+  const auto dragged = dragStrand(strand, 5, v);
+  EXPECT_EQ(dragged[0], strand[0]);
+  EXPECT_NEAR((dragged[5] - strand[5] - v).norm(), 0.0, kTol);
+  EXPECT_NEAR((dragged[2] - strand[2] - (2.0 / 5.0) * v).norm(), 0.0, kTol);       // (k/i) v
+  EXPECT_NEAR((dragged[12] - strand[12] - (8.0 / 15.0) * v).norm(), 0.0, kTol);    // ((n-k)/(n-i)) v
+  EXPECT_NEAR((dragged[20] - strand[20]).norm(), 0.0, kTol);
+  // Grabbed near the end: every node moves by (k/n) v, the end by v.
+  const auto end = dragStrand(strand, 19, v);
+  EXPECT_NEAR((end[20] - strand[20] - v).norm(), 0.0, kTol);
+  EXPECT_NEAR((end[10] - strand[10] - 0.5 * v).norm(), 0.0, kTol);
+}
+
+struct EditedStyle {
+  std::shared_ptr<const HeadModel> head = test::mannequinHeadModel();
+  HairstyleDocument doc = test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90),
+                                              test::fallingCurve(*head, -90)},
+                                             40, 10);
+  Pipeline pipeline;
+  PipelineResult base = pipeline.run(doc, ".").value();
+
+  /// The longest master among the first wisps, a good candidate for editing.
+  std::int32_t longWisp() const {
+    std::size_t best = 0;
+    for (std::size_t w = 0; w < base.masters->strandCount(); ++w) {
+      if (base.masters->size(w) > base.masters->size(best)) best = w;
+    }
+    return static_cast<std::int32_t>(best);
+  }
+};
+
+void expectOnlyTheseWispsChanged(const PipelineResult& before, const PipelineResult& after,
+                                 const std::vector<std::int32_t>& wisps) {
+  for (std::size_t w = 0; w < before.masters->strandCount(); ++w) {
+    const bool selected = std::find(wisps.begin(), wisps.end(), static_cast<std::int32_t>(w)) != wisps.end();
+    const std::vector<Eigen::Vector3d> a(before.masters->begin(w), before.masters->begin(w) + before.masters->size(w));
+    const std::vector<Eigen::Vector3d> b(after.masters->begin(w), after.masters->begin(w) + after.masters->size(w));
+    if (!selected) {
+      EXPECT_EQ(a, b) << "wisp " << w;
+    }
+    EXPECT_EQ(a.front(), b.front()) << "roots stay where they were";
+  }
+  // Members of untouched wisps are the same strands.
+  std::size_t same = 0, total = 0;
+  for (std::size_t s = 0; s < after.members->strandCount(); ++s) {
+    if (std::find(wisps.begin(), wisps.end(), after.members->wisp[s]) != wisps.end()) continue;
+    ++total;
+    same += after.members->size(s) == before.members->size(s) &&
+                    std::equal(after.members->begin(s), after.members->begin(s) + after.members->size(s), before.members->begin(s))
+                ? 1
+                : 0;
+  }
+  EXPECT_EQ(same, total);
+  EXPECT_EQ(after.members->strandCount(), before.members->strandCount());
+}
+
+void expectNothingInside(const PipelineResult& r) {
+  for (const StrandSet* set : {r.masters.get(), r.members.get()}) {
+    for (std::size_t s = 0; s < set->strandCount(); ++s) {
+      for (std::size_t k = 1; k < set->size(s); ++k) ASSERT_FALSE(r.head->inside(set->begin(s)[k])) << s << "/" << k;
+    }
+  }
+}
+
+TEST(Edits, PipelineCutShortensOnlyTheSelectedWispAndItsMembers) {
+  EditedStyle style;
+  const std::int32_t w = style.longWisp();
+  const auto& master = *style.base.masters;
+  const Eigen::Vector3d middle = master.begin(static_cast<std::size_t>(w))[master.size(static_cast<std::size_t>(w)) / 2];
+  Camera cam = sideCamera();
+  cam.position = middle + Eigen::Vector3d(0.0, 0.0, 0.8);
+  cam.focalPoint = middle;
+  WispEdit cut;
+  cut.type = EditType::Cut;
+  cut.wisps = {w};
+  cut.stroke = horizontalStroke(cam, middle, 60);
+  style.doc.edits = {cut};
+  const auto r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  const auto n = r->masters->size(static_cast<std::size_t>(w));
+  EXPECT_LT(n, master.size(static_cast<std::size_t>(w)));
+  EXPECT_EQ(r->masters->stop[static_cast<std::size_t>(w)], StopReason::Cut);
+  const auto plane = cutPlaneOf(cut.stroke).value();
+  EXPECT_NEAR(plane.normal.dot(r->masters->begin(static_cast<std::size_t>(w))[n - 1] - plane.eye), 0.0, 1e-9);
+  for (std::size_t s = 0; s < r->members->strandCount(); ++s) {
+    if (r->members->wisp[s] == w) {
+      EXPECT_LE(r->members->size(s), n);
+    }
+  }
+  expectOnlyTheseWispsChanged(style.base, *r, {w});
+  expectNothingInside(*r);
+}
+
+TEST(Edits, PipelineCurlDragAndRegenerate) {
+  EditedStyle style;
+  const std::int32_t w = style.longWisp();
+  const auto wi = static_cast<std::size_t>(w);
+  // Curl with a wavy stroke of amplitude 40 px and period 120 px, seen from the side.
+  Camera cam = sideCamera();
+  const Eigen::Vector3d mid = style.base.masters->begin(wi)[style.base.masters->size(wi) / 2];
+  cam.position = mid + Eigen::Vector3d(0.6, 0.0, 0.0);
+  cam.focalPoint = mid;
+  Stroke wave{cam, {}};
+  for (int i = 0; i <= 60; ++i) wave.points.emplace_back(300 + 40 * std::sin(2 * M_PI * i / 20.0), 100 + 6.0 * i);
+  WispEdit curl;
+  curl.type = EditType::Curl;
+  curl.wisps = {w};
+  curl.stroke = wave;
+  style.doc.edits = {curl};
+  auto r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value());
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  const auto fit = fitCurl(resampleCurve(unprojectAtDepth(wave, mid), 0.001, 1), 0.004).value();
+  double maxOffset = 0.0;
+  for (std::size_t k = 0; k < r->masters->size(wi); ++k) {
+    maxOffset = std::max(maxOffset, (r->masters->begin(wi)[k] - style.base.masters->begin(wi)[k]).norm());
+  }
+  EXPECT_NEAR(maxOffset, 2.0 * fit.curl.amplitude, 0.25 * fit.curl.amplitude);  // helix of radius A about an axis A away
+  expectOnlyTheseWispsChanged(style.base, *r, {w});
+  expectNothingInside(*r);
+
+  // Drag the middle node 2 cm outward: it moves by v (unless pushed out), the root stays.
+  WispEdit drag;
+  drag.type = EditType::Drag;
+  drag.wisps = {w};
+  drag.node = static_cast<std::int32_t>(style.base.masters->size(wi) / 2);
+  drag.translation = Eigen::Vector3d(0.0, 0.0, -0.02);
+  style.doc.edits = {drag};
+  r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r->editReports->at(0).applied);
+  const std::size_t i = static_cast<std::size_t>(drag.node);
+  EXPECT_NEAR((r->masters->begin(wi)[i] - style.base.masters->begin(wi)[i] - drag.translation).norm(), 0.0, 2e-3);
+  expectOnlyTheseWispsChanged(style.base, *r, {w});
+  expectNothingInside(*r);
+
+  // Re-generate two wisps from a new curve: only they change.
+  WispEdit regrow;
+  regrow.type = EditType::Regenerate;
+  regrow.wisps = {0, 1};
+  regrow.curves = {test::fallingCurve(*style.head, 45, 40, 0.05)};
+  style.doc.edits = {regrow};
+  r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  expectOnlyTheseWispsChanged(style.base, *r, {0, 1});
+  expectNothingInside(*r);
+}
+
+TEST(Edits, EditsThatCannotApplyLeaveTheHairstyleAsItWas) {
+  EditedStyle style;
+  WispEdit none;
+  none.type = EditType::Drag;
+  none.translation = Eigen::Vector3d(0.01, 0, 0);
+  WispEdit gone = none;
+  gone.wisps = {400};
+  WispEdit miss;
+  miss.type = EditType::Cut;
+  miss.wisps = {style.longWisp()};
+  miss.stroke = horizontalStroke(sideCamera(), Eigen::Vector3d(0.0, 1.5, 0.0), 10);  // far above the head
+  style.doc.edits = {none, gone, miss};
+  const auto r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NE(r->editReports->at(0).message.find("edits[0]: selects no wisp"), std::string::npos);
+  EXPECT_NE(r->editReports->at(1).message.find("wisp 400 does not exist"), std::string::npos);
+  EXPECT_NE(r->editReports->at(2).message.find("crosses none of the selected masters"), std::string::npos);
+  for (const auto& report : *r->editReports) EXPECT_FALSE(report.applied);
+  EXPECT_EQ(r->masters->points, style.base.masters->points);
+  EXPECT_EQ(r->members->points, style.base.members->points);
+}
+
+TEST(Edits, ReplayFromASavedDocumentGivesIdenticalStrands) {
+  EditedStyle style;
+  WispEdit drag;
+  drag.type = EditType::Drag;
+  drag.wisps = {style.longWisp(), 3};
+  drag.node = 6;
+  drag.translation = Eigen::Vector3d(0.01, -0.005, 0.0);
+  style.doc.edits = {drag};
+  const auto live = style.pipeline.run(style.doc, ".");
+  const auto saved = parseDocument(formatDocument(style.doc));
+  ASSERT_TRUE(saved.has_value()) << saved.error().message;
+  Pipeline fresh;
+  const auto replayed = fresh.run(*saved, ".");
+  ASSERT_TRUE(live && replayed);
+  EXPECT_EQ(live->allStrands().points, replayed->allStrands().points);
+}
+
+}  // namespace
+}  // namespace hf
