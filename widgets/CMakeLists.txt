@@ -5,6 +5,17 @@ add_library(hf_widgets STATIC
   src/hair_scene.cpp
   src/virtual_display.cpp
   src/offscreen_render.cpp
+  src/hair_viewport.cpp
+  src/field_layers.cpp
+  src/layers_panel.cpp
+  src/curves_panel.cpp
+  src/parameters_panel.cpp
+  src/statistics_panel.cpp
+  include/hf/widgets/hair_viewport.h
+  include/hf/widgets/layers_panel.h
+  include/hf/widgets/curves_panel.h
+  include/hf/widgets/parameters_panel.h
+  include/hf/widgets/statistics_panel.h
 )
 add_library(hf::widgets ALIAS hf_widgets)
 target_include_directories(hf_widgets PUBLIC
@@ -14,11 +25,19 @@ set_target_properties(hf_widgets PROPERTIES AUTOMOC ON)
 
 set(hf_widgets_vtk_private
   VTK::CommonCore
+  VTK::CommonColor
   VTK::CommonDataModel
   VTK::FiltersCore
+  VTK::FiltersGeneral
+  VTK::FiltersModeling
   VTK::FiltersSources
+  VTK::FiltersFlowPaths
   VTK::IOImage
+  VTK::InteractionStyle
+  VTK::InteractionWidgets
+  VTK::RenderingAnnotation
   VTK::RenderingCore
+  VTK::RenderingFreeType
   VTK::RenderingOpenGL2
 )
 target_link_libraries(hf_widgets

@@ -13,6 +13,8 @@ target_include_directories(hf_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set(hf_widgets_tests_vtk
   VTK::CommonCore
   VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::RenderingAnnotation
   VTK::IOImage
   VTK::RenderingCore
   VTK::RenderingOpenGL2

@@ -29,11 +29,13 @@ using hf::widgets::SeedMode;
 constexpr double kStop = 0.05;               // the documents' growth.stop
 constexpr double kPointTolerance = 1e-5;     // float points in VTK, metres
 constexpr double kAlignedFraction = 0.95;    // streamline segments that must follow v(p)
+constexpr double kTipGapCells = 2.0;         // median streamline end to master tip, cells
 
 struct FieldCase {
   std::shared_ptr<const VectorField> field;
   std::vector<Eigen::Vector3d> roots;
   std::vector<Eigen::Vector3d> colours;
+  std::shared_ptr<const hf::StrandSet> masters;  ///< grown from `roots`, in root order
 };
 
 FieldCase runPipeline(std::vector<hf::HairCurve> curves) {
@@ -42,7 +44,8 @@ FieldCase runPipeline(std::vector<hf::HairCurve> curves) {
   auto result = pipeline.run(hf::test::documentWith(std::move(curves), 20, 5), ".");
   EXPECT_TRUE(result.has_value());
   if (!result.has_value()) return {};
-  FieldCase out{result.value().field, result.value().regions->centres, {}};
+  FieldCase out{result.value().field, result.value().regions->centres, {},
+                result.value().masters};
   for (std::size_t c = 0; c < curveCount; ++c) {
     out.colours.emplace_back(c % 2 == 0 ? 0.0 : 1.0, 0.8, c % 2 == 0 ? 1.0 : 0.1);
   }
@@ -287,6 +290,28 @@ TEST(FieldLayers, RootStreamlinesStartAtEachRootAndFollowTheField) {
     }
   }
   EXPECT_GE(aligned, kAlignedFraction * segments);
+}
+
+TEST(FieldLayers, RootStreamlinesEndNearTheMastersTips) {
+  // Masters grow from the same roots through the same field until |v| < stop (§1.2), with
+  // equation (2)'s weights and scalp collision handling; streamlines use RK4 and trilinear
+  // weights, so most end within a couple of cells of their master's tip.
+  const auto& c = oneCurve();
+  ASSERT_TRUE(c.field && c.masters);
+  ASSERT_EQ(c.masters->strandCount(), c.roots.size());
+  FieldLayers layers;
+  setCase(layers, c);
+  layers.setSeedMode(SeedMode::WispRoots);
+  const auto lines = layers.streamlines();
+  ASSERT_EQ(lines.size(), c.roots.size());
+  std::vector<double> gaps;
+  for (std::size_t w = 0; w < lines.size(); ++w) {
+    const Eigen::Vector3d tip = c.masters->points[c.masters->offsets[w + 1] - 1];
+    gaps.push_back((lines[w].back() - tip).norm());
+  }
+  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
+                   gaps.end());
+  EXPECT_LT(gaps[gaps.size() / 2], kTipGapCells * c.field->grid.cell);
 }
 
 TEST(FieldLayers, WidgetStreamlinesStartInTheSeedSphereAndFollowIt) {

@@ -12,12 +12,15 @@
 
 #include <gtest/gtest.h>
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkActor2DCollection.h>
 #include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
 #include <vtkIntArray.h>
+#include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
 #include <vtkPoints.h>
@@ -57,6 +60,24 @@ constexpr int kWidth = 640;
 constexpr int kHeight = 480;
 
 Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+/// The 2D props of `renderer` shown now: legends and colour bars.
+int visibleProps2D(vtkRenderer* renderer) {
+  int count = 0;
+  vtkActor2DCollection* props = renderer->GetActors2D();
+  props->InitTraversal();
+  while (vtkActor2D* prop = props->GetNextActor2D()) count += prop->GetVisibility();
+  return count;
+}
+
+vtkLegendBoxActor* stopLegend(vtkRenderer* renderer) {
+  vtkActor2DCollection* props = renderer->GetActors2D();
+  props->InitTraversal();
+  while (vtkActor2D* prop = props->GetNextActor2D()) {
+    if (auto* legend = vtkLegendBoxActor::SafeDownCast(prop)) return legend;
+  }
+  return nullptr;
+}
 
 /// The process's QApplication, made on first use with VTK's surface format set beforehand.
 /// Never destroyed: tearing Qt down in static destruction, after VTK, gains nothing.
@@ -315,8 +336,7 @@ TEST_F(HairViewport, LeftDragTurnsTheCameraOnlyInNavigate) {
 TEST_F(HairViewport, CameraMatchesVtkDisplayToWorld) {
   vtkRenderer* renderer = viewport_->scene().renderer();
   renderer->GetActiveCamera()->Azimuth(35.0);
-  renderer->GetActiveCamera()->Elevation(20.0);
-  renderer->GetActiveCamera()->OrthogonalizeViewUp();
+  renderer->GetActiveCamera()->Elevation(20.0);  // leaves view up oblique to the direction
   viewport_->renderNow();
   const hf::Camera camera = viewport_->camera();
   const int* size = renderer->GetSize();
@@ -529,8 +549,17 @@ TEST(HairScene, StrandColoringPicksTheArrayAndPalette) {
   EXPECT_TRUE(members->GetScalarVisibility());
   EXPECT_EQ(members->GetColorMode(), VTK_COLOR_MODE_DIRECT_SCALARS);
   EXPECT_STREQ(members->GetArrayName(), "colours");
+  EXPECT_EQ(visibleProps2D(scene.overlayRenderer()), 0);
 
   scene.setStrandColoring(StrandColoring::StopReason);
+  // The legend names the reasons that occur, with their strand counts.
+  EXPECT_EQ(visibleProps2D(scene.overlayRenderer()), 1);
+  vtkLegendBoxActor* legend = stopLegend(scene.overlayRenderer());
+  ASSERT_NE(legend, nullptr);
+  EXPECT_TRUE(legend->GetVisibility());
+  ASSERT_EQ(legend->GetNumberOfEntries(), 2);
+  EXPECT_STREQ(legend->GetEntryString(0), "max nodes  12");
+  EXPECT_STREQ(legend->GetEntryString(1), "member length  96");
   for (vtkMapper* mapper : {masters, members}) {
     EXPECT_TRUE(mapper->GetScalarVisibility());
     EXPECT_EQ(mapper->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS);
@@ -550,13 +579,29 @@ TEST(HairScene, StrandColoringPicksTheArrayAndPalette) {
   EXPECT_EQ(members->GetScalarMode(), VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   EXPECT_STREQ(members->GetArrayName(), "s");
   EXPECT_EQ(members->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS);
+  EXPECT_EQ(visibleProps2D(scene.overlayRenderer()), 1);  // the s colour bar
 
   scene.setStrandColoring(StrandColoring::WispFalseColor);
+  EXPECT_EQ(visibleProps2D(scene.overlayRenderer()), 0);
   EXPECT_EQ(members->GetScalarMode(), VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
   EXPECT_STREQ(masters->GetArrayName(), "wispColours");
   // Kept across results, on the new actors.
   scene.setResult(hf::test::tinyResult());
   EXPECT_STREQ(scene.membersActor()->GetMapper()->GetArrayName(), "wispColours");
+}
+
+TEST(HairScene, StrandLegendsCanBeTurnedOff) {
+  hf::widgets::HairSceneStyle style;
+  style.strandLegend = false;
+  hf::widgets::HairScene scene(style);
+  scene.setResult(hf::test::tinyResult());
+  for (const auto coloring : {StrandColoring::StopReason, StrandColoring::Parameter}) {
+    scene.setStrandColoring(coloring);
+    EXPECT_EQ(visibleProps2D(scene.overlayRenderer()), 0);
+  }
+  hf::widgets::HairScene empty;
+  empty.setStrandColoring(StrandColoring::StopReason);
+  EXPECT_EQ(visibleProps2D(empty.overlayRenderer()), 0);  // no strands, no legend
 }
 
 TEST(HairScene, PalettesAreFixedAndDistinct) {

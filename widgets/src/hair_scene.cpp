@@ -6,18 +6,25 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
+#include <vtkLegendBoxActor.h>
 #include <vtkLightKit.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkShaderProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -25,6 +32,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hf/widgets/vtk_convert.h"
@@ -38,6 +48,11 @@ constexpr std::size_t kMaxFramePoints = 60000;   // points kept to frame views q
 constexpr int kTubeSides = 10;                   // curves' tubes
 constexpr int kMasterTubeSides = 6;              // 100s of thin masters: keep them light
 constexpr double kRootShadeLength = 0.35;        // fraction of a strand darkened towards its root
+constexpr double kHighlightThickening = 1.8;     // highlighted curve radius / normal radius
+constexpr double kHighlightLift = 0.45;          // highlighted colour: this far towards white
+constexpr double kHighlightGhostOpacity = 0.9;   // highlighted curve seen through the hair
+constexpr int kParameterTableSize = 256;
+constexpr double kGoldenAngleTurns = 0.38196601125010515;  // 1 - 1/phi of a turn
 
 std::size_t layerIndex(Layer layer) { return static_cast<std::size_t>(layer); }
 
@@ -77,24 +92,269 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* polyData) {
   return actor;
 }
 
-/// A lit tube around `polyline`, or null when it has fewer than two points.
-vtkSmartPointer<vtkActor> tubeActor(const std::vector<Eigen::Vector3d>& polyline, double radius,
-                                    const std::array<double, 3>& rgb) {
-  if (polyline.size() < 2) return nullptr;
-  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-  tube->SetInputData(toPolyData(polyline));
-  tube->SetRadius(radius);
-  tube->SetNumberOfSides(kTubeSides);
-  tube->CappingOn();
-  auto actor = actorFor(tube->GetOutputPort());
-  auto* property = actor->GetProperty();
+/// One drawn piece of a hairstyle curve (a tube or the tie-point sphere) and what highlighting
+/// changes on it.
+struct CurvePiece {
+  vtkSmartPointer<vtkActor> actor;
+  vtkSmartPointer<vtkActor> ghost;  ///< its see-through copy in the overlay
+  vtkSmartPointer<vtkTubeFilter> tube;
+  vtkSmartPointer<vtkSphereSource> sphere;
+  double radius = 0.0;  ///< metres, unhighlighted
+  std::array<double, 3> colour{};
+};
+
+void setCurveMaterial(vtkProperty* property, const std::array<double, 3>& rgb) {
   setColour(property, rgb);
   property->SetInterpolationToPhong();
   property->SetAmbient(0.25);
   property->SetDiffuse(0.8);
   property->SetSpecular(0.5);
   property->SetSpecularPower(40.0);
-  return actor;
+}
+
+/// A lit tube around `polyline`, or nullopt when it has fewer than two points.
+std::optional<CurvePiece> tubePiece(const std::vector<Eigen::Vector3d>& polyline, double radius,
+                                    const std::array<double, 3>& rgb) {
+  if (polyline.size() < 2) return std::nullopt;
+  CurvePiece piece;
+  piece.tube = vtkSmartPointer<vtkTubeFilter>::New();
+  piece.tube->SetInputData(toPolyData(polyline));
+  piece.tube->SetRadius(radius);
+  piece.tube->SetNumberOfSides(kTubeSides);
+  piece.tube->CappingOn();
+  piece.actor = actorFor(piece.tube->GetOutputPort());
+  setCurveMaterial(piece.actor->GetProperty(), rgb);
+  piece.radius = radius;
+  piece.colour = rgb;
+  return piece;
+}
+
+/// A lit sphere (the ponytail's tie point).
+CurvePiece spherePiece(const Eigen::Vector3d& centre, double radius,
+                       const std::array<double, 3>& rgb) {
+  CurvePiece piece;
+  piece.sphere = vtkSmartPointer<vtkSphereSource>::New();
+  piece.sphere->SetCenter(centre.data());
+  piece.sphere->SetRadius(radius);
+  piece.sphere->SetThetaResolution(24);
+  piece.sphere->SetPhiResolution(16);
+  piece.actor = actorFor(piece.sphere->GetOutputPort());
+  setCurveMaterial(piece.actor->GetProperty(), rgb);
+  piece.radius = radius;
+  piece.colour = rgb;
+  return piece;
+}
+
+/// `rgb` moved `amount` of the way towards white.
+std::array<double, 3> lifted(const std::array<double, 3>& rgb, double amount) {
+  return {rgb[0] + amount * (1.0 - rgb[0]), rgb[1] + amount * (1.0 - rgb[1]),
+          rgb[2] + amount * (1.0 - rgb[2])};
+}
+
+/// HSV (all in [0, 1]) to RGB.
+std::array<double, 3> hsvToRgb(double h, double s, double v) {
+  const double h6 = 6.0 * (h - std::floor(h));
+  const int sector = static_cast<int>(h6) % 6;
+  const double f = h6 - std::floor(h6);
+  const double p = v * (1.0 - s), q = v * (1.0 - s * f), t = v * (1.0 - s * (1.0 - f));
+  switch (sector) {
+    case 0: return {v, t, p};
+    case 1: return {q, v, p};
+    case 2: return {p, v, t};
+    case 3: return {p, q, v};
+    case 4: return {t, p, v};
+    default: return {v, p, q};
+  }
+}
+
+/// Adds `name`, an RGB cell array of `categoricalColor(wisp)`, to strands' polydata.
+void addWispColours(vtkPolyData* strands, const char* name) {
+  auto* wispArray = vtkIntArray::SafeDownCast(strands->GetCellData()->GetArray("wisp"));
+  const vtkIdType n = strands->GetNumberOfCells();
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName(name);
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const std::int32_t wisp = wispArray != nullptr ? wispArray->GetValue(i) : 0;
+    const auto rgb = categoricalColor(static_cast<std::size_t>(std::max(wisp, 0)));
+    const unsigned char bytes[3] = {toByte(rgb[0]), toByte(rgb[1]), toByte(rgb[2])};
+    colours->SetTypedTuple(i, bytes);
+  }
+  strands->GetCellData()->AddArray(colours);
+}
+
+/// The scalp faces of `scalp` coloured (cell array `regions`, RGB) by their region: the nearest
+/// of `centres` to the face centroid, drawn in `categoricalColor(region)`.
+/// \complexity O(faces x centres); a few million distance tests for the usual sizes.
+void addRegionColours(vtkPolyData* scalp, const std::vector<Eigen::Vector3d>& centres) {
+  const vtkIdType n = scalp->GetNumberOfCells();
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("regions");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(n);
+  auto iterator = vtk::TakeSmartPointer(scalp->GetPolys()->NewIterator());
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    iterator->GetCurrentCell(size, ids);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (vtkIdType k = 0; k < size; ++k) {
+      double p[3];
+      scalp->GetPoint(ids[k], p);
+      centroid += Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    if (size > 0) centroid /= static_cast<double>(size);
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < centres.size(); ++c) {
+      const double d = (centres[c] - centroid).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = c;
+      }
+    }
+    const auto rgb = categoricalColor(nearest);
+    const unsigned char bytes[3] = {toByte(rgb[0]), toByte(rgb[1]), toByte(rgb[2])};
+    colours->SetTypedTuple(iterator->GetCurrentCellId(), bytes);
+  }
+  scalp->GetCellData()->AddArray(colours);
+}
+
+vtkSmartPointer<vtkLookupTable> stopReasonTable() {
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(kStopReasonCount);
+  // Code k maps to entry floor((k + 0.5) * count / count) = k.
+  table->SetTableRange(-0.5, kStopReasonCount - 0.5);
+  for (int k = 0; k < kStopReasonCount; ++k) {
+    const auto rgb = stopReasonColor(static_cast<StopReason>(k));
+    table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
+    table->SetAnnotation(vtkVariant(k), stopReasonName(static_cast<StopReason>(k)));
+  }
+  return table;
+}
+
+vtkSmartPointer<vtkLookupTable> parameterTable() {
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(kParameterTableSize);
+  table->SetTableRange(0.0, 1.0);
+  for (int i = 0; i < kParameterTableSize; ++i) {
+    const auto rgb = parameterColor(static_cast<double>(i) / (kParameterTableSize - 1));
+    table->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  return table;
+}
+
+/// Points `mapper` at one colouring: `array` of `cells` or points, direct RGB or mapped through
+/// `table`; a null `array` draws the actor's own colour.
+void colourBy(vtkMapper* mapper, const char* array, bool cells, vtkLookupTable* table) {
+  if (array == nullptr) {
+    mapper->ScalarVisibilityOff();
+    return;
+  }
+  mapper->ScalarVisibilityOn();
+  if (cells) {
+    mapper->SetScalarModeToUseCellFieldData();
+  } else {
+    mapper->SetScalarModeToUsePointFieldData();
+  }
+  mapper->SelectColorArray(array);
+  if (table != nullptr) {
+    mapper->SetColorModeToMapScalars();
+    mapper->SetLookupTable(table);
+    mapper->UseLookupTableScalarRangeOn();
+  } else {
+    mapper->SetColorModeToDirectScalars();
+  }
+}
+
+constexpr double kLegendText[3] = {0.15, 0.15, 0.18};
+
+/// The swatch of a legend entry: a square centred on the origin, as vtkLegendBoxActor expects
+/// its symbols, carrying its colour as cell scalars (an entry colour would tint its text too).
+vtkSmartPointer<vtkPolyData> swatch(const std::array<double, 3>& rgb) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(-1.0, -1.0, 0.0);
+  points->InsertNextPoint(1.0, -1.0, 0.0);
+  points->InsertNextPoint(1.0, 1.0, 0.0);
+  points->InsertNextPoint(-1.0, 1.0, 0.0);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType square[4] = {0, 1, 2, 3};
+  polys->InsertNextCell(4, square);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colour->SetNumberOfComponents(3);
+  const unsigned char bytes[3] = {toByte(rgb[0]), toByte(rgb[1]), toByte(rgb[2])};
+  colour->InsertNextTypedTuple(bytes);
+  data->GetCellData()->SetScalars(colour);
+  return data;
+}
+
+/// The bottom-left legend of `StrandColoring::StopReason`, empty until `fillStopLegend`.
+vtkSmartPointer<vtkLegendBoxActor> stopLegendActor() {
+  auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+  legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPositionCoordinate()->SetValue(0.015, 0.02);
+  legend->BorderOff();
+  legend->ScalarVisibilityOn();  // the swatches' own colours
+  legend->UseBackgroundOn();
+  legend->SetBackgroundColor(0.12, 0.12, 0.14);
+  legend->SetBackgroundOpacity(0.75);
+  legend->SetPadding(5);
+  auto* text = legend->GetEntryTextProperty();
+  text->SetColor(0.95, 0.95, 0.95);
+  text->ShadowOff();
+  text->BoldOff();
+  legend->VisibilityOff();
+  legend->PickableOff();
+  return legend;
+}
+
+/// One entry per stop reason that ends at least one strand: "left grid  100".
+void fillStopLegend(vtkLegendBoxActor* legend,
+                    const std::array<std::size_t, kStopReasonCount>& counts) {
+  int entries = 0;
+  for (const std::size_t count : counts) entries += count > 0 ? 1 : 0;
+  legend->SetNumberOfEntries(entries);
+  int entry = 0;
+  for (int k = 0; k < kStopReasonCount; ++k) {
+    const auto index = static_cast<std::size_t>(k);
+    if (counts[index] == 0) continue;
+    std::string name = stopReasonName(static_cast<StopReason>(k));
+    std::replace(name.begin(), name.end(), '_', ' ');
+    const std::string label = name + "  " + std::to_string(counts[index]);
+    double textColour[3] = {-1.0, -1.0, -1.0};  // negative: the entry text property's colour
+    legend->SetEntry(entry, swatch(stopReasonColor(static_cast<StopReason>(k))), label.c_str(),
+                     textColour);
+    ++entry;
+  }
+  // About one line of text per entry, in normalised viewport units.
+  legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPosition2Coordinate()->SetValue(0.2, 0.035 * std::max(entries, 1));
+}
+
+/// The colour bar of `StrandColoring::Parameter`, on the left (the field's is on the right).
+vtkSmartPointer<vtkScalarBarActor> parameterBarActor(vtkLookupTable* table) {
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(table);
+  bar->SetTitle("s (root 0, tip 1)");
+  bar->SetNumberOfLabels(3);
+  bar->SetPosition(0.015, 0.12);
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.6);
+  bar->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* text : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    text->SetColor(kLegendText[0], kLegendText[1], kLegendText[2]);
+    text->ShadowOff();
+    text->ItalicOff();
+    text->BoldOff();
+    text->SetFontSize(12);
+  }
+  bar->VisibilityOff();
+  bar->PickableOff();
+  return bar;
 }
 
 /// The scalp faces of `head` (cell array `scalp` == 1) over the same points and normals.
@@ -192,7 +452,48 @@ std::optional<ViewAxes> viewAxes(const std::string& view) {
   return std::nullopt;
 }
 
+Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
 }  // namespace
+
+// === Palettes
+
+std::array<double, 3> stopReasonColor(StopReason reason) {
+  // Tableau 10 hues: the common, benign reasons (weak field, member length) in cool colours,
+  // the ones worth a look (max nodes, left grid, collision, cut) in warm ones.
+  switch (reason) {
+    case StopReason::WeakField: return {0.306, 0.475, 0.655};     // blue
+    case StopReason::MaxNodes: return {0.949, 0.557, 0.169};      // orange
+    case StopReason::LeftGrid: return {0.882, 0.341, 0.349};      // red
+    case StopReason::Collision: return {0.929, 0.788, 0.282};     // yellow
+    case StopReason::MemberLength: return {0.349, 0.631, 0.310};  // green
+    case StopReason::Cut: return {0.690, 0.478, 0.631};           // purple
+  }
+  return {0.5, 0.5, 0.5};
+}
+
+std::array<double, 3> categoricalColor(std::size_t index) {
+  constexpr double kSaturation[3] = {0.70, 0.55, 0.85};
+  constexpr double kValue[3] = {0.92, 0.72, 0.58};
+  const double hue = static_cast<double>(index) * kGoldenAngleTurns;
+  return hsvToRgb(hue - std::floor(hue), kSaturation[index % 3], kValue[index % 3]);
+}
+
+std::array<double, 3> parameterColor(double t) {
+  // Viridis at nine evenly spaced stops, linearly interpolated.
+  static constexpr double kStops[9][3] = {
+      {0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},
+      {0.207, 0.372, 0.553}, {0.164, 0.471, 0.558}, {0.128, 0.567, 0.551},
+      {0.135, 0.659, 0.518}, {0.478, 0.821, 0.318}, {0.993, 0.906, 0.144}};
+  const double x = std::clamp(t, 0.0, 1.0) * 8.0;
+  const auto i = std::min(static_cast<std::size_t>(x), std::size_t{7});
+  const double f = x - static_cast<double>(i);
+  return {kStops[i][0] + f * (kStops[i + 1][0] - kStops[i][0]),
+          kStops[i][1] + f * (kStops[i + 1][1] - kStops[i][1]),
+          kStops[i][2] + f * (kStops[i + 1][2] - kStops[i][2])};
+}
+
+// === Scene
 
 struct HairScene::Impl {
   HairSceneStyle style;
@@ -201,9 +502,21 @@ struct HairScene::Impl {
   std::array<std::vector<vtkSmartPointer<vtkActor>>, kLayerCount> actors;
   std::vector<vtkSmartPointer<vtkActor>> ghosts;  ///< see-through copies of the curve actors
   vtkSmartPointer<vtkActor> occluder;  ///< depth-only head in the overlay, hides ghosts behind it
-  std::array<bool, kLayerCount> visible{true, true, true, true, true};
+  std::array<bool, kLayerCount> visible{true, true, true, true, true, false};
   std::vector<Eigen::Vector3d> framePoints;
   Box3 bounds;
+
+  vtkSmartPointer<vtkActor> masters;
+  vtkSmartPointer<vtkActor> members;
+  StrandColoring coloring = StrandColoring::Wisp;
+  vtkSmartPointer<vtkLookupTable> stopTable = stopReasonTable();
+  vtkSmartPointer<vtkLookupTable> sTable = parameterTable();
+  vtkSmartPointer<vtkLegendBoxActor> stopLegend = stopLegendActor();
+  vtkSmartPointer<vtkScalarBarActor> sBar = parameterBarActor(sTable);
+
+  std::vector<std::vector<CurvePiece>> curves;  ///< the pieces of each result curve
+  std::vector<bool> hiddenCurves;               ///< by curve index; may outgrow `curves`
+  int highlighted = -1;
 
   void add(Layer layer, const vtkSmartPointer<vtkActor>& actor) {
     if (!actor) return;
@@ -212,24 +525,125 @@ struct HairScene::Impl {
     actors[layerIndex(layer)].push_back(actor);
   }
 
-  /// Adds a curve actor, and a faint copy in the overlay so the curve stays visible where hair
-  /// or the head hides it (like an "in front" guide in a modelling tool).
-  void addCurve(const vtkSmartPointer<vtkActor>& actor) {
-    if (!actor) return;
-    add(Layer::Curves, actor);
-    auto ghost = vtkSmartPointer<vtkActor>::New();
-    ghost->SetMapper(actor->GetMapper());
-    ghost->GetProperty()->DeepCopy(actor->GetProperty());
-    ghost->GetProperty()->SetOpacity(style.curveGhostOpacity);
-    ghost->GetProperty()->SetSpecular(0.0);
-    ghost->SetVisibility(visible[layerIndex(Layer::Curves)] ? 1 : 0);
-    overlay->AddActor(ghost);
-    ghosts.push_back(ghost);
+  /// Adds a piece of the last curve of `curves`, and a faint copy in the overlay so the curve
+  /// stays visible where hair or the head hides it (like an "in front" guide in a modelling
+  /// tool).
+  void addCurvePiece(std::optional<CurvePiece> piece) {
+    if (!piece || curves.empty()) return;
+    add(Layer::Curves, piece->actor);
+    piece->ghost = vtkSmartPointer<vtkActor>::New();
+    piece->ghost->SetMapper(piece->actor->GetMapper());
+    piece->ghost->GetProperty()->DeepCopy(piece->actor->GetProperty());
+    piece->ghost->GetProperty()->SetOpacity(style.curveGhostOpacity);
+    piece->ghost->GetProperty()->SetSpecular(0.0);
+    overlay->AddActor(piece->ghost);
+    ghosts.push_back(piece->ghost);
+    curves.back().push_back(std::move(*piece));
+  }
+
+  bool isHidden(std::size_t curve) const {
+    return curve < hiddenCurves.size() && hiddenCurves[curve];
+  }
+
+  /// Visibility, size and colour of every curve piece from the layer, hidden and highlight
+  /// state.
+  void applyCurveState() {
+    const bool layerShown = visible[layerIndex(Layer::Curves)];
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+      const bool shown = layerShown && !isHidden(c);
+      const bool lit = static_cast<int>(c) == highlighted;
+      for (CurvePiece& piece : curves[c]) {
+        piece.actor->SetVisibility(shown ? 1 : 0);
+        piece.ghost->SetVisibility(shown ? 1 : 0);
+        const double radius = lit ? kHighlightThickening * piece.radius : piece.radius;
+        if (piece.tube && piece.tube->GetRadius() != radius) piece.tube->SetRadius(radius);
+        if (piece.sphere && piece.sphere->GetRadius() != radius) piece.sphere->SetRadius(radius);
+        const auto rgb = lit ? lifted(piece.colour, kHighlightLift) : piece.colour;
+        setColour(piece.actor->GetProperty(), rgb);
+        setColour(piece.ghost->GetProperty(), rgb);
+        piece.actor->GetProperty()->SetAmbient(lit ? 0.5 : 0.25);
+        piece.ghost->GetProperty()->SetAmbient(lit ? 0.5 : 0.25);
+        piece.ghost->GetProperty()->SetOpacity(lit ? kHighlightGhostOpacity
+                                                   : style.curveGhostOpacity);
+      }
+    }
+  }
+
+  void applyColoring() {
+    auto* stop = stopTable.Get();
+    auto* s = sTable.Get();
+    const bool strands = masters || members;
+    const bool legends = style.strandLegend && strands;
+    stopLegend->SetVisibility(legends && coloring == StrandColoring::StopReason ? 1 : 0);
+    sBar->SetVisibility(legends && coloring == StrandColoring::Parameter ? 1 : 0);
+    if (members) {
+      vtkMapper* mapper = members->GetMapper();
+      switch (coloring) {
+        case StrandColoring::Wisp: colourBy(mapper, "colours", false, nullptr); break;
+        case StrandColoring::StopReason: colourBy(mapper, "stop", true, stop); break;
+        case StrandColoring::Parameter: colourBy(mapper, "s", false, s); break;
+        case StrandColoring::WispFalseColor: colourBy(mapper, "wispColours", true, nullptr); break;
+      }
+    }
+    if (masters) {
+      vtkMapper* mapper = masters->GetMapper();
+      switch (coloring) {
+        case StrandColoring::Wisp: colourBy(mapper, nullptr, false, nullptr); break;
+        case StrandColoring::StopReason: colourBy(mapper, "stop", true, stop); break;
+        case StrandColoring::Parameter: colourBy(mapper, "s", false, s); break;
+        case StrandColoring::WispFalseColor: colourBy(mapper, "wispColours", true, nullptr); break;
+      }
+    }
   }
 
   void addFramePoints(const std::vector<Eigen::Vector3d>& points, std::size_t stride) {
     for (std::size_t i = 0; i < points.size(); i += stride) framePoints.push_back(points[i]);
     for (const auto& p : points) bounds.extend(p);
+  }
+
+  /// Points the camera along `d` with view up `up` and frames every frame point.
+  void frame(const Eigen::Vector3d& d, const Eigen::Vector3d& up) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->ParallelProjectionOff();
+    const Eigen::Vector3d right = d.cross(up);
+
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    double distance = 1.0;
+    if (!framePoints.empty()) {
+      // Centre the view on the middle of the projected extent, then back off until every frame
+      // point p satisfies |x| <= (D - z) tan(θ/2) aspect and |y| <= (D - z) tan(θ/2), where
+      // (x, y, z) are p's right, up and towards-camera offsets from the target.
+      const Eigen::Vector3d c = bounds.center();
+      double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
+      for (const auto& p : framePoints) {
+        const Eigen::Vector3d rel = p - c;
+        xMin = std::min(xMin, rel.dot(right));
+        xMax = std::max(xMax, rel.dot(right));
+        yMin = std::min(yMin, rel.dot(up));
+        yMax = std::max(yMax, rel.dot(up));
+      }
+      target = c + 0.5 * (xMin + xMax) * right + 0.5 * (yMin + yMax) * up;
+
+      double aspect = 4.0 / 3.0;
+      const int* size = renderer->GetSize();
+      if (size != nullptr && size[0] > 0 && size[1] > 0) {
+        aspect = static_cast<double>(size[0]) / static_cast<double>(size[1]);
+      }
+      const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0) / kFrameMargin;
+      distance = 0.0;
+      for (const auto& p : framePoints) {
+        const Eigen::Vector3d rel = p - target;
+        const double z = -rel.dot(d);
+        distance = std::max(distance, z + std::abs(rel.dot(up)) / tanHalf);
+        distance = std::max(distance, z + std::abs(rel.dot(right)) / (tanHalf * aspect));
+      }
+      distance = std::max(distance, 1e-3);
+    }
+    const Eigen::Vector3d position = target - distance * d;
+    camera->SetFocalPoint(target.data());
+    camera->SetPosition(position.data());
+    camera->SetViewUp(up.data());
+    renderer->ResetCameraClippingRange();
   }
 };
 
@@ -259,6 +673,8 @@ HairScene::HairScene(const HairSceneStyle& style) : impl_(std::make_unique<Impl>
   overlay->SetActiveCamera(renderer->GetActiveCamera());
   overlay->AutomaticLightCreationOff();
   lights->AddLightsToRenderer(overlay);
+  overlay->AddActor2D(impl_->stopLegend);
+  overlay->AddActor2D(impl_->sBar);
 }
 
 HairScene::~HairScene() = default;
@@ -282,6 +698,9 @@ void HairScene::setResult(const PipelineResult& result) {
   }
   for (const auto& ghost : impl.ghosts) impl.overlay->RemoveActor(ghost);
   impl.ghosts.clear();
+  impl.curves.clear();
+  impl.masters = nullptr;
+  impl.members = nullptr;
   if (impl.occluder) impl.overlay->RemoveActor(impl.occluder);
   impl.occluder = nullptr;
   impl.framePoints.clear();
@@ -307,7 +726,8 @@ void HairScene::setResult(const PipelineResult& result) {
     skin->SetSpecularPower(20.0);
     impl.add(Layer::Head, headActor);
 
-    auto scalpActor = actorFor(scalpSubset(headData));
+    auto scalpData = scalpSubset(headData);
+    auto scalpActor = actorFor(scalpData);
     // Drawn over the coincident head faces (VTK resolves coincident topology by polygon offset
     // by default), so hiding it shows the skin beneath.
     scalpActor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0);
@@ -318,6 +738,22 @@ void HairScene::setResult(const PipelineResult& result) {
     scalp->SetDiffuse(0.85);
     scalp->SetSpecular(0.05);
     impl.add(Layer::Scalp, scalpActor);
+
+    if (result.regions && !result.regions->centres.empty()) {
+      // The same faces again, flat-coloured by region and offset over the scalp tint.
+      auto regionData = scalpSubset(headData);
+      addRegionColours(regionData, result.regions->centres);
+      auto regionActor = actorFor(regionData);
+      auto* mapper = regionActor->GetMapper();
+      mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
+      colourBy(mapper, "regions", true, nullptr);
+      auto* regions = regionActor->GetProperty();
+      regions->SetInterpolationToPhong();
+      regions->SetAmbient(0.3);
+      regions->SetDiffuse(0.75);
+      regions->SetSpecular(0.0);
+      impl.add(Layer::Regions, regionActor);
+    }
 
     // The overlay's copy of the head writes depth but (nearly) no colour, so the curve ghosts
     // show through hair but not through the head. VTK blends every pass with the source alpha
@@ -338,12 +774,8 @@ void HairScene::setResult(const PipelineResult& result) {
   if (result.members && result.members->strandCount() > 0) {
     auto members = toPolyData(*result.members);
     addHairShading(members, hairCentre, style);
+    addWispColours(members, "wispColours");
     auto actor = actorFor(members);
-    auto* mapper = actor->GetMapper();
-    mapper->ScalarVisibilityOn();
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("colours");
-    mapper->SetColorModeToDirectScalars();
     auto* hair = actor->GetProperty();
     hair->SetLineWidth(static_cast<float>(style.memberLineWidth));
     hair->SetAmbient(0.3);
@@ -352,12 +784,15 @@ void HairScene::setResult(const PipelineResult& result) {
     hair->SetSpecularPower(30.0);
     hair->SetSpecularColor(1.0, 0.93, 0.85);
     impl.add(Layer::Members, actor);
+    impl.members = actor;
     impl.addFramePoints(result.members->points, stride);
   }
 
   if (result.masters && result.masters->strandCount() > 0) {
+    auto masters = toPolyData(*result.masters);
+    addWispColours(masters, "wispColours");
     auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-    tube->SetInputData(toPolyData(*result.masters));
+    tube->SetInputData(masters);
     tube->SetRadius(style.masterTubeRadius);
     tube->SetNumberOfSides(kMasterTubeSides);
     auto actor = actorFor(tube->GetOutputPort());
@@ -369,44 +804,48 @@ void HairScene::setResult(const PipelineResult& result) {
     master->SetSpecular(0.4);
     master->SetSpecularPower(30.0);
     impl.add(Layer::Masters, actor);
+    impl.masters = actor;
     impl.addFramePoints(result.masters->points, stride);
   }
+  std::array<std::size_t, kStopReasonCount> stopCounts{};
+  for (const auto* set : {result.masters.get(), result.members.get()}) {
+    if (set == nullptr) continue;
+    for (const StopReason reason : set->stop) {
+      const auto code = static_cast<std::size_t>(reason);
+      if (code < stopCounts.size()) ++stopCounts[code];
+    }
+  }
+  fillStopLegend(impl.stopLegend, stopCounts);
+  impl.applyColoring();
 
   if (result.curves) {
     for (const CurveGeometry& curve : *result.curves) {
+      impl.curves.emplace_back();
       switch (curve.type) {
         case CurveType::Straight:
-          impl.addCurve(tubeActor(curve.points, style.curveTubeRadius, style.straightCurve));
+          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.straightCurve));
           break;
         case CurveType::Ponytail: {
-          impl.addCurve(tubeActor(curve.points, style.curveTubeRadius, style.ponytailCurve));
+          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.ponytailCurve));
           std::vector<Eigen::Vector3d> loop = curve.circle;
           if (loop.size() >= 3) loop.push_back(loop.front());
-          impl.addCurve(tubeActor(loop, style.curveTubeRadius, style.ponytailCurve));
-          auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-          sphere->SetCenter(curve.tiePoint.data());
-          sphere->SetRadius(style.tieSphereRadius);
-          sphere->SetThetaResolution(24);
-          sphere->SetPhiResolution(16);
-          auto tie = actorFor(sphere->GetOutputPort());
-          setColour(tie->GetProperty(), style.ponytailCurve);
-          tie->GetProperty()->SetInterpolationToPhong();
-          tie->GetProperty()->SetSpecular(0.5);
-          tie->GetProperty()->SetSpecularPower(40.0);
-          impl.addCurve(tie);
+          impl.addCurvePiece(tubePiece(loop, style.curveTubeRadius, style.ponytailCurve));
+          impl.addCurvePiece(
+              spherePiece(curve.tiePoint, style.tieSphereRadius, style.ponytailCurve));
           impl.bounds.extend(curve.tiePoint);
           impl.addFramePoints(loop, 1);
           break;
         }
         case CurveType::Curl:
-          impl.addCurve(tubeActor(curve.points, style.curveTubeRadius, style.curlCurve));
-          impl.addCurve(tubeActor(curve.wavy, style.wavyTubeRadius, style.curlCurve));
+          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.curlCurve));
+          impl.addCurvePiece(tubePiece(curve.wavy, style.wavyTubeRadius, style.curlCurve));
           impl.addFramePoints(curve.wavy, 1);
           break;
       }
       impl.addFramePoints(curve.points, 1);
     }
   }
+  impl.applyCurveState();
 }
 
 Expected<void> HairScene::setView(const std::string& view) {
@@ -415,63 +854,75 @@ Expected<void> HairScene::setView(const std::string& view) {
     return makeError(ErrorCode::BadParameter,
                      "view: must be front, side, back or top, got '" + view + "'");
   }
-  auto& impl = *impl_;
-  vtkCamera* camera = impl.renderer->GetActiveCamera();
-  camera->ParallelProjectionOff();
-  const Eigen::Vector3d d = axes->direction;
-  const Eigen::Vector3d up = axes->up;
-  const Eigen::Vector3d right = d.cross(up);
-
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  double distance = 1.0;
-  if (!impl.framePoints.empty()) {
-    // Centre the view on the middle of the projected extent, then back off until every frame
-    // point p satisfies |x| <= (D - z) tan(θ/2) aspect and |y| <= (D - z) tan(θ/2), where
-    // (x, y, z) are p's right, up and towards-camera offsets from the target.
-    const Eigen::Vector3d c = impl.bounds.center();
-    double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
-    for (const auto& p : impl.framePoints) {
-      const Eigen::Vector3d rel = p - c;
-      xMin = std::min(xMin, rel.dot(right));
-      xMax = std::max(xMax, rel.dot(right));
-      yMin = std::min(yMin, rel.dot(up));
-      yMax = std::max(yMax, rel.dot(up));
-    }
-    target = c + 0.5 * (xMin + xMax) * right + 0.5 * (yMin + yMax) * up;
-
-    double aspect = 4.0 / 3.0;
-    const int* size = impl.renderer->GetSize();
-    if (size != nullptr && size[0] > 0 && size[1] > 0) {
-      aspect = static_cast<double>(size[0]) / static_cast<double>(size[1]);
-    }
-    const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0) / kFrameMargin;
-    distance = 0.0;
-    for (const auto& p : impl.framePoints) {
-      const Eigen::Vector3d rel = p - target;
-      const double z = -rel.dot(d);
-      distance = std::max(distance, z + std::abs(rel.dot(up)) / tanHalf);
-      distance = std::max(distance, z + std::abs(rel.dot(right)) / (tanHalf * aspect));
-    }
-    distance = std::max(distance, 1e-3);
-  }
-  const Eigen::Vector3d position = target - distance * d;
-  camera->SetFocalPoint(target.data());
-  camera->SetPosition(position.data());
-  camera->SetViewUp(up.data());
-  impl.renderer->ResetCameraClippingRange();
+  impl_->frame(axes->direction, axes->up);
   return {};
+}
+
+void HairScene::resetCamera() {
+  vtkCamera* camera = impl_->renderer->GetActiveCamera();
+  Eigen::Vector3d d = toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition());
+  if (!(d.norm() > 0.0)) d = -Eigen::Vector3d::UnitZ();
+  d.normalize();
+  // The view up made perpendicular to the view direction, as VTK itself does when rendering.
+  Eigen::Vector3d up = toVector(camera->GetViewUp());
+  up -= up.dot(d) * d;
+  if (!(up.norm() > 1e-9)) up = d.unitOrthogonal();
+  impl_->frame(d, up.normalized());
 }
 
 void HairScene::setLayerVisible(Layer layer, bool visible) {
   impl_->visible[layerIndex(layer)] = visible;
-  for (const auto& actor : impl_->actors[layerIndex(layer)]) actor->SetVisibility(visible ? 1 : 0);
   if (layer == Layer::Curves) {
-    for (const auto& ghost : impl_->ghosts) ghost->SetVisibility(visible ? 1 : 0);
+    impl_->applyCurveState();
+  } else {
+    for (const auto& actor : impl_->actors[layerIndex(layer)]) {
+      actor->SetVisibility(visible ? 1 : 0);
+    }
   }
   if (layer == Layer::Head && impl_->occluder) impl_->occluder->SetVisibility(visible ? 1 : 0);
 }
 
 bool HairScene::layerVisible(Layer layer) const { return impl_->visible[layerIndex(layer)]; }
+
+void HairScene::setStrandColoring(StrandColoring coloring) {
+  impl_->coloring = coloring;
+  impl_->applyColoring();
+}
+
+StrandColoring HairScene::strandColoring() const { return impl_->coloring; }
+
+void HairScene::highlightCurve(int index) {
+  impl_->highlighted = index < 0 ? -1 : index;
+  impl_->applyCurveState();
+}
+
+int HairScene::highlightedCurve() const { return impl_->highlighted; }
+
+void HairScene::setCurveHidden(int index, bool hidden) {
+  if (index < 0) return;
+  auto& flags = impl_->hiddenCurves;
+  const auto i = static_cast<std::size_t>(index);
+  if (i >= flags.size()) flags.resize(i + 1, false);
+  flags[i] = hidden;
+  impl_->applyCurveState();
+}
+
+bool HairScene::curveHidden(int index) const {
+  return index >= 0 && impl_->isHidden(static_cast<std::size_t>(index));
+}
+
+std::vector<vtkActor*> HairScene::curveActors(int index) const {
+  std::vector<vtkActor*> actors;
+  if (index < 0 || static_cast<std::size_t>(index) >= impl_->curves.size()) return actors;
+  for (const CurvePiece& piece : impl_->curves[static_cast<std::size_t>(index)]) {
+    actors.push_back(piece.actor.Get());
+  }
+  return actors;
+}
+
+vtkActor* HairScene::mastersActor() const { return impl_->masters.Get(); }
+
+vtkActor* HairScene::membersActor() const { return impl_->members.Get(); }
 
 Box3 HairScene::bounds() const { return impl_->bounds; }
 

@@ -61,11 +61,13 @@ vtkSmartPointer<vtkPolyData> toPolyData(const hf::StrandSet& strands) {
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   lines->SetData(offsets, connectivity);
 
+  auto strand = namedArray<vtkIntArray>("strand", nStrands);
   auto wisp = namedArray<vtkIntArray>("wisp", nStrands);
   auto master = namedArray<vtkUnsignedCharArray>("master", nStrands);
   auto stop = namedArray<vtkUnsignedCharArray>("stop", nStrands);
   auto s = namedArray<vtkFloatArray>("s", nPoints);
   for (std::size_t i = 0; i < nStrands; ++i) {
+    strand->SetValue(toId(i), static_cast<int>(i));
     wisp->SetValue(toId(i), strands.wisp[i]);
     master->SetValue(toId(i), strands.master[i]);
     stop->SetValue(toId(i), static_cast<unsigned char>(strands.stop[i]));
@@ -78,6 +80,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const hf::StrandSet& strands) {
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
   polyData->SetPoints(floatPoints(strands.points));
   polyData->SetLines(lines);
+  polyData->GetCellData()->AddArray(strand);
   polyData->GetCellData()->AddArray(wisp);
   polyData->GetCellData()->AddArray(master);
   polyData->GetCellData()->AddArray(stop);

@@ -2,13 +2,17 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hf/expected.h"
 #include "hf/geometry/mesh.h"
 #include "hf/pipeline.h"
+#include "hf/strands/strand_set.h"
 
+class vtkActor;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -36,18 +40,47 @@ struct HairSceneStyle {
   double wavyTubeRadius = 0.0008;    ///< curl curves' wavy line, metres
   double tieSphereRadius = 0.003;    ///< ponytail tie point marker, metres
   double curveGhostOpacity = 0.45;   ///< curves seen through hair (not the head), in [0, 1]
+  /// Draw a legend for `StrandColoring::StopReason` (reasons with their strand counts) and a
+  /// colour bar for `StrandColoring::Parameter`, bottom left in the overlay.
+  bool strandLegend = true;
 };
 
 /// \brief The groups of actors a `HairScene` can show or hide.
-enum class Layer { Head, Scalp, Masters, Members, Curves };
-inline constexpr int kLayerCount = 5;
+enum class Layer {
+  Head,
+  Scalp,
+  Masters,
+  Members,
+  Curves,
+  Regions,  ///< the scalp coloured by wisp region (nearest master root); starts hidden
+};
+inline constexpr int kLayerCount = 6;
+
+/// \brief How strands (masters and members) are coloured.
+enum class StrandColoring {
+  Wisp,            ///< natural hair: per-wisp tint of the hair colour, masters a lighter auburn
+  StopReason,      ///< categorical, `stopReasonColor` per `StopReason`
+  Parameter,       ///< colour map (viridis) of s = k / (n - 1), 0 at the root
+  WispFalseColor,  ///< categorical, `categoricalColor(wisp)`: the same colour as its scalp region
+};
+
+// === Palettes
+
+/// \brief The fixed colour (RGB in [0, 1]) of a stop reason, for strands and their legend.
+std::array<double, 3> stopReasonColor(StopReason reason);
+/// \brief A categorical colour (RGB in [0, 1]) for wisps and their scalp regions: hues stepped
+/// by the golden angle with three lightness levels, so consecutive indices differ clearly.
+std::array<double, 3> categoricalColor(std::size_t index);
+/// \brief The colour map of `StrandColoring::Parameter` (viridis) at `t` in [0, 1].
+std::array<double, 3> parameterColor(double t);
 
 // === Scene
 
 /// \brief Owns a vtkRenderer and the actors that draw one `PipelineResult`: the head (smooth
 /// skin), the scalp (a darker tint over it), master strands as tubes, member strands as lit
-/// lines with a per-wisp tint, and the hairstyle curves as bright tubes (straight cyan,
-/// ponytail magenta with its circle and tie point, curl yellow with its thinner wavy line).
+/// lines with a per-wisp tint (or coloured by `StrandColoring`), the hairstyle curves as bright
+/// tubes (straight cyan, ponytail magenta with its circle and tie point, curl yellow with its
+/// thinner wavy line), and, when `Layer::Regions` is shown, the scalp coloured by wisp region.
 ///
 /// Curves are also drawn faintly in an overlay renderer, so they show through the hair that
 /// grows along them (a depth-only copy of the head there still hides the ones behind it); use
@@ -87,6 +120,37 @@ class HairScene {
   void setLayerVisible(Layer layer, bool visible);
   /// \brief Whether `layer` is shown.
   bool layerVisible(Layer layer) const;
+
+  /// \brief Frames the head and hair like `setView`, looking along the current view direction
+  /// with the current view up.
+  void resetCamera();
+
+  /// \brief Colours masters and members by `coloring`; kept across `setResult`.
+  void setStrandColoring(StrandColoring coloring);
+  /// \brief The strand colouring in use (`Wisp` at first).
+  StrandColoring strandColoring() const;
+
+  /// \brief Draws curve `index` of the result's curves thicker and brighter, and more opaque
+  /// through the hair; -1 (or any index without a curve) highlights none. Kept by index
+  /// across `setResult`.
+  void highlightCurve(int index);
+  /// \brief The highlighted curve index, or -1.
+  int highlightedCurve() const;
+  /// \brief Hides or shows curve `index` (all its pieces and their see-through copies), on top
+  /// of the Curves layer's visibility. Kept by index across `setResult`.
+  void setCurveHidden(int index, bool hidden);
+  /// \brief Whether curve `index` was hidden by `setCurveHidden`.
+  bool curveHidden(int index) const;
+  /// \brief The actors drawing curve `index` (tail, circle, tie point, wavy line, ...), empty
+  /// when there is no such curve.
+  std::vector<vtkActor*> curveActors(int index) const;
+
+  /// \brief The master tubes' actor (null without masters). Its input carries the cell array
+  /// `strand`: the picked cell's master index.
+  vtkActor* mastersActor() const;
+  /// \brief The member lines' actor (null without members); cell array `strand` as above, the
+  /// member index.
+  vtkActor* membersActor() const;
 
   /// \brief Bounds of the head, strands and curves (empty before `setResult`), metres.
   Box3 bounds() const;

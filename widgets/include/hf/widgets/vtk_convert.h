@@ -23,9 +23,11 @@ namespace hf::widgets {
 
 /// \brief Strands as one polyline cell per strand, in strand order.
 ///
-/// Cell arrays: `wisp` (int), `master` (unsigned char, 1 for masters) and `stop` (unsigned char,
-/// the `StopReason` code). Point array: `s` (float), the parameter k / (n - 1) of node k along
-/// its strand, 0 at the root.
+/// Cell arrays: `strand` (int, the strand's index in `strands`, which filters such as
+/// vtkTubeFilter copy to every cell they make from it, so a picked cell names its strand),
+/// `wisp` (int), `master` (unsigned char, 1 for masters) and `stop` (unsigned char, the
+/// `StopReason` code). Point array: `s` (float), the parameter k / (n - 1) of node k along its
+/// strand, 0 at the root.
 /// \param strands the strands; points in head space, metres.
 /// \returns a new polydata with `strands.pointCount()` points and `strands.strandCount()` lines.
 /// \complexity O(points).

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hf/document/hairstyle_document.h"
+#include "hf/field/vector_field.h"
+#include "hf/pipeline.h"
+#include "hf/widgets/field_layers.h"
+#include "hf/widgets/hair_scene.h"
+
+namespace hf::widgets {
+
+// === Tools and reports
+
+/// \brief What a left-button drag in the viewport does.
+enum class Tool {
+  Navigate,  ///< trackball camera
+  Straight,  ///< sketch a straight curve (§2.1.1)
+  Ponytail,  ///< sketch the circle on the scalp, then the tail (§2.1.2)
+  Curl,      ///< sketch a curl curve (§2.1.3)
+  Probe,     ///< click to read the field
+  Pick,      ///< click a strand to inspect it
+};
+
+// `StrandColoring` (how strands are coloured) is declared in hair_scene.h.
+
+/// \brief A clicked strand.
+struct StrandReport {
+  std::size_t strand = 0;  ///< index in `PipelineResult::allStrands()` (masters first)
+  std::int32_t wisp = -1;  ///< its wisp (scalp region)
+  bool master = false;     ///< whether it is its wisp's master strand
+  std::size_t nodes = 0;   ///< node count, root included
+  StopReason stop = StopReason::WeakField;  ///< why it stopped growing
+};
+
+// === Viewport
+
+/// \brief The main 3D view: a QVTKOpenGLNativeWidget showing a `HairScene` and the
+/// `FieldLayers`, with a trackball camera, standard views, sketch tools drawn as a 2D overlay
+/// while the pointer moves, and probe/pick tools. It never changes the document: finished
+/// strokes and clicks are emitted as signals for the application to turn into commands.
+class HairViewport : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+
+ public:
+  /// \brief An empty view with the Navigate tool; it owns its render window, scene and field
+  /// layers.
+  explicit HairViewport(QWidget* parent = nullptr);
+  ~HairViewport() override;
+
+  // === Content
+
+  /// \brief Shows a pipeline result (kept alive by the viewport) and re-renders: the scene, and
+  /// the field layers with the document's growth stop, the master roots as streamline seeds and
+  /// one colour per curve. The document's field sampling is used by the probe. Frames the front
+  /// view the first time; later results keep the camera.
+  void showResult(std::shared_ptr<const PipelineResult> result, const HairstyleDocument& document);
+  /// \brief The result on screen, or null.
+  std::shared_ptr<const PipelineResult> result() const;
+
+  /// \brief The scene (layers, colouring, curves); call `renderNow` after changing it.
+  HairScene& scene();
+  /// \brief The field layers; call `renderNow` after changing them.
+  FieldLayers& fieldLayers();
+
+  // === Tools
+
+  /// \brief Switches the left-button tool; cancels a half-drawn stroke or ponytail.
+  void setTool(Tool tool);
+  /// \brief The current left-button tool.
+  Tool tool() const;
+  /// \brief Drops the stroke being drawn and a ponytail's pending circle, if any.
+  void cancelSketch();
+  /// \brief Whether a sketch is under way: a stroke being drawn, or a ponytail circle waiting
+  /// for its tail. The camera does not move meanwhile.
+  bool sketching() const;
+  /// \brief Whether a ponytail circle has been drawn and the tail is awaited.
+  bool ponytailPending() const;
+
+  // === View state (never the document)
+
+  /// \brief Colours the strands (see `HairScene::setStrandColoring`) and re-renders.
+  void setStrandColoring(StrandColoring coloring);
+  /// \brief The strand colouring in use.
+  StrandColoring strandColoring() const;
+  /// \brief Highlights curve `index` of the result's curves (-1: none).
+  void highlightCurve(int index);
+  /// \brief Hides or shows curve `index` in the view (view state only).
+  void setCurveHidden(int index, bool hidden);
+
+  // === Camera and frames
+
+  /// \brief "front", "side", "back" or "top" (see `HairScene::setView`); other names only emit
+  /// `statusMessage`. Cancels a pending ponytail circle, whose drawing would no longer match.
+  void setView(const QString& view);
+  /// \brief Frames everything from the current direction; cancels a pending ponytail circle.
+  void resetCamera();
+  /// \brief The current camera as the document stores it: VTK's position, focal point, view up
+  /// and vertical view angle, with this viewport's size in logical (device-independent) pixels,
+  /// the unit of the strokes it emits. `hf::pixelRay(camera(), px)` is the eye ray VTK sees
+  /// through `px`.
+  Camera camera() const;
+  /// \brief The rendered frame as an image (for Save Screenshot and tests).
+  QImage grabFrame();
+  /// \brief Renders now (the whole scene); emits `frameRendered`.
+  void renderNow();
+
+  // === Probe and pick
+
+  /// \brief The probe at display pixel `px` (Qt coordinates, y down): the picked surface point
+  /// (slice plane, head or strand), else the point on the plane through the focal point.
+  FieldProbe probeAt(const QPoint& px) const;
+  /// \brief The strand (master tube or member line) drawn at display pixel `px` (Qt
+  /// coordinates, y down), or nullopt when none is within a few pixels. Hidden layers are not
+  /// picked.
+  std::optional<StrandReport> pickAt(const QPoint& px) const;
+
+ signals:
+  /// \brief A finished stroke of the current sketch tool, in pixels from the top-left corner.
+  /// A ponytail emits once with both parts: `circle` is the circle stroke, `stroke` the tail.
+  void strokeDrawn(hf::CurveType type, const hf::Stroke& stroke,
+                   const std::optional<hf::Stroke>& circle);
+  /// \brief The Probe tool's reading where the user clicked (and dragged).
+  void probed(const hf::FieldProbe& probe);
+  /// \brief The strand the Pick tool's click hit.
+  void strandPicked(const hf::widgets::StrandReport& report);
+  /// \brief A hint or a failure for the status bar ("now draw the tail", "no strand here").
+  void statusMessage(const QString& message);
+  /// \brief After every render of the window (ours, the trackball's and Qt's repaints), with
+  /// its duration in milliseconds (steady clock, StartEvent to EndEvent). Emitted from inside
+  /// the render: a receiver must not render again synchronously.
+  void frameRendered(double milliseconds);
+
+ protected:
+  /// \brief Keeps VTK's interactor (the trackball camera) away from left-button events of the
+  /// sketch, probe and pick tools, from every mouse event while sketching, and from keys (VTK's
+  /// single-letter shortcuts would toggle wireframe or stereo).
+  bool event(QEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  /// \brief Esc cancels the sketch.
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hf::widgets
+
+Q_DECLARE_METATYPE(hf::FieldProbe)
+Q_DECLARE_METATYPE(hf::widgets::StrandReport)

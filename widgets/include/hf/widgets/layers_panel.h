@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QWidget>
+
+#include <array>
+
+#include "hf/widgets/field_layers.h"
+#include "hf/widgets/hair_scene.h"
+
+class QCheckBox;
+class QComboBox;
+class QSlider;
+class QSpinBox;
+class QWidget;
+
+namespace hf::widgets {
+
+// === Layers panel
+
+/// \brief Check boxes for every layer of the scene (head, scalp, masters, members, curves, scalp
+/// regions) and of the field inspection (constraints, glyphs, weak nodes, streamlines, colour
+/// bar), with each layer's style next to it: strand colouring, glyph mode (sub-sampled stride or
+/// a slice plane with its axis and position), and the streamline seeds.
+///
+/// A plain Qt form: it owns no scene and changes nothing by itself. Every control emits an
+/// intent signal; the application forwards it to the viewport. Each control's objectName is
+/// its role (`layer.members`, `field.glyphs`, `glyphs.mode`, `slice.position`, ...).
+class LayersPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit LayersPanel(QWidget* parent = nullptr);
+  ~LayersPanel() override;
+
+  /// \brief Shows `visible` for a scene layer without emitting a signal.
+  void setLayerChecked(Layer layer, bool visible);
+  /// \brief Shows `visible` for a field layer without emitting a signal.
+  void setFieldLayerChecked(FieldLayer layer, bool visible);
+  /// \brief Whether the box of scene layer `layer` is checked.
+  bool layerChecked(Layer layer) const;
+  /// \brief Whether the box of field layer `layer` is checked.
+  bool fieldLayerChecked(FieldLayer layer) const;
+  /// \brief The colouring the combo box shows.
+  StrandColoring strandColoring() const;
+  /// \brief The glyph mode the combo box shows.
+  GlyphMode glyphMode() const;
+  /// \brief The slice axis (0, 1, 2 for x, y, z) and position fraction in [0, 1] shown.
+  int sliceAxis() const;
+  double slicePosition() const;
+  /// \brief The sub-sampling stride shown.
+  int stride() const;
+  /// \brief The streamline seed mode shown.
+  SeedMode seedMode() const;
+
+ signals:
+  void layerToggled(hf::widgets::Layer layer, bool visible);
+  void fieldLayerToggled(hf::widgets::FieldLayer layer, bool visible);
+  void strandColoringChanged(hf::widgets::StrandColoring coloring);
+  void glyphModeChanged(hf::widgets::GlyphMode mode);
+  /// \brief The slice plane moved: `axis` 0, 1, 2 for x, y, z and `fraction` in [0, 1].
+  void sliceChanged(int axis, double fraction);
+  void strideChanged(int stride);
+  void seedModeChanged(hf::widgets::SeedMode mode);
+
+ private:
+  void updateGlyphRows();
+
+  std::array<QCheckBox*, kLayerCount> layerBoxes_{};
+  std::array<QCheckBox*, kFieldLayerCount> fieldBoxes_{};
+  QComboBox* coloring_ = nullptr;
+  QComboBox* glyphMode_ = nullptr;
+  QSpinBox* stride_ = nullptr;
+  QComboBox* sliceAxis_ = nullptr;
+  QSlider* slicePosition_ = nullptr;
+  QComboBox* seedMode_ = nullptr;
+  QWidget* strideRow_ = nullptr;
+  QWidget* sliceRow_ = nullptr;
+};
+
+}  // namespace hf::widgets
+
+Q_DECLARE_METATYPE(hf::widgets::Layer)
+Q_DECLARE_METATYPE(hf::widgets::FieldLayer)

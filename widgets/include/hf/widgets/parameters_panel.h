@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QWidget>
+
+#include <functional>
+#include <vector>
+
+#include "hf/document/hairstyle_document.h"
+
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QTableWidget;
+
+namespace hf::widgets {
+
+// === Parameters panel
+
+/// \brief A form of every generation parameter of the document: the head's scale and hairline
+/// rule, the grid (cell, padding), the field (σ of equation (1), the sampling of equation (2),
+/// the ponytail tie offset), growth (l, s, maximum nodes), wisps (K, N, density, L, the
+/// deviation d(s) as editable knots or an a·s + b line, twist θ) and the seed.
+///
+/// Lengths are shown in millimetres and stored in metres. It holds a copy of the document only
+/// to build edited copies: each finished edit (Enter, focus out, an arrow step) emits
+/// `documentEdited` with a copy in which only that parameter changed, and the application decides
+/// whether to apply it. Each editor's objectName is `param.<document key>` ("param.grid.cell").
+class ParametersPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParametersPanel(QWidget* parent = nullptr);
+  ~ParametersPanel() override;
+
+  /// \brief Fills the form from `document` without emitting anything.
+  void setDocument(const HairstyleDocument& document);
+  /// \brief The document the form shows.
+  const HairstyleDocument& document() const noexcept { return document_; }
+
+ signals:
+  /// \brief The user finished editing one parameter; `document` is the edited copy.
+  void documentEdited(const hf::HairstyleDocument& document);
+  /// \brief The user asked to choose a head mesh file (the "…" button next to the head).
+  void openHeadRequested();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void edit(const std::function<void(HairstyleDocument&)>& change);
+  void fillDeviation();
+  void readDeviationTable();
+
+  HairstyleDocument document_;
+  std::vector<std::function<void()>> fillers_;
+  bool filling_ = false;
+  QLabel* headMesh_ = nullptr;
+  QTableWidget* knots_ = nullptr;
+  QWidget* plot_ = nullptr;
+  QDoubleSpinBox* lineA_ = nullptr;
+  QDoubleSpinBox* lineB_ = nullptr;
+  QLineEdit* seed_ = nullptr;
+};
+
+}  // namespace hf::widgets

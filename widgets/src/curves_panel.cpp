@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/widgets/curves_panel.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QPainter>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QStyle>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <array>
+
+#include "hf/widgets/hair_scene.h"
+
+namespace hf::widgets {
+namespace {
+
+enum Column { kColumnShown = 0, kColumnIndex, kColumnType, kColumnFit, kColumnCount };
+
+QColor toColor(const std::array<double, 3>& rgb) {
+  return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+}
+
+/// A small round swatch in the colour the scene draws curves of `type` with.
+QIcon typeIcon(CurveType type) {
+  const HairSceneStyle style;
+  const auto& rgb = type == CurveType::Straight   ? style.straightCurve
+                    : type == CurveType::Ponytail ? style.ponytailCurve
+                                                  : style.curlCurve;
+  QPixmap pixmap(12, 12);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(toColor(rgb).darker(160), 1.0));
+  painter.setBrush(toColor(rgb));
+  painter.drawEllipse(QRectF(1.5, 1.5, 9.0, 9.0));
+  return QIcon(pixmap);
+}
+
+QString typeLabel(CurveType type) {
+  switch (type) {
+    case CurveType::Straight: return CurvesPanel::tr("Straight");
+    case CurveType::Ponytail: return CurvesPanel::tr("Ponytail");
+    case CurveType::Curl: return CurvesPanel::tr("Curl");
+  }
+  return {};
+}
+
+double polylineLength(const std::vector<Eigen::Vector3d>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+/// What was fitted to a curve, in the units a user reads (cm, mm, cycles per metre).
+QString describeFit(const CurveGeometry& g) {
+  switch (g.type) {
+    case CurveType::Straight:
+      return CurvesPanel::tr("%1 cm long").arg(100.0 * polylineLength(g.points), 0, 'f', 1);
+    case CurveType::Ponytail:
+      return CurvesPanel::tr("tie O (%1, %2, %3)")
+          .arg(g.tiePoint.x(), 0, 'f', 2)
+          .arg(g.tiePoint.y(), 0, 'f', 2)
+          .arg(g.tiePoint.z(), 0, 'f', 2);
+    case CurveType::Curl:
+      return CurvesPanel::tr("A %1 mm · P %2/m")
+          .arg(1000.0 * g.curl.amplitude, 0, 'f', 1)
+          .arg(g.curl.frequency, 0, 'f', 0);
+  }
+  return {};
+}
+
+QString describeSource(const HairCurve& curve) {
+  const std::size_t samples = curve.stroke ? curve.stroke->points.size() : curve.points.size();
+  QString text = curve.stroke ? CurvesPanel::tr("Sketched stroke, %1 samples").arg(samples)
+                              : CurvesPanel::tr("3D points, %1").arg(samples);
+  if (curve.type == CurveType::Ponytail) {
+    const std::size_t circle = curve.circleStroke ? curve.circleStroke->points.size() : curve.circle.size();
+    text += CurvesPanel::tr("; circle of %1 samples").arg(circle);
+  }
+  return text;
+}
+
+}  // namespace
+
+CurvesPanel::CurvesPanel(QWidget* parent) : QWidget(parent) {
+  tree_ = new QTreeWidget;
+  tree_->setObjectName("curves.list");
+  tree_->setColumnCount(kColumnCount);
+  tree_->setHeaderLabels({QString(), "#", tr("Type"), tr("Fitted")});
+  tree_->headerItem()->setToolTip(kColumnShown, tr("Shown in the view"));
+  tree_->headerItem()->setToolTip(kColumnFit, tr("What was fitted: a straight curve's length, a ponytail's tie point O (metres), a curl's A and P of equation (4)"));
+  tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  tree_->setTextElideMode(Qt::ElideRight);
+  tree_->setRootIsDecorated(false);
+  tree_->setUniformRowHeights(true);
+  tree_->setAlternatingRowColors(true);
+  tree_->setSelectionMode(QAbstractItemView::SingleSelection);
+  tree_->header()->setStretchLastSection(true);
+  tree_->header()->setSectionResizeMode(kColumnShown, QHeaderView::ResizeToContents);
+  tree_->header()->setSectionResizeMode(kColumnIndex, QHeaderView::ResizeToContents);
+  tree_->header()->setSectionResizeMode(kColumnType, QHeaderView::ResizeToContents);
+
+  delete_ = new QPushButton(style()->standardIcon(QStyle::SP_TrashIcon), tr("Delete"));
+  delete_->setObjectName("curves.delete");
+  delete_->setToolTip(tr("Delete the selected curve (Del)"));
+  delete_->setEnabled(false);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch(1);
+  buttons->addWidget(delete_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(tree_, 1);
+  layout->addLayout(buttons);
+
+  connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item, QTreeWidgetItem*) {
+    delete_->setEnabled(item != nullptr);
+    if (!filling_) emit currentCurveChanged(currentCurve());
+  });
+  connect(tree_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+    if (filling_ || column != kColumnShown) return;
+    emit curveHiddenChanged(tree_->indexOfTopLevelItem(item), item->checkState(kColumnShown) != Qt::Checked);
+  });
+  connect(delete_, &QPushButton::clicked, this, [this] {
+    if (currentCurve() >= 0) emit deleteRequested(currentCurve());
+  });
+}
+
+CurvesPanel::~CurvesPanel() = default;
+
+void CurvesPanel::setCurves(const std::vector<HairCurve>& curves,
+                            const std::vector<const CurveGeometry*>& fitted) {
+  filling_ = true;
+  const int count = static_cast<int>(curves.size());
+  const bool keepHidden = count == tree_->topLevelItemCount();
+  const int selected = currentCurve();
+  std::vector<bool> hidden(curves.size(), false);
+  if (keepHidden) {
+    for (int i = 0; i < count; ++i) hidden[static_cast<std::size_t>(i)] = curveHidden(i);
+  }
+  tree_->clear();
+  for (int i = 0; i < count; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    const HairCurve& curve = curves[index];
+    auto* item = new QTreeWidgetItem;
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    item->setCheckState(kColumnShown, hidden[index] ? Qt::Unchecked : Qt::Checked);
+    item->setText(kColumnIndex, QString::number(i));
+    item->setIcon(kColumnType, typeIcon(curve.type));
+    item->setText(kColumnType, typeLabel(curve.type));
+    const CurveGeometry* geometry = index < fitted.size() ? fitted[index] : nullptr;
+    item->setText(kColumnFit, geometry ? describeFit(*geometry) : tr("(not generated)"));
+    if (!geometry) item->setForeground(kColumnFit, palette().brush(QPalette::Disabled, QPalette::Text));
+    const QString source = describeSource(curve);
+    for (int c = 0; c < kColumnCount; ++c) item->setToolTip(c, source);
+    if (geometry) item->setToolTip(kColumnFit, item->text(kColumnFit) + QStringLiteral("\n") + source);
+    tree_->addTopLevelItem(item);
+  }
+  if (selected >= 0 && selected < count) tree_->setCurrentItem(tree_->topLevelItem(selected));
+  delete_->setEnabled(currentCurve() >= 0);
+  filling_ = false;
+}
+
+int CurvesPanel::curveCount() const { return tree_->topLevelItemCount(); }
+
+int CurvesPanel::currentCurve() const {
+  QTreeWidgetItem* item = tree_->currentItem();
+  return item ? tree_->indexOfTopLevelItem(item) : -1;
+}
+
+void CurvesPanel::selectCurve(int index) {
+  if (index < 0 || index >= curveCount()) {
+    tree_->setCurrentItem(nullptr);
+    tree_->clearSelection();
+  } else {
+    tree_->setCurrentItem(tree_->topLevelItem(index));
+  }
+}
+
+bool CurvesPanel::curveHidden(int index) const {
+  if (index < 0 || index >= curveCount()) return false;
+  return tree_->topLevelItem(index)->checkState(kColumnShown) != Qt::Checked;
+}
+
+QString CurvesPanel::fitText(int index) const {
+  if (index < 0 || index >= curveCount()) return {};
+  return tree_->topLevelItem(index)->text(kColumnFit);
+}
+
+void CurvesPanel::keyPressEvent(QKeyEvent* event) {
+  if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && currentCurve() >= 0) {
+    emit deleteRequested(currentCurve());
+    event->accept();
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+}  // namespace hf::widgets

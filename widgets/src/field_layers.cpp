@@ -1,0 +1,904 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/widgets/field_layers.h"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereWidget.h>
+#include <vtkStreamTracer.h>
+#include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWeakPointer.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "hf/assert.h"
+#include "hf/widgets/vtk_convert.h"
+
+namespace hf::widgets {
+
+namespace {
+
+constexpr double kSeedRadiusCells = 3.0;       // default seed sphere radius
+constexpr double kStepCells = 0.2;             // RK4 step, in cell lengths
+constexpr double kTubeRadiusCells = 0.12;      // streamline tubes: just wider than masters
+constexpr int kTubeSides = 6;
+constexpr double kWeakPointPixels = 6.0;       // weak-node points, screen pixels
+constexpr double kWidgetTerminalSpeed = 1e-6;  // widget streamlines run until the field vanishes
+constexpr std::array<double, 3> kWeakGrey{0.47, 0.47, 0.50};
+constexpr std::array<double, 3> kSliceFrameColour{0.25, 0.27, 0.32};
+constexpr std::array<double, 3> kNoCurveColour{0.25, 0.25, 0.25};
+constexpr std::array<double, 3> kWidgetColour{0.95, 0.45, 0.10};
+
+/// Viridis (matplotlib, van der Walt and Smith 2015) at 0, 0.1, ..., 1: perceptually uniform,
+/// readable in greyscale and by colour-blind users, and dark at the low end so the grey of the
+/// weak nodes below it stays distinct.
+constexpr std::array<std::uint32_t, 11> kViridis{0x440154, 0x482475, 0x414487, 0x355F8D,
+                                                 0x2A788E, 0x21918C, 0x22A884, 0x44BF70,
+                                                 0x7AD151, 0xBDDF26, 0xFDE725};
+constexpr int kTableSize = 256;
+
+std::size_t layerIndex(FieldLayer layer) { return static_cast<std::size_t>(layer); }
+
+vtkIdType toId(std::size_t n) { return static_cast<vtkIdType>(n); }
+
+void fillViridis(vtkLookupTable* table) {
+  vtkNew<vtkColorTransferFunction> ramp;
+  for (std::size_t i = 0; i < kViridis.size(); ++i) {
+    const std::uint32_t rgb = kViridis[i];
+    ramp->AddRGBPoint(static_cast<double>(i) / static_cast<double>(kViridis.size() - 1),
+                      static_cast<double>((rgb >> 16) & 0xFF) / 255.0,
+                      static_cast<double>((rgb >> 8) & 0xFF) / 255.0,
+                      static_cast<double>(rgb & 0xFF) / 255.0);
+  }
+  table->SetNumberOfTableValues(kTableSize);
+  for (int i = 0; i < kTableSize; ++i) {
+    double rgb[3];
+    ramp->GetColor(static_cast<double>(i) / (kTableSize - 1), rgb);
+    table->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  // |v| < s (hair stops there, §1.2) maps to the weak nodes' grey.
+  table->UseBelowRangeColorOn();
+  table->SetBelowRangeColor(kWeakGrey[0], kWeakGrey[1], kWeakGrey[2], 1.0);
+  table->BuildSpecialColors();
+}
+
+/// `count` points filling a ball: Fibonacci-spiral directions at radii r (k / n)^(1/3), so seeds
+/// are spread evenly by volume. Deterministic, no random numbers.
+std::vector<Eigen::Vector3d> ballSeeds(const Eigen::Vector3d& centre, double radius, int count) {
+  std::vector<Eigen::Vector3d> seeds;
+  if (count <= 0) return seeds;
+  seeds.reserve(static_cast<std::size_t>(count));
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < count; ++k) {
+    const double t = (k + 0.5) / count;
+    const double y = 1.0 - 2.0 * t;
+    const double ring = std::sqrt(std::max(0.0, 1.0 - y * y));
+    const double phi = golden * k;
+    const Eigen::Vector3d direction(ring * std::cos(phi), y, ring * std::sin(phi));
+    seeds.push_back(centre + radius * std::cbrt(t) * direction);
+  }
+  return seeds;
+}
+
+/// Gives each blocked node next to reached ones the mean `vectors` and `magnitude` of its reached
+/// 6-neighbours. VTK interpolates trilinearly over all 8 corners, so without this a streamline
+/// near the scalp would mix in the zero vectors inside the head, slow down and look weak; the
+/// core's v(p) leaves those nodes out and renormalises (equation (2)), and one such layer of
+/// nodes makes VTK agree with it wherever a cell has a reached corner.
+void extendIntoHead(const VectorField& field, vtkImageData* image) {
+  auto* vectors = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("vectors"));
+  auto* magnitudes = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("magnitude"));
+  if (vectors == nullptr || magnitudes == nullptr) return;
+  const Grid& grid = field.grid;
+  const auto& dims = grid.dims;
+  constexpr std::array<std::array<int, 3>, 6> kFaces{
+      {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+  for (int k = 0; k < dims[2]; ++k) {
+    for (int j = 0; j < dims[1]; ++j) {
+      for (int i = 0; i < dims[0]; ++i) {
+        const auto node = static_cast<std::size_t>(grid.index(i, j, k));
+        if (field.hops[node] != VectorField::kBlocked) continue;
+        Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+        float magnitudeSum = 0.0f;
+        int count = 0;
+        for (const auto& d : kFaces) {
+          const int a = i + d[0], b = j + d[1], c = k + d[2];
+          if (a < 0 || b < 0 || c < 0 || a >= dims[0] || b >= dims[1] || c >= dims[2]) continue;
+          const auto neighbour = static_cast<std::size_t>(grid.index(a, b, c));
+          if (field.hops[neighbour] < 0) continue;
+          sum += field.vectors[neighbour];
+          magnitudeSum += field.vectors[neighbour].norm();
+          ++count;
+        }
+        if (count == 0) continue;
+        const Eigen::Vector3f mean = sum / static_cast<float>(count);
+        vectors->SetTypedTuple(toId(node), mean.data());
+        magnitudes->SetValue(toId(node), magnitudeSum / static_cast<float>(count));
+      }
+    }
+  }
+}
+
+vtkSmartPointer<vtkPoints> floatPoints(std::size_t reserve) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToFloat();
+  points->Allocate(toId(reserve));
+  return points;
+}
+
+vtkSmartPointer<vtkActor> actorFor(vtkPolyDataMapper* mapper) {
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->VisibilityOff();
+  return actor;
+}
+
+/// "ERROR: In <file>, line <n>\n<class> (<address>): <message>\n" -> "<class>: <message>".
+std::string conciseMessage(const std::string& text) {
+  const auto lineEnd = text.find('\n');
+  std::string body = lineEnd == std::string::npos ? text : text.substr(lineEnd + 1);
+  const auto open = body.find(" (");
+  const auto close = body.find("): ");
+  if (open != std::string::npos && close != std::string::npos && open < close) {
+    body = body.substr(0, open) + body.substr(close + 1);
+  }
+  while (!body.empty() && (body.back() == '\n' || body.back() == ' ')) body.pop_back();
+  return body;
+}
+
+}  // namespace
+
+struct FieldLayers::Impl {
+  FieldLayerStyle style;
+
+  // Inputs.
+  std::shared_ptr<const VectorField> field;
+  double stop = 0.0;
+  std::vector<Eigen::Vector3d> roots;
+  std::vector<Eigen::Vector3d> curveColors;
+
+  // Settings.
+  std::array<bool, kFieldLayerCount> visible{};
+  GlyphMode glyphMode = GlyphMode::Subsampled;
+  int sliceAxis = 0;
+  double sliceFraction = 0.5;
+  SeedMode seedMode = SeedMode::Widget;
+  Eigen::Vector3d seedCentre = Eigen::Vector3d::Zero();
+  double seedRadius = 0.0;
+  bool seedCentreChosen = false;  // by setSeedCentre or a drag: kept across fields
+  bool seedRadiusChosen = false;  // by scaling the widget
+
+  // What is out of date; each is rebuilt on first need (a visible layer or a count).
+  bool constraintsStale = true;
+  bool sampleStale = true;  // glyph and weak-node points
+  bool rangeStale = true;   // the colour map's |v| range
+  bool imageStale = true;   // the streamline tracer's image data
+  bool seedsStale = true;
+  bool seedPlacementStale = true;  // the default seed centre and radius for this field
+
+  vtkWeakPointer<vtkRenderer> renderer;
+  vtkWeakPointer<vtkRenderWindowInteractor> interactor;
+  std::string error;
+
+  // Constraints: arrows at constrained nodes, RGB scalars per node.
+  vtkNew<vtkPolyData> constraintInput;
+  vtkNew<vtkArrowSource> constraintArrow;
+  vtkNew<vtkGlyph3D> constraintGlyphs;
+  vtkNew<vtkPolyDataMapper> constraintMapper;
+  vtkSmartPointer<vtkActor> constraintActor = actorFor(constraintMapper);
+
+  // Glyphs: arrows coloured by |v|, and the colour bar.
+  vtkNew<vtkPolyData> glyphInput;
+  vtkNew<vtkArrowSource> glyphArrow;
+  vtkNew<vtkGlyph3D> fieldGlyphs;
+  vtkNew<vtkPolyDataMapper> glyphMapper;
+  vtkSmartPointer<vtkActor> glyphActor = actorFor(glyphMapper);
+  vtkNew<vtkLookupTable> table;
+  vtkNew<vtkScalarBarActor> colorBar;
+  // The slice plane's outline, with the glyphs in Slice mode.
+  vtkNew<vtkPolyData> frameInput;
+  vtkNew<vtkPolyDataMapper> frameMapper;
+  vtkSmartPointer<vtkActor> frameActor = actorFor(frameMapper);
+
+  // Weak nodes: grey points.
+  vtkNew<vtkPolyData> weakInput;
+  vtkNew<vtkPolyDataMapper> weakMapper;
+  vtkSmartPointer<vtkActor> weakActor = actorFor(weakMapper);
+
+  // Streamlines: image data -> tracer (seeds) -> tubes coloured by |v|.
+  vtkSmartPointer<vtkImageData> image;
+  vtkNew<vtkPolyData> seeds;
+  vtkNew<vtkStreamTracer> tracer;
+  vtkNew<vtkTubeFilter> tubes;
+  vtkNew<vtkPolyDataMapper> streamMapper;
+  vtkSmartPointer<vtkActor> streamActor = actorFor(streamMapper);
+  vtkNew<vtkSphereWidget> seedWidget;
+
+  vtkNew<vtkCallbackCommand> errorCommand;
+  vtkNew<vtkCallbackCommand> widgetCommand;
+
+  Impl();
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  double cell() const { return field ? field->grid.cell : 1.0; }
+  std::array<vtkActor*, 5> actors() const {
+    return {constraintActor.Get(), glyphActor.Get(), frameActor.Get(), weakActor.Get(),
+            streamActor.Get()};
+  }
+  int sliceIndex() const;
+  void ensureConstraints();
+  void ensureSample();
+  void ensureRange();
+  void ensureStreamInputs();
+  void ensureSeedPlacement();
+  void placeWidget();
+  /// Builds what visible layers need and shows exactly those actors.
+  void sync();
+  void syncWidget();
+
+  static void onError(vtkObject* caller, unsigned long event, void* clientData, void* callData);
+  static void onWidgetInteraction(vtkObject* caller, unsigned long event, void* clientData,
+                                  void* callData);
+};
+
+FieldLayers::Impl::Impl() {
+  errorCommand->SetClientData(this);
+  errorCommand->SetCallback(&Impl::onError);
+  widgetCommand->SetClientData(this);
+  widgetCommand->SetCallback(&Impl::onWidgetInteraction);
+
+  // Constraints: bolder arrows than the field glyphs, coloured by their curve.
+  constraintArrow->SetTipResolution(12);
+  constraintArrow->SetShaftResolution(10);
+  constraintArrow->SetShaftRadius(0.06);
+  constraintArrow->SetTipRadius(0.16);
+  constraintArrow->SetTipLength(0.32);
+  constraintGlyphs->SetInputData(constraintInput);
+  constraintGlyphs->SetSourceConnection(constraintArrow->GetOutputPort());
+  constraintGlyphs->OrientOn();
+  constraintGlyphs->SetVectorModeToUseVector();
+  constraintGlyphs->SetScaleModeToScaleByVector();
+  constraintGlyphs->SetColorModeToColorByScalar();
+  constraintGlyphs->ClampingOff();
+  constraintMapper->SetInputConnection(constraintGlyphs->GetOutputPort());
+  constraintMapper->ScalarVisibilityOn();
+  constraintMapper->SetColorModeToDirectScalars();
+  auto* constraintLook = constraintActor->GetProperty();
+  constraintLook->SetInterpolationToPhong();
+  constraintLook->SetAmbient(0.3);
+  constraintLook->SetDiffuse(0.8);
+  constraintLook->SetSpecular(0.3);
+  constraintLook->SetSpecularPower(30.0);
+
+  // Field glyphs: VTK's default arrow, tail at the node, coloured by |v| through viridis.
+  glyphArrow->SetTipResolution(10);
+  glyphArrow->SetShaftResolution(8);
+  glyphArrow->SetShaftRadius(0.06);
+  glyphArrow->SetTipRadius(0.17);
+  glyphArrow->SetTipLength(0.38);
+  fieldGlyphs->SetInputData(glyphInput);
+  fieldGlyphs->SetSourceConnection(glyphArrow->GetOutputPort());
+  fieldGlyphs->OrientOn();
+  fieldGlyphs->SetVectorModeToUseVector();
+  // Scaled by max(|v|, minGlyphLength), oriented by v, coloured by |v| (vtkGlyph3D's input
+  // arrays 0, 1 and 3).
+  fieldGlyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "glyph length");
+  fieldGlyphs->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "vectors");
+  fieldGlyphs->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "magnitude");
+  fieldGlyphs->SetScaleModeToScaleByScalar();
+  fieldGlyphs->SetColorModeToColorByScalar();
+  fieldGlyphs->ClampingOff();
+  fillViridis(table);
+  glyphMapper->SetInputConnection(fieldGlyphs->GetOutputPort());
+  glyphMapper->ScalarVisibilityOn();
+  glyphMapper->SetLookupTable(table);
+  glyphMapper->UseLookupTableScalarRangeOn();
+  auto* glyphLook = glyphActor->GetProperty();
+  glyphLook->SetInterpolationToPhong();
+  // Mostly diffuse, so the light end of the map still shows a shaded side on a light background.
+  glyphLook->SetAmbient(0.12);
+  glyphLook->SetDiffuse(0.9);
+  glyphLook->SetSpecular(0.25);
+  glyphLook->SetSpecularPower(25.0);
+
+  colorBar->SetLookupTable(table);
+  colorBar->SetTitle("|v|");
+  colorBar->SetNumberOfLabels(5);
+  colorBar->SetLabelFormat("%.2f");
+  colorBar->DrawBelowRangeSwatchOn();
+  colorBar->SetBelowRangeAnnotation("< s: hair stops");
+  colorBar->UnconstrainedFontSizeOn();
+  colorBar->SetBarRatio(0.28);
+  colorBar->SetPosition(0.88, 0.12);
+  colorBar->SetWidth(0.10);
+  colorBar->SetHeight(0.72);
+  colorBar->SetMaximumWidthInPixels(170);
+  colorBar->SetTextPad(4);
+  for (vtkTextProperty* text : {colorBar->GetTitleTextProperty(), colorBar->GetLabelTextProperty(),
+                                colorBar->GetAnnotationTextProperty()}) {
+    text->SetColor(0.08, 0.08, 0.10);
+    text->ShadowOff();
+    text->ItalicOff();
+    text->SetFontFamilyToArial();
+  }
+  colorBar->GetTitleTextProperty()->BoldOn();
+  colorBar->GetTitleTextProperty()->SetFontSize(22);
+  colorBar->GetLabelTextProperty()->BoldOff();
+  colorBar->GetLabelTextProperty()->SetFontSize(16);
+  colorBar->GetAnnotationTextProperty()->BoldOff();
+  colorBar->GetAnnotationTextProperty()->SetFontSize(15);
+  colorBar->VisibilityOff();
+
+  frameMapper->SetInputData(frameInput);
+  frameMapper->ScalarVisibilityOff();
+  auto* frameLook = frameActor->GetProperty();
+  frameLook->SetColor(kSliceFrameColour[0], kSliceFrameColour[1], kSliceFrameColour[2]);
+  frameLook->SetLineWidth(2.0f);
+  frameLook->LightingOff();
+
+  weakMapper->SetInputData(weakInput);
+  weakMapper->ScalarVisibilityOff();
+  auto* weakLook = weakActor->GetProperty();
+  weakLook->SetColor(kWeakGrey[0], kWeakGrey[1], kWeakGrey[2]);
+  weakLook->SetPointSize(static_cast<float>(kWeakPointPixels));
+  weakLook->RenderPointsAsSpheresOn();
+  weakLook->SetAmbient(0.5);
+  weakLook->SetDiffuse(0.6);
+
+  tracer->SetSourceData(seeds);
+  tracer->SetIntegratorTypeToRungeKutta4();
+  tracer->SetIntegrationStepUnit(vtkStreamTracer::CELL_LENGTH_UNIT);
+  tracer->SetInitialIntegrationStep(kStepCells);
+  tracer->SetComputeVorticity(false);
+  tracer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "vectors");
+  tubes->SetInputConnection(tracer->GetOutputPort());
+  tubes->SetNumberOfSides(kTubeSides);
+  tubes->CappingOff();
+  streamMapper->SetInputConnection(tubes->GetOutputPort());
+  streamMapper->ScalarVisibilityOn();
+  streamMapper->SetScalarModeToUsePointFieldData();
+  streamMapper->SelectColorArray("magnitude");
+  streamMapper->SetLookupTable(table);
+  streamMapper->UseLookupTableScalarRangeOn();
+  auto* streamLook = streamActor->GetProperty();
+  streamLook->SetInterpolationToPhong();
+  streamLook->SetAmbient(0.3);
+  streamLook->SetDiffuse(0.8);
+  streamLook->SetSpecular(0.25);
+  streamLook->SetSpecularPower(25.0);
+
+  seedWidget->SetRepresentationToWireframe();
+  seedWidget->SetThetaResolution(16);
+  seedWidget->SetPhiResolution(10);
+  seedWidget->TranslationOn();
+  seedWidget->ScaleOn();
+  seedWidget->SetPlaceFactor(1.0);
+  seedWidget->GetSphereProperty()->SetColor(kWidgetColour[0], kWidgetColour[1], kWidgetColour[2]);
+  seedWidget->GetSphereProperty()->SetLineWidth(1.5f);
+  seedWidget->AddObserver(vtkCommand::InteractionEvent, widgetCommand);
+
+  for (vtkObject* object : std::initializer_list<vtkObject*>{
+           constraintGlyphs, fieldGlyphs, tracer, tubes, constraintMapper, glyphMapper,
+           weakMapper, streamMapper}) {
+    object->AddObserver(vtkCommand::ErrorEvent, errorCommand);
+    // Tube and tracer warnings (a degenerate segment, a seed outside the grid) are routine
+    // here; observing them keeps VTK from printing them.
+    object->AddObserver(vtkCommand::WarningEvent, errorCommand);
+  }
+}
+
+FieldLayers::Impl::~Impl() {
+  // VTK clears the widget's interactor when the interactor is deleted first.
+  if (seedWidget->GetEnabled() != 0 && seedWidget->GetInteractor() != nullptr) {
+    seedWidget->EnabledOff();
+  }
+  seedWidget->RemoveObserver(widgetCommand);
+  if (renderer) {
+    for (vtkActor* actor : actors()) renderer->RemoveActor(actor);
+    renderer->RemoveActor2D(colorBar);
+  }
+}
+
+void FieldLayers::Impl::onError(vtkObject* /*caller*/, unsigned long event, void* clientData,
+                                void* callData) {
+  auto* self = static_cast<Impl*>(clientData);
+  if (event != vtkCommand::ErrorEvent || !self->error.empty()) return;
+  const char* text = static_cast<const char*>(callData);
+  self->error = conciseMessage(text != nullptr ? text : "");
+  if (self->error.empty()) self->error = "VTK error";
+}
+
+void FieldLayers::Impl::onWidgetInteraction(vtkObject* /*caller*/, unsigned long /*event*/,
+                                            void* clientData, void* /*callData*/) {
+  // The widget renders right after this event, which re-runs the tracer on the new seeds.
+  auto* self = static_cast<Impl*>(clientData);
+  double centre[3];
+  self->seedWidget->GetCenter(centre);
+  const double radius = self->seedWidget->GetRadius();
+  if (std::abs(radius - self->seedRadius) > 1e-12) self->seedRadiusChosen = true;
+  self->seedCentre = Eigen::Vector3d(centre[0], centre[1], centre[2]);
+  self->seedRadius = radius;
+  self->seedCentreChosen = true;
+  self->seedsStale = true;
+  self->ensureStreamInputs();
+}
+
+int FieldLayers::Impl::sliceIndex() const {
+  if (!field) return 0;
+  const int n = field->grid.dims[static_cast<std::size_t>(sliceAxis)];
+  if (n <= 1) return 0;
+  return static_cast<int>(std::lround(sliceFraction * (n - 1)));
+}
+
+void FieldLayers::Impl::ensureConstraints() {
+  if (!constraintsStale) return;
+  constraintsStale = false;
+  std::size_t count = 0;
+  if (field) count = static_cast<std::size_t>(std::count_if(
+                 field->constrained.begin(), field->constrained.end(),
+                 [](std::uint8_t c) { return c != 0; }));
+  auto points = floatPoints(count);
+  auto vectors = vtkSmartPointer<vtkFloatArray>::New();
+  vectors->SetName("vectors");
+  vectors->SetNumberOfComponents(3);
+  vectors->Allocate(toId(3 * count));
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("curve colours");
+  colours->SetNumberOfComponents(3);
+  colours->Allocate(toId(3 * count));
+  if (field) {
+    const auto nodes = static_cast<std::size_t>(field->grid.nodeCount());
+    for (std::size_t i = 0; i < nodes; ++i) {
+      if (field->constrained[i] == 0) continue;
+      const Eigen::Vector3d p = field->grid.position(static_cast<std::int64_t>(i));
+      points->InsertNextPoint(p.data());
+      vectors->InsertNextTypedTuple(field->vectors[i].data());
+      const std::int32_t curve = field->curve[i];
+      const bool known = curve >= 0 && static_cast<std::size_t>(curve) < curveColors.size();
+      const Eigen::Vector3d rgb = known ? curveColors[static_cast<std::size_t>(curve)]
+                                        : Eigen::Vector3d(kNoCurveColour[0], kNoCurveColour[1],
+                                                          kNoCurveColour[2]);
+      unsigned char bytes[3];
+      for (int c = 0; c < 3; ++c) {
+        bytes[c] = static_cast<unsigned char>(std::lround(std::clamp(rgb[c], 0.0, 1.0) * 255.0));
+      }
+      colours->InsertNextTypedTuple(bytes);
+    }
+  }
+  constraintInput->Initialize();
+  constraintInput->SetPoints(points);
+  constraintInput->GetPointData()->SetVectors(vectors);
+  constraintInput->GetPointData()->SetScalars(colours);
+  constraintGlyphs->SetScaleFactor(style.constraintScale * cell());
+}
+
+void FieldLayers::Impl::ensureSample() {
+  if (!sampleStale) return;
+  sampleStale = false;
+  auto glyphPoints = floatPoints(0);
+  auto vectors = vtkSmartPointer<vtkFloatArray>::New();
+  vectors->SetName("vectors");
+  vectors->SetNumberOfComponents(3);
+  auto magnitudes = vtkSmartPointer<vtkFloatArray>::New();
+  magnitudes->SetName("magnitude");
+  auto lengths = vtkSmartPointer<vtkFloatArray>::New();
+  lengths->SetName("glyph length");
+  const double shortest = std::max(0.0, style.minGlyphLength);
+  auto weakPoints = floatPoints(0);
+
+  if (field) {
+    const Grid& grid = field->grid;
+    // The sampled nodes: a lattice of every `stride`-th node, or one whole node plane.
+    std::array<int, 3> first{0, 0, 0};
+    std::array<int, 3> end = grid.dims;
+    std::array<int, 3> step{1, 1, 1};
+    if (glyphMode == GlyphMode::Subsampled) {
+      step.fill(std::max(1, style.stride));
+    } else {
+      const auto a = static_cast<std::size_t>(sliceAxis);
+      first[a] = sliceIndex();
+      end[a] = std::min(grid.dims[a], first[a] + 1);
+    }
+    for (int k = first[2]; k < end[2]; k += step[2]) {
+      for (int j = first[1]; j < end[1]; j += step[1]) {
+        for (int i = first[0]; i < end[0]; i += step[0]) {
+          const auto node = static_cast<std::size_t>(grid.index(i, j, k));
+          if (field->hops[node] < 0) continue;  // blocked (inside the head) or unreached
+          const Eigen::Vector3f& v = field->vectors[node];
+          const double magnitude = v.cast<double>().norm();
+          const Eigen::Vector3d p = grid.position(i, j, k);
+          if (magnitude < stop) {
+            weakPoints->InsertNextPoint(p.data());
+          } else {
+            glyphPoints->InsertNextPoint(p.data());
+            vectors->InsertNextTypedTuple(v.data());
+            magnitudes->InsertNextValue(static_cast<float>(magnitude));
+            lengths->InsertNextValue(static_cast<float>(std::max(magnitude, shortest)));
+          }
+        }
+      }
+    }
+  }
+  glyphInput->Initialize();
+  glyphInput->SetPoints(glyphPoints);
+  glyphInput->GetPointData()->SetVectors(vectors);
+  glyphInput->GetPointData()->SetScalars(magnitudes);
+  glyphInput->GetPointData()->AddArray(lengths);
+  fieldGlyphs->SetScaleFactor(style.glyphScale * cell());
+
+  // The slice's outline: the plane's rectangle across the whole grid.
+  auto framePoints = floatPoints(4);
+  auto frameLines = vtkSmartPointer<vtkCellArray>::New();
+  if (field && glyphMode == GlyphMode::Slice) {
+    const Grid& grid = field->grid;
+    const Eigen::Index a = sliceAxis;
+    const Eigen::Index u = (a + 1) % 3;
+    const Eigen::Index w = (a + 2) % 3;
+    const Eigen::Vector3d lo = grid.origin;
+    const Eigen::Vector3d hi = grid.extent();
+    // Corners in order (lo, lo), (hi, lo), (hi, hi), (lo, hi) along (u, w).
+    for (int corner = 0; corner < 4; ++corner) {
+      Eigen::Vector3d p = lo;
+      p[a] = lo[a] + grid.cell * sliceIndex();
+      p[u] = (corner == 1 || corner == 2) ? hi[u] : lo[u];
+      p[w] = corner >= 2 ? hi[w] : lo[w];
+      framePoints->InsertNextPoint(p.data());
+    }
+    const vtkIdType loop[5] = {0, 1, 2, 3, 0};
+    frameLines->InsertNextCell(5, loop);
+  }
+  frameInput->Initialize();
+  frameInput->SetPoints(framePoints);
+  frameInput->SetLines(frameLines);
+
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType weakCount = weakPoints->GetNumberOfPoints();
+  vertices->AllocateExact(weakCount, weakCount);
+  for (vtkIdType id = 0; id < weakCount; ++id) vertices->InsertNextCell(1, &id);
+  weakInput->Initialize();
+  weakInput->SetPoints(weakPoints);
+  weakInput->SetVerts(vertices);
+}
+
+void FieldLayers::Impl::ensureRange() {
+  if (!rangeStale) return;
+  rangeStale = false;
+  double largest = 0.0;
+  if (field) {
+    for (std::size_t i = 0; i < field->vectors.size(); ++i) {
+      if (field->hops[i] >= 0) largest = std::max(largest, field->vectors[i].cast<double>().norm());
+    }
+  }
+  // The bar spans [s, max |v|]; everything below s is the below-range grey swatch.
+  const double low = std::max(0.0, stop);
+  const double high = std::max(largest, low + std::max(1e-6, 1e-3 * low));
+  table->SetTableRange(low, high);
+  table->BuildSpecialColors();
+}
+
+void FieldLayers::Impl::ensureSeedPlacement() {
+  if (!seedPlacementStale || !field) return;
+  seedPlacementStale = false;
+  const Grid& grid = field->grid;
+  if (!seedRadiusChosen) seedRadius = kSeedRadiusCells * grid.cell;
+  if (seedCentreChosen) return;
+  // The constrained node nearest the constrained nodes' centroid: outside the head, where the
+  // field is strongest, and near the middle of the curves.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  const auto nodes = static_cast<std::size_t>(grid.nodeCount());
+  for (std::size_t i = 0; i < nodes; ++i) {
+    if (field->constrained[i] == 0) continue;
+    centroid += grid.position(static_cast<std::int64_t>(i));
+    ++count;
+  }
+  if (count == 0) {
+    seedCentre = 0.5 * (grid.origin + grid.extent());
+    return;
+  }
+  centroid /= static_cast<double>(count);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < nodes; ++i) {
+    if (field->constrained[i] == 0) continue;
+    const Eigen::Vector3d p = grid.position(static_cast<std::int64_t>(i));
+    const double d = (p - centroid).squaredNorm();
+    if (d < best) {
+      best = d;
+      seedCentre = p;
+    }
+  }
+}
+
+void FieldLayers::Impl::ensureStreamInputs() {
+  if (!field) return;
+  ensureSeedPlacement();
+  if (imageStale) {
+    imageStale = false;
+    image = toImageData(*field);
+    extendIntoHead(*field, image);
+    tracer->SetInputData(image);
+    const double stepLength = kStepCells * field->grid.cell;
+    tracer->SetMaximumPropagation(style.streamlineLength);
+    tracer->SetMaximumNumberOfSteps(
+        static_cast<vtkIdType>(std::ceil(style.streamlineLength / stepLength)) + 16);
+    tubes->SetRadius(kTubeRadiusCells * field->grid.cell);
+  }
+  if (!seedsStale) return;
+  seedsStale = false;
+  std::vector<Eigen::Vector3d> points;
+  if (seedMode == SeedMode::Widget) {
+    points = ballSeeds(seedCentre, seedRadius, style.streamlineSeeds);
+    tracer->SetIntegrationDirectionToBoth();
+    tracer->SetTerminalSpeed(kWidgetTerminalSpeed);
+  } else {
+    // Hair grows forward from its root until |v(p)| < s (§1.2); streamlines do the same.
+    points = roots;
+    tracer->SetIntegrationDirectionToForward();
+    tracer->SetTerminalSpeed(std::max(stop, kWidgetTerminalSpeed));
+  }
+  auto seedPoints = floatPoints(points.size());
+  for (const auto& p : points) seedPoints->InsertNextPoint(p.data());
+  seeds->Initialize();
+  seeds->SetPoints(seedPoints);
+}
+
+void FieldLayers::Impl::placeWidget() {
+  // PlaceWidget sizes the widget's handles from these bounds; the sphere is then set exactly.
+  double bounds[6] = {seedCentre.x() - seedRadius, seedCentre.x() + seedRadius,
+                      seedCentre.y() - seedRadius, seedCentre.y() + seedRadius,
+                      seedCentre.z() - seedRadius, seedCentre.z() + seedRadius};
+  seedWidget->PlaceWidget(bounds);
+  seedWidget->SetCenter(seedCentre.x(), seedCentre.y(), seedCentre.z());
+  seedWidget->SetRadius(seedRadius);
+}
+
+void FieldLayers::Impl::syncWidget() {
+  const bool wanted = field && renderer && interactor &&
+                      visible[layerIndex(FieldLayer::Streamlines)] &&
+                      seedMode == SeedMode::Widget;
+  const bool enabled = seedWidget->GetEnabled() != 0 && seedWidget->GetInteractor() != nullptr;
+  if (wanted) {
+    ensureSeedPlacement();
+    placeWidget();
+    if (!enabled) {
+      seedWidget->SetInteractor(interactor);
+      seedWidget->SetDefaultRenderer(renderer);
+      seedWidget->EnabledOn();
+    }
+  } else if (enabled) {
+    seedWidget->EnabledOff();
+  }
+}
+
+void FieldLayers::Impl::sync() {
+  const bool hasField = field != nullptr;
+  auto shown = [&](FieldLayer layer) { return hasField && visible[layerIndex(layer)]; };
+  if (shown(FieldLayer::Constraints)) ensureConstraints();
+  if (shown(FieldLayer::Glyphs) || shown(FieldLayer::WeakNodes)) ensureSample();
+  if (shown(FieldLayer::Glyphs) || shown(FieldLayer::Streamlines) ||
+      shown(FieldLayer::ColorBar)) {
+    ensureRange();
+  }
+  if (shown(FieldLayer::Streamlines)) ensureStreamInputs();
+
+  constraintActor->SetVisibility(shown(FieldLayer::Constraints) ? 1 : 0);
+  glyphActor->SetVisibility(shown(FieldLayer::Glyphs) ? 1 : 0);
+  frameActor->SetVisibility(shown(FieldLayer::Glyphs) && glyphMode == GlyphMode::Slice ? 1 : 0);
+  weakActor->SetVisibility(shown(FieldLayer::WeakNodes) ? 1 : 0);
+  // An empty seed set makes the tracer warn, so it is not run at all.
+  const bool anySeeds = seeds->GetNumberOfPoints() > 0;
+  streamActor->SetVisibility(shown(FieldLayer::Streamlines) && anySeeds ? 1 : 0);
+  colorBar->SetVisibility(shown(FieldLayer::ColorBar) ? 1 : 0);
+  syncWidget();
+}
+
+// === FieldLayers
+
+FieldLayers::FieldLayers(const FieldLayerStyle& style) : impl_(std::make_unique<Impl>()) {
+  impl_->style = style;
+  impl_->style.stride = std::max(1, style.stride);
+}
+
+FieldLayers::~FieldLayers() = default;
+
+void FieldLayers::attach(vtkRenderer* renderer, vtkRenderWindowInteractor* interactor) {
+  HF_ASSERT(renderer != nullptr, "FieldLayers::attach needs a renderer");
+  auto& impl = *impl_;
+  if (impl.seedWidget->GetEnabled() != 0 && impl.seedWidget->GetInteractor() != nullptr) {
+    impl.seedWidget->EnabledOff();
+  }
+  if (impl.renderer && impl.renderer != renderer) {
+    for (vtkActor* actor : impl.actors()) impl.renderer->RemoveActor(actor);
+    impl.renderer->RemoveActor2D(impl.colorBar);
+  }
+  if (impl.renderer != renderer) {
+    for (vtkActor* actor : impl.actors()) renderer->AddActor(actor);
+    renderer->AddActor2D(impl.colorBar);
+  }
+  impl.renderer = renderer;
+  impl.interactor = interactor;
+  impl.sync();
+}
+
+void FieldLayers::setField(std::shared_ptr<const VectorField> field, double stop,
+                           std::vector<Eigen::Vector3d> roots,
+                           std::vector<Eigen::Vector3d> curveColors) {
+  if (field) {
+    const auto nodes = static_cast<std::size_t>(field->grid.nodeCount());
+    HF_ASSERT(field->vectors.size() == nodes && field->constrained.size() == nodes &&
+                  field->hops.size() == nodes && field->curve.size() == nodes,
+              "field arrays must have one entry per grid node");
+  }
+  auto& impl = *impl_;
+  impl.field = std::move(field);
+  impl.stop = stop;
+  impl.roots = std::move(roots);
+  impl.curveColors = std::move(curveColors);
+  impl.error.clear();
+  impl.constraintsStale = true;
+  impl.sampleStale = true;
+  impl.rangeStale = true;
+  impl.imageStale = true;
+  impl.seedsStale = true;
+  impl.seedPlacementStale = true;
+  impl.image = nullptr;
+  impl.sync();
+}
+
+void FieldLayers::setLayerVisible(FieldLayer layer, bool visible) {
+  impl_->visible[layerIndex(layer)] = visible;
+  impl_->sync();
+}
+
+bool FieldLayers::layerVisible(FieldLayer layer) const {
+  return impl_->visible[layerIndex(layer)];
+}
+
+void FieldLayers::setGlyphMode(GlyphMode mode) {
+  if (impl_->glyphMode == mode) return;
+  impl_->glyphMode = mode;
+  impl_->sampleStale = true;
+  impl_->sync();
+}
+
+GlyphMode FieldLayers::glyphMode() const { return impl_->glyphMode; }
+
+void FieldLayers::setSlice(int axis, double fraction) {
+  HF_ASSERT(axis >= 0 && axis <= 2, "slice axis must be 0, 1 or 2");
+  const double clamped = std::clamp(fraction, 0.0, 1.0);
+  auto& impl = *impl_;
+  if (impl.sliceAxis == axis && impl.sliceFraction == clamped) return;
+  const int before = impl.sliceIndex();
+  const int beforeAxis = impl.sliceAxis;
+  impl.sliceAxis = axis;
+  impl.sliceFraction = clamped;
+  // Dragging a slider moves the fraction far more often than it changes the node plane.
+  if (impl.glyphMode == GlyphMode::Slice && (beforeAxis != axis || before != impl.sliceIndex())) {
+    impl.sampleStale = true;
+    impl.sync();
+  }
+}
+
+int FieldLayers::sliceAxis() const { return impl_->sliceAxis; }
+
+int FieldLayers::sliceIndex() const { return impl_->sliceIndex(); }
+
+void FieldLayers::setStride(int stride) {
+  const int clamped = std::max(1, stride);
+  if (impl_->style.stride == clamped) return;
+  impl_->style.stride = clamped;
+  if (impl_->glyphMode == GlyphMode::Subsampled) {
+    impl_->sampleStale = true;
+    impl_->sync();
+  }
+}
+
+int FieldLayers::stride() const { return impl_->style.stride; }
+
+void FieldLayers::setSeedMode(SeedMode mode) {
+  if (impl_->seedMode == mode) return;
+  impl_->seedMode = mode;
+  impl_->seedsStale = true;
+  impl_->sync();
+}
+
+SeedMode FieldLayers::seedMode() const { return impl_->seedMode; }
+
+void FieldLayers::setSeedCentre(const Eigen::Vector3d& centre) {
+  auto& impl = *impl_;
+  impl.ensureSeedPlacement();
+  impl.seedCentre = centre;
+  impl.seedCentreChosen = true;
+  if (impl.seedRadius <= 0.0) impl.seedRadius = kSeedRadiusCells * impl.cell();
+  if (impl.seedMode == SeedMode::Widget) impl.seedsStale = true;
+  impl.sync();
+}
+
+Eigen::Vector3d FieldLayers::seedCentre() const {
+  impl_->ensureSeedPlacement();
+  return impl_->seedCentre;
+}
+
+double FieldLayers::seedRadius() const {
+  impl_->ensureSeedPlacement();
+  return impl_->seedRadius;
+}
+
+int FieldLayers::glyphCount() const {
+  impl_->ensureSample();
+  return static_cast<int>(impl_->glyphInput->GetNumberOfPoints());
+}
+
+int FieldLayers::constraintArrowCount() const {
+  impl_->ensureConstraints();
+  return static_cast<int>(impl_->constraintInput->GetNumberOfPoints());
+}
+
+int FieldLayers::weakNodeCount() const {
+  impl_->ensureSample();
+  return static_cast<int>(impl_->weakInput->GetNumberOfPoints());
+}
+
+int FieldLayers::streamlineCount() const {
+  auto& impl = *impl_;
+  if (!impl.field) return 0;
+  impl.ensureStreamInputs();
+  if (impl.seeds->GetNumberOfPoints() == 0) return 0;
+  impl.tracer->Update();
+  return static_cast<int>(impl.tracer->GetOutput()->GetNumberOfLines());
+}
+
+std::vector<std::vector<Eigen::Vector3d>> FieldLayers::streamlines() const {
+  std::vector<std::vector<Eigen::Vector3d>> result;
+  if (streamlineCount() == 0) return result;
+  vtkPolyData* output = impl_->tracer->GetOutput();
+  auto iterator = vtk::TakeSmartPointer(output->GetLines()->NewIterator());
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    iterator->GetCurrentCell(n, ids);
+    std::vector<Eigen::Vector3d> line;
+    line.reserve(static_cast<std::size_t>(n));
+    for (vtkIdType k = 0; k < n; ++k) {
+      double p[3];
+      output->GetPoint(ids[k], p);
+      line.emplace_back(p[0], p[1], p[2]);
+    }
+    result.push_back(std::move(line));
+  }
+  return result;
+}
+
+const std::string& FieldLayers::lastError() const noexcept { return impl_->error; }
+
+}  // namespace hf::widgets

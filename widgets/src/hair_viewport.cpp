@@ -1,0 +1,630 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/widgets/hair_viewport.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QVTKInteractor.h>
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
+#include <vtkCommand.h>
+#include <vtkDataSet.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIntArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <utility>
+
+#include "hf/constraints/curve_geometry.h"
+
+namespace hf::widgets {
+
+namespace {
+
+constexpr double kStrokeWidth = 2.5;         // pixels
+constexpr double kStrokeOutlineWidth = 5.0;  // pixels, dark edge so the stroke reads on hair
+constexpr double kStrokeStartSize = 8.0;     // pixels, the dot at the stroke's first sample
+constexpr double kProbePickPixels = 0.5;     // probe: how near a surface must pass, pixels
+constexpr double kStrandPickPixels = 3.0;    // pick: how near a strand must pass, pixels
+constexpr std::array<double, 3> kOutline{0.08, 0.08, 0.10};
+constexpr std::array<double, 3> kPendingCircle{1.0, 0.55, 0.90};  // a paler ponytail magenta
+
+Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+std::array<double, 3> strokeColour(Tool tool, const HairSceneStyle& style) {
+  switch (tool) {
+    case Tool::Ponytail: return style.ponytailCurve;
+    case Tool::Curl: return style.curlCurve;
+    default: return style.straightCurve;
+  }
+}
+
+std::array<double, 3> curveColour(CurveType type, const HairSceneStyle& style) {
+  switch (type) {
+    case CurveType::Ponytail: return style.ponytailCurve;
+    case CurveType::Curl: return style.curlCurve;
+    case CurveType::Straight: break;
+  }
+  return style.straightCurve;
+}
+
+QString toolHint(Tool tool) {
+  switch (tool) {
+    case Tool::Navigate: return QStringLiteral("Navigate: drag to rotate, right-drag to zoom");
+    case Tool::Straight: return QStringLiteral("Straight curve: drag from the scalp");
+    case Tool::Ponytail: return QStringLiteral("Ponytail: draw the circle on the scalp");
+    case Tool::Curl: return QStringLiteral("Curl curve: draw a wavy stroke from the scalp");
+    case Tool::Probe: return QStringLiteral("Probe: click to read the field");
+    case Tool::Pick: return QStringLiteral("Pick: click a strand");
+  }
+  return {};
+}
+
+QString failure(const char* what, const std::exception& error) {
+  return QStringLiteral("%1 failed: %2").arg(QLatin1String(what), QString::fromUtf8(error.what()));
+}
+
+/// One pixel polyline drawn over the scene in display coordinates: a bright line over a dark
+/// outline, with a dot on its first sample.
+class StrokeOverlay {
+ public:
+  StrokeOverlay() {
+    data_->SetPoints(vtkSmartPointer<vtkPoints>::New());
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper->SetInputData(data_);
+    mapper->ScalarVisibilityOff();
+    for (auto* actor : {outline_.Get(), line_.Get()}) {
+      actor->SetMapper(mapper);
+      actor->VisibilityOff();
+      actor->PickableOff();
+    }
+    // Opaque: a sketch frame draws the stroke again over the last one (see `renderSketch`).
+    auto* outline = outline_->GetProperty();
+    outline->SetColor(kOutline[0], kOutline[1], kOutline[2]);
+    outline->SetLineWidth(static_cast<float>(kStrokeOutlineWidth));
+    outline->SetPointSize(static_cast<float>(kStrokeStartSize + 2.0));
+    line_->GetProperty()->SetLineWidth(static_cast<float>(kStrokeWidth));
+    line_->GetProperty()->SetPointSize(static_cast<float>(kStrokeStartSize));
+  }
+
+  void addTo(vtkRenderer* renderer) {
+    renderer->AddActor2D(outline_);  // first, so the line draws over it
+    renderer->AddActor2D(line_);
+  }
+
+  void setColour(const std::array<double, 3>& rgb) {
+    line_->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  }
+
+  /// Draws `display` (display coordinates: pixels, y up), closed into a loop when `closed`.
+  void show(const std::vector<Eigen::Vector2d>& display, bool closed) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(display.size()));
+    for (std::size_t i = 0; i < display.size(); ++i) {
+      points->SetPoint(static_cast<vtkIdType>(i), display[i].x(), display[i].y(), 0.0);
+    }
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    if (display.size() >= 2) {
+      std::vector<vtkIdType> ids(display.size());
+      for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<vtkIdType>(i);
+      if (closed && display.size() >= 3) ids.push_back(0);
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    if (!display.empty()) {
+      const vtkIdType first = 0;
+      verts->InsertNextCell(1, &first);
+    }
+    data_->SetPoints(points);
+    data_->SetLines(lines);
+    data_->SetVerts(verts);
+    outline_->VisibilityOn();
+    line_->VisibilityOn();
+  }
+
+  void hide() {
+    outline_->VisibilityOff();
+    line_->VisibilityOff();
+  }
+
+  bool visible() const { return line_->GetVisibility() != 0; }
+
+ private:
+  vtkSmartPointer<vtkPolyData> data_ = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkActor2D> outline_ = vtkSmartPointer<vtkActor2D>::New();
+  vtkSmartPointer<vtkActor2D> line_ = vtkSmartPointer<vtkActor2D>::New();
+};
+
+}  // namespace
+
+struct HairViewport::Impl {
+  HairViewport* owner = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window =
+      vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  HairScene scene;
+  FieldLayers fieldLayers;
+  /// Layer 2, over the scene's two: the strokes being sketched, in display coordinates.
+  vtkSmartPointer<vtkRenderer> sketchLayer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkInteractorStyleTrackballCamera> style =
+      vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+
+  std::shared_ptr<const PipelineResult> result;
+  Sampling sampling = Sampling::InverseDistance;
+  bool framed = false;  ///< whether a result has been framed once
+
+  Tool tool = Tool::Navigate;
+  bool drawing = false;                 ///< the left button is down in a sketch tool
+  std::vector<Eigen::Vector2d> points;  ///< the stroke being drawn, Qt pixels (y down)
+  std::optional<Stroke> circle;         ///< a ponytail's circle, waiting for the tail
+  StrokeOverlay strokeOverlay;
+  StrokeOverlay circleOverlay;
+
+  vtkSmartPointer<vtkCallbackCommand> renderTimer = vtkSmartPointer<vtkCallbackCommand>::New();
+  std::chrono::steady_clock::time_point renderStart;
+  unsigned long startObserver = 0;
+  unsigned long endObserver = 0;
+
+  bool sketching() const { return drawing || circle.has_value(); }
+
+  /// Qt pixel (logical, y down) -> VTK display coordinates (device pixels, y up). Both are
+  /// scaled by the actual render window size, so the normalised coordinates match
+  /// `hf::pixelRay` for `camera()` whatever the device pixel ratio.
+  Eigen::Vector2d toDisplay(const Eigen::Vector2d& px) const {
+    const int* size = window->GetSize();
+    const double w = std::max(1, owner->width());
+    const double h = std::max(1, owner->height());
+    return {px.x() / w * size[0], size[1] - px.y() / h * size[1]};
+  }
+
+  std::vector<Eigen::Vector2d> toDisplay(const std::vector<Eigen::Vector2d>& pixels) const {
+    std::vector<Eigen::Vector2d> display;
+    display.reserve(pixels.size());
+    for (const auto& px : pixels) display.push_back(toDisplay(px));
+    return display;
+  }
+
+  double windowDiagonal() const {
+    const int* size = window->GetSize();
+    return std::max(1.0, std::hypot(static_cast<double>(size[0]), static_cast<double>(size[1])));
+  }
+
+  void render() { window->Render(); }
+
+  /// Draws only the sketch layer, over the frame left in the render window's framebuffer by
+  /// the last render. While a stroke grows this gives the same picture as a full render at the
+  /// cost of a few lines instead of the whole hair (a second or more per frame in software
+  /// GL): the scene under the stroke has not changed, and each stroke frame covers the last.
+  void renderSketch() {
+    vtkRenderer* sceneLayers[] = {scene.renderer(), scene.overlayRenderer()};
+    for (vtkRenderer* layer : sceneLayers) layer->DrawOff();
+    window->Render();
+    for (vtkRenderer* layer : sceneLayers) layer->DrawOn();
+  }
+
+  static void onRenderEvent(vtkObject* /*caller*/, unsigned long event, void* clientData,
+                            void* /*callData*/) {
+    auto* self = static_cast<Impl*>(clientData);
+    if (event == vtkCommand::StartEvent) {
+      self->renderStart = std::chrono::steady_clock::now();
+      return;
+    }
+    const std::chrono::duration<double, std::milli> elapsed =
+        std::chrono::steady_clock::now() - self->renderStart;
+    emit self->owner->frameRendered(elapsed.count());
+  }
+};
+
+HairViewport::HairViewport(QWidget* parent)
+    : QVTKOpenGLNativeWidget(parent), impl_(std::make_unique<Impl>()) {
+  qRegisterMetaType<hf::FieldProbe>();
+  qRegisterMetaType<hf::widgets::StrandReport>();
+  auto& impl = *impl_;
+  impl.owner = this;
+  // No MSAA: Mesa's software GL (Xvfb, CI) draws multisampled framebuffers black under the
+  // first layer, and the scene already smooths its edges with FXAA.
+  impl.window->SetMultiSamples(0);
+  setRenderWindow(impl.window.Get());  // makes a QVTKInteractor for the window
+  impl.scene.addToWindow(impl.window);
+  impl.style->SetDefaultRenderer(impl.scene.renderer());
+  interactor()->SetInteractorStyle(impl.style);
+  impl.fieldLayers.attach(impl.scene.renderer(), interactor());
+  impl.sketchLayer->SetLayer(2);  // keeps the colour buffer, clears depth
+  impl.sketchLayer->InteractiveOff();
+  impl.window->SetNumberOfLayers(3);
+  impl.window->AddRenderer(impl.sketchLayer);
+  impl.strokeOverlay.addTo(impl.sketchLayer);
+  impl.circleOverlay.addTo(impl.sketchLayer);
+  impl.circleOverlay.setColour(kPendingCircle);
+
+  impl.renderTimer->SetClientData(&impl);
+  impl.renderTimer->SetCallback(&Impl::onRenderEvent);
+  impl.startObserver = impl.window->AddObserver(vtkCommand::StartEvent, impl.renderTimer);
+  impl.endObserver = impl.window->AddObserver(vtkCommand::EndEvent, impl.renderTimer);
+  setFocusPolicy(Qt::StrongFocus);
+}
+
+HairViewport::~HairViewport() {
+  impl_->window->RemoveObserver(impl_->startObserver);
+  impl_->window->RemoveObserver(impl_->endObserver);
+}
+
+// === Content
+
+void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
+                              const HairstyleDocument& document) {
+  try {
+    auto& impl = *impl_;
+    impl.result = std::move(result);
+    impl.sampling = document.field.sampling;
+    if (!impl.result) {
+      impl.scene.setResult(PipelineResult{});
+      renderNow();
+      return;
+    }
+    impl.scene.setResult(*impl.result);
+    if (impl.result->field) {
+      std::vector<Eigen::Vector3d> roots;
+      if (impl.result->regions) roots = impl.result->regions->centres;
+      // Constraint arrows take the colour of the curve that set them.
+      std::vector<Eigen::Vector3d> colours;
+      const HairSceneStyle style;
+      if (impl.result->curves) {
+        for (const CurveGeometry& curve : *impl.result->curves) {
+          const auto rgb = curveColour(curve.type, style);
+          colours.emplace_back(rgb[0], rgb[1], rgb[2]);
+        }
+      }
+      impl.fieldLayers.setField(impl.result->field, document.growth.stop, std::move(roots),
+                                std::move(colours));
+    }
+    if (!impl.framed) {
+      impl.framed = impl.scene.setView("front").has_value();
+    }
+    renderNow();
+  } catch (const std::exception& error) {
+    emit statusMessage(failure("showing the result", error));
+  }
+}
+
+std::shared_ptr<const PipelineResult> HairViewport::result() const { return impl_->result; }
+
+HairScene& HairViewport::scene() { return impl_->scene; }
+
+FieldLayers& HairViewport::fieldLayers() { return impl_->fieldLayers; }
+
+// === Tools
+
+void HairViewport::setTool(Tool tool) {
+  if (tool == impl_->tool) return;
+  cancelSketch();
+  impl_->tool = tool;
+  if (tool == Tool::Navigate) {
+    setCursor(defaultCursor());
+  } else {
+    setCursor(Qt::CrossCursor);
+  }
+  emit statusMessage(toolHint(tool));
+}
+
+Tool HairViewport::tool() const { return impl_->tool; }
+
+void HairViewport::cancelSketch() {
+  auto& impl = *impl_;
+  const bool had = impl.sketching();
+  impl.drawing = false;
+  impl.points.clear();
+  impl.circle.reset();
+  impl.strokeOverlay.hide();
+  impl.circleOverlay.hide();
+  if (had) renderNow();
+}
+
+bool HairViewport::sketching() const { return impl_->sketching(); }
+
+bool HairViewport::ponytailPending() const { return impl_->circle.has_value(); }
+
+// === View state
+
+void HairViewport::setStrandColoring(StrandColoring coloring) {
+  impl_->scene.setStrandColoring(coloring);
+  renderNow();
+}
+
+StrandColoring HairViewport::strandColoring() const { return impl_->scene.strandColoring(); }
+
+void HairViewport::highlightCurve(int index) {
+  impl_->scene.highlightCurve(index);
+  renderNow();
+}
+
+void HairViewport::setCurveHidden(int index, bool hidden) {
+  impl_->scene.setCurveHidden(index, hidden);
+  renderNow();
+}
+
+// === Camera and frames
+
+void HairViewport::setView(const QString& view) {
+  if (impl_->circle) cancelSketch();
+  if (auto framed = impl_->scene.setView(view.toStdString()); !framed) {
+    emit statusMessage(QString::fromStdString(framed.error().message));
+    return;
+  }
+  renderNow();
+}
+
+void HairViewport::resetCamera() {
+  if (impl_->circle) cancelSketch();
+  impl_->scene.resetCamera();
+  renderNow();
+}
+
+Camera HairViewport::camera() const {
+  vtkCamera* vtk = impl_->scene.renderer()->GetActiveCamera();
+  Camera camera;
+  camera.position = toVector(vtk->GetPosition());
+  camera.focalPoint = toVector(vtk->GetFocalPoint());
+  camera.viewUp = toVector(vtk->GetViewUp());
+  camera.viewAngle = vtk->GetViewAngle();
+  camera.width = std::max(1, width());
+  camera.height = std::max(1, height());
+  return camera;
+}
+
+QImage HairViewport::grabFrame() {
+  renderNow();
+  return grabFramebuffer();
+}
+
+void HairViewport::renderNow() { impl_->render(); }
+
+// === Probe and pick
+
+FieldProbe HairViewport::probeAt(const QPoint& px) const {
+  const auto& impl = *impl_;
+  const Camera cam = camera();
+  const Eigen::Vector2d pixel(px.x(), px.y());
+  Eigen::Vector3d point;
+
+  vtkRenderer* renderer = impl.scene.renderer();
+  renderer->ResetCameraClippingRange();
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(kProbePickPixels / impl.windowDiagonal());
+  const Eigen::Vector2d display = impl.toDisplay(pixel);
+  if (picker->Pick(display.x(), display.y(), 0.0, renderer) != 0) {
+    point = toVector(picker->GetPickPosition());
+  } else {
+    // Nothing drawn there: the point of the eye ray on the plane through the focal point
+    // facing the camera.
+    const auto [origin, direction] = pixelRay(cam, pixel);
+    const Eigen::Vector3d forward = (cam.focalPoint - cam.position).normalized();
+    const double depth = (cam.focalPoint - cam.position).dot(forward);
+    point = origin + direction * (depth / direction.dot(forward));
+  }
+  if (impl.result && impl.result->field) {
+    return probeField(*impl.result->field, point, impl.sampling);
+  }
+  FieldProbe probe;
+  probe.position = point;
+  return probe;
+}
+
+std::optional<StrandReport> HairViewport::pickAt(const QPoint& px) const {
+  const auto& impl = *impl_;
+  if (!impl.result) return std::nullopt;
+  vtkActor* masters = impl.scene.mastersActor();
+  vtkActor* members = impl.scene.membersActor();
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->PickFromListOn();
+  if (masters != nullptr) picker->AddPickList(masters);
+  if (members != nullptr) picker->AddPickList(members);
+  if (picker->GetPickList()->GetNumberOfItems() == 0) return std::nullopt;
+  picker->SetTolerance(kStrandPickPixels / impl.windowDiagonal());
+
+  vtkRenderer* renderer = impl.scene.renderer();
+  renderer->ResetCameraClippingRange();
+  const Eigen::Vector2d display = impl.toDisplay(Eigen::Vector2d(px.x(), px.y()));
+  if (picker->Pick(display.x(), display.y(), 0.0, renderer) == 0) return std::nullopt;
+  vtkDataSet* picked = picker->GetDataSet();
+  const vtkIdType cell = picker->GetCellId();
+  auto* strandIds =
+      picked != nullptr ? vtkIntArray::SafeDownCast(picked->GetCellData()->GetArray("strand"))
+                        : nullptr;
+  if (strandIds == nullptr || cell < 0 || cell >= strandIds->GetNumberOfTuples()) {
+    return std::nullopt;
+  }
+  const bool isMaster = picker->GetActor() == masters;
+  const StrandSet* set = isMaster ? impl.result->masters.get() : impl.result->members.get();
+  const int local = strandIds->GetValue(cell);
+  if (set == nullptr || local < 0 || static_cast<std::size_t>(local) >= set->strandCount()) {
+    return std::nullopt;
+  }
+  const auto i = static_cast<std::size_t>(local);
+  StrandReport report;
+  const std::size_t masterCount = impl.result->masters ? impl.result->masters->strandCount() : 0;
+  report.strand = isMaster ? i : masterCount + i;
+  report.wisp = set->wisp[i];
+  report.master = set->master[i] != 0;
+  report.nodes = set->size(i);
+  report.stop = set->stop[i];
+  return report;
+}
+
+// === Events
+
+bool HairViewport::event(QEvent* event) {
+  bool keepFromVtk = false;
+  switch (event->type()) {
+    case QEvent::KeyPress:
+    case QEvent::KeyRelease:
+      keepFromVtk = true;
+      break;
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonDblClick:
+    case QEvent::MouseMove: {
+      const auto* mouse = static_cast<const QMouseEvent*>(event);
+      keepFromVtk = impl_->sketching() ||
+                    (impl_->tool != Tool::Navigate && (mouse->button() == Qt::LeftButton ||
+                                                       (mouse->buttons() & Qt::LeftButton)));
+      break;
+    }
+    case QEvent::Wheel:
+      keepFromVtk = impl_->sketching();
+      break;
+    default:
+      break;
+  }
+  // QOpenGLWidget::event still dispatches to the handlers below; only VTK's adapter is skipped.
+  return keepFromVtk ? QOpenGLWidget::event(event) : QVTKOpenGLNativeWidget::event(event);
+}
+
+void HairViewport::mousePressEvent(QMouseEvent* event) {
+  auto& impl = *impl_;
+  if (event->button() != Qt::LeftButton || impl.tool == Tool::Navigate) {
+    QVTKOpenGLNativeWidget::mousePressEvent(event);
+    return;
+  }
+  event->accept();
+  try {
+    const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+    switch (impl.tool) {
+      case Tool::Straight:
+      case Tool::Ponytail:
+      case Tool::Curl: {
+        impl.drawing = true;
+        impl.points = {px};
+        impl.strokeOverlay.setColour(strokeColour(impl.tool, HairSceneStyle{}));
+        impl.strokeOverlay.show(impl.toDisplay(impl.points), false);
+        impl.renderSketch();
+        // A straight, curl or tail stroke is unprojected from its first sample's scalp hit.
+        const bool needsScalp = impl.tool != Tool::Ponytail || impl.circle.has_value();
+        if (needsScalp && impl.result && impl.result->head) {
+          const auto [origin, direction] = pixelRay(camera(), px);
+          if (!impl.result->head->scalpRayHit(origin, direction)) {
+            emit statusMessage(QStringLiteral("Start the stroke on the scalp"));
+          }
+        }
+        break;
+      }
+      case Tool::Probe:
+        emit probed(probeAt(event->pos()));
+        break;
+      case Tool::Pick:
+        if (const auto report = pickAt(event->pos())) {
+          emit strandPicked(*report);
+        } else {
+          emit statusMessage(QStringLiteral("No strand under the pointer"));
+        }
+        break;
+      case Tool::Navigate:
+        break;
+    }
+  } catch (const std::exception& error) {
+    emit statusMessage(failure("the tool", error));
+  }
+}
+
+void HairViewport::mouseMoveEvent(QMouseEvent* event) {
+  auto& impl = *impl_;
+  try {
+    if (impl.drawing) {
+      event->accept();
+      const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+      if (impl.points.empty() || impl.points.back() != px) {
+        impl.points.push_back(px);
+        impl.strokeOverlay.show(impl.toDisplay(impl.points), false);
+        impl.renderSketch();
+      }
+      return;
+    }
+    if (impl.tool == Tool::Probe && (event->buttons() & Qt::LeftButton)) {
+      event->accept();
+      emit probed(probeAt(event->pos()));
+      return;
+    }
+  } catch (const std::exception& error) {
+    emit statusMessage(failure("the tool", error));
+    return;
+  }
+  QVTKOpenGLNativeWidget::mouseMoveEvent(event);
+}
+
+void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
+  auto& impl = *impl_;
+  if (event->button() != Qt::LeftButton || !impl.drawing) {
+    if (impl.tool != Tool::Navigate && event->button() == Qt::LeftButton) {
+      event->accept();
+    } else {
+      QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
+    }
+    return;
+  }
+  event->accept();
+  try {
+    const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+    if (impl.points.empty() || impl.points.back() != px) impl.points.push_back(px);
+    impl.drawing = false;
+    impl.strokeOverlay.hide();
+    Stroke stroke{camera(), std::move(impl.points)};
+    impl.points.clear();
+
+    const bool isCircle = impl.tool == Tool::Ponytail && !impl.circle;
+    const std::size_t needed = isCircle ? 3 : 2;
+    if (stroke.points.size() < needed) {
+      renderNow();
+      emit statusMessage(isCircle ? QStringLiteral("Circle ignored: draw at least three points")
+                                  : QStringLiteral("Stroke ignored: drag to draw it"));
+      return;
+    }
+    if (isCircle) {
+      impl.circleOverlay.show(impl.toDisplay(stroke.points), true);
+      impl.circle = std::move(stroke);
+      renderNow();
+      emit statusMessage(QStringLiteral("Ponytail: now draw the tail from the scalp"));
+      return;
+    }
+    std::optional<Stroke> circle;
+    CurveType type = impl.tool == Tool::Curl ? CurveType::Curl : CurveType::Straight;
+    if (impl.tool == Tool::Ponytail) {
+      type = CurveType::Ponytail;
+      circle = std::move(impl.circle);
+      impl.circle.reset();
+      impl.circleOverlay.hide();
+    }
+    renderNow();
+    // Last, with the viewport's state settled: the receiver may show a new result at once.
+    emit strokeDrawn(type, stroke, circle);
+  } catch (const std::exception& error) {
+    emit statusMessage(failure("the stroke", error));
+  }
+}
+
+void HairViewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && impl_->sketching()) {
+    cancelSketch();
+    event->accept();
+    emit statusMessage(QStringLiteral("Sketch cancelled"));
+    return;
+  }
+  QVTKOpenGLNativeWidget::keyPressEvent(event);
+}
+
+}  // namespace hf::widgets
