@@ -6,10 +6,21 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkCamera.h>
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkMapper.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "widgets/tiny_result.h"
 
@@ -138,4 +149,67 @@ TEST(HairScene, FrontViewFramesEveryStrandPoint) {
     widest = std::max({widest, x, y});
   }
   EXPECT_GT(widest, 0.6);  // framed, not lost in the distance
+}
+
+TEST(HairScene, SelectedWispsAreHighlightedAndKeptAcrossResults) {
+  hf::widgets::HairScene scene;
+  const hf::widgets::HairSceneStyle style;
+  scene.setResult(hf::test::tinyResult());
+  EXPECT_EQ(scene.selectedMastersActor(), nullptr);
+  const int actors = scene.renderer()->GetActors()->GetNumberOfItems();
+  const int ghosts = scene.overlayRenderer()->GetActors()->GetNumberOfItems();
+
+  scene.setSelectedWisps({3, 1, 3});
+  EXPECT_EQ(scene.selectedWisps(), (std::vector<std::int32_t>{1, 3}));
+  vtkActor* selected = scene.selectedMastersActor();
+  ASSERT_NE(selected, nullptr);
+  // One thick tube in the scene and its see-through copy in the overlay.
+  EXPECT_EQ(scene.renderer()->GetActors()->GetNumberOfItems(), actors + 1);
+  EXPECT_EQ(scene.overlayRenderer()->GetActors()->GetNumberOfItems(), ghosts + 1);
+  double colour[3];
+  selected->GetProperty()->GetColor(colour);
+  EXPECT_NEAR(colour[1], style.selection[1], 1e-9);
+  auto* tube = vtkTubeFilter::SafeDownCast(selected->GetMapper()->GetInputAlgorithm());
+  ASSERT_NE(tube, nullptr);
+  EXPECT_GT(tube->GetRadius(), style.masterTubeRadius);
+  auto* input = vtkPolyData::SafeDownCast(tube->GetInput());
+  ASSERT_NE(input, nullptr);
+  EXPECT_EQ(input->GetNumberOfCells(), 2);
+  auto* strandIds = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("strand"));
+  ASSERT_NE(strandIds, nullptr);
+  EXPECT_EQ(strandIds->GetValue(0), 1);  // the masters' own indices
+  EXPECT_EQ(strandIds->GetValue(1), 3);
+
+  // Members: selected ones tinted towards the selection colour, the others dimmed.
+  vtkMapper* members = scene.membersActor()->GetMapper();
+  EXPECT_STREQ(members->GetArrayName(), "selectionColours");
+  auto* data = vtkPolyData::SafeDownCast(members->GetInput());
+  ASSERT_NE(data, nullptr);
+  auto* base = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("colours"));
+  auto* tinted =
+      vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("selectionColours"));
+  auto* wisps = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("wisp"));
+  ASSERT_NE(base, nullptr);
+  ASSERT_NE(tinted, nullptr);
+  ASSERT_NE(wisps, nullptr);
+  int brighter = 0, dimmer = 0;
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c) {
+    const vtkIdType p = data->GetCell(c)->GetPointId(0);
+    const bool chosen = wisps->GetValue(c) == 1 || wisps->GetValue(c) == 3;
+    if (chosen && tinted->GetValue(3 * p + 1) > base->GetValue(3 * p + 1)) ++brighter;
+    if (!chosen && tinted->GetValue(3 * p) < base->GetValue(3 * p)) ++dimmer;
+  }
+  EXPECT_EQ(brighter, 2 * 8);
+  EXPECT_EQ(dimmer, static_cast<int>(data->GetNumberOfCells()) - 2 * 8);
+
+  // The highlight follows the Masters layer, survives a new result and goes when cleared.
+  scene.setLayerVisible(hf::widgets::Layer::Masters, false);
+  EXPECT_FALSE(scene.selectedMastersActor()->GetVisibility());
+  scene.setLayerVisible(hf::widgets::Layer::Masters, true);
+  scene.setResult(hf::test::tinyResult(4, 2));
+  ASSERT_NE(scene.selectedMastersActor(), nullptr);
+  EXPECT_TRUE(scene.selectedMastersActor()->GetVisibility());
+  scene.setSelectedWisps({});
+  EXPECT_EQ(scene.selectedMastersActor(), nullptr);
+  EXPECT_STREQ(scene.membersActor()->GetMapper()->GetArrayName(), "colours");
 }

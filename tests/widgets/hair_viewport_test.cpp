@@ -39,9 +39,11 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "hf/constraints/curve_geometry.h"
+#include "hf/strands/edits.h"
 #include "hf/widgets/virtual_display.h"
 #include "support/builders.h"
 #include "widgets/tiny_result.h"
@@ -538,6 +540,339 @@ TEST_F(HairViewport, GrabFrameIsTheRenderedView) {
 }
 
 // === Scene additions (no OpenGL)
+
+// === Selection and edit tools
+
+namespace {
+
+/// Every selection change, edit stroke, regenerate stroke, drag and message the viewport emits.
+struct EditLog {
+  std::vector<std::vector<std::int32_t>> selections;
+  std::vector<std::pair<hf::EditType, hf::Stroke>> edits;
+  std::vector<hf::Stroke> regenerates;
+  struct Drag {
+    std::int32_t wisp;
+    std::int32_t node;
+    Eigen::Vector3d translation;
+  };
+  std::vector<Drag> drags;
+  std::vector<QString> messages;
+
+  explicit EditLog(Viewport& viewport) {
+    QObject::connect(
+        &viewport, &Viewport::selectionChanged,
+        [this](const std::vector<std::int32_t>& wisps) { selections.push_back(wisps); });
+    QObject::connect(&viewport, &Viewport::editStrokeDrawn,
+                     [this](hf::EditType type, const hf::Stroke& stroke) {
+                       edits.emplace_back(type, stroke);
+                     });
+    QObject::connect(&viewport, &Viewport::regenerateStrokeDrawn,
+                     [this](const hf::Stroke& stroke) { regenerates.push_back(stroke); });
+    QObject::connect(&viewport, &Viewport::dragFinished,
+                     [this](std::int32_t wisp, std::int32_t node, const Eigen::Vector3d& v) {
+                       drags.push_back({wisp, node, v});
+                     });
+    QObject::connect(&viewport, &Viewport::statusMessage,
+                     [this](const QString& message) { messages.push_back(message); });
+  }
+};
+
+const QString kSelectFirst = QStringLiteral("Select wisps first (Pick or Lasso)");
+
+/// A closed polygon of `count` pixels around `centre`.
+std::vector<QPoint> circleAround(const Eigen::Vector2d& centre, double radius, int count = 16) {
+  std::vector<QPoint> points;
+  for (int i = 0; i <= count; ++i) {
+    const double a = 2.0 * M_PI * i / count;
+    points.emplace_back(static_cast<int>(std::lround(centre.x() + radius * std::cos(a))),
+                        static_cast<int>(std::lround(centre.y() + radius * std::sin(a))));
+  }
+  return points;
+}
+
+/// Where the eye ray through `px` meets the plane through `p` facing the camera.
+Eigen::Vector3d onViewPlane(const hf::Camera& camera, const QPoint& px, const Eigen::Vector3d& p) {
+  const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(px.x(), px.y()));
+  const Eigen::Vector3d forward = (camera.focalPoint - camera.position).normalized();
+  return origin + direction * ((p - origin).dot(forward) / direction.dot(forward));
+}
+
+}  // namespace
+
+TEST_F(HairViewport, PickSelectsShiftPickAddsCtrlPickToggles) {
+  EditLog log(*viewport_);
+  const hf::StrandSet& masters = *result_->masters;
+  const Eigen::Vector3d eye = viewport_->camera().position;
+  // Masters by the distance of their middle node to the eye: the nearest are not hidden.
+  std::vector<std::size_t> order(masters.strandCount());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto middle = [&](std::size_t i) { return masters.begin(i)[masters.size(i) / 2]; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (middle(a) - eye).norm() < (middle(b) - eye).norm();
+  });
+  viewport_->scene().setLayerVisible(Layer::Members, false);
+  viewport_->setTool(Tool::Pick);
+  std::vector<hf::widgets::StrandReport> reports;
+  QObject::connect(viewport_.get(), &Viewport::strandPicked,
+                   [&](const hf::widgets::StrandReport& report) { reports.push_back(report); });
+
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier, pixelOf(middle(order[0])));
+  ASSERT_EQ(reports.size(), 1U);
+  const std::int32_t first = reports[0].wisp;
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{first});
+  ASSERT_EQ(log.selections.size(), 1U);
+  EXPECT_EQ(log.selections[0], std::vector<std::int32_t>{first});
+  EXPECT_EQ(viewport_->scene().selectedWisps(), std::vector<std::int32_t>{first});
+  EXPECT_NE(viewport_->scene().selectedMastersActor(), nullptr);
+
+  // Shift adds a master of another wisp (the nearest whose middle is elsewhere on screen).
+  std::optional<std::int32_t> second;
+  for (std::size_t k = 1; k < order.size() && !second; ++k) {
+    const QPoint px = pixelOf(middle(order[k]));
+    if ((px - pixelOf(middle(order[0]))).manhattanLength() < 12) continue;
+    QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::ShiftModifier, px);
+    if (reports.size() == 2 && reports.back().wisp != first) second = reports.back().wisp;
+    if (reports.size() >= 2) break;
+  }
+  ASSERT_TRUE(second.has_value());
+  std::vector<std::int32_t> both{first, *second};
+  std::sort(both.begin(), both.end());
+  EXPECT_EQ(viewport_->selection(), both);
+
+  // Ctrl toggles the first one off, then on again.
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::ControlModifier,
+                    pixelOf(middle(order[0])));
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{*second});
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::ControlModifier,
+                    pixelOf(middle(order[0])));
+  EXPECT_EQ(viewport_->selection(), both);
+  // A plain click replaces the selection; a plain click on nothing clears it.
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier, pixelOf(middle(order[0])));
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{first});
+  QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier, QPoint(5, 5));
+  EXPECT_TRUE(viewport_->selection().empty());
+  EXPECT_EQ(viewport_->scene().selectedMastersActor(), nullptr);
+}
+
+TEST_F(HairViewport, LassoSelectsTheMastersWithANodeInside) {
+  EditLog log(*viewport_);
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::Camera camera = viewport_->camera();
+  // The master tip farthest on screen from every other master's nodes, and that distance.
+  std::vector<std::vector<Eigen::Vector2d>> projected(masters.strandCount());
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    for (std::size_t k = 0; k < masters.size(i); ++k) {
+      projected[i].push_back(hf::projectToPixel(camera, masters.begin(i)[k]));
+    }
+  }
+  auto clearance = [&](std::size_t i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < projected.size(); ++j) {
+      if (masters.wisp[j] == masters.wisp[i]) continue;
+      for (const auto& p : projected[j]) {
+        nearest = std::min(nearest, (p - projected[i].back()).norm());
+      }
+    }
+    return nearest;
+  };
+  std::vector<std::size_t> order(masters.strandCount());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return clearance(a) > clearance(b); });
+  const std::size_t a = order[0];
+  const std::size_t b = order[1];
+  ASSERT_GT(clearance(b), 6.0) << "no master tip stands alone on screen";
+  const double radius = std::min(clearance(b) / 2.0, 10.0);
+
+  viewport_->setTool(Tool::Lasso);
+  drag(circleAround(projected[a].back(), radius));
+  EXPECT_FALSE(viewport_->sketching());
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{masters.wisp[a]});
+  ASSERT_EQ(log.selections.size(), 1U);
+
+  // Shift adds the second; Ctrl removes the first.
+  const auto lassoB = circleAround(projected[b].back(), radius);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::ShiftModifier, lassoB.front());
+  for (const QPoint& p : lassoB) QTest::mouseMove(viewport_.get(), p);
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::ShiftModifier, lassoB.back());
+  std::vector<std::int32_t> both{masters.wisp[a], masters.wisp[b]};
+  std::sort(both.begin(), both.end());
+  EXPECT_EQ(viewport_->selection(), both);
+
+  const auto lassoA = circleAround(projected[a].back(), radius);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::ControlModifier, lassoA.front());
+  for (const QPoint& p : lassoA) QTest::mouseMove(viewport_.get(), p);
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::ControlModifier, lassoA.back());
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{masters.wisp[b]});
+
+  // A lasso around empty background replaces the selection with nothing.
+  drag(circleAround(Eigen::Vector2d(20.0, 20.0), 10.0));
+  EXPECT_TRUE(viewport_->selection().empty());
+}
+
+TEST_F(HairViewport, EditToolsNeedASelection) {
+  EditLog log(*viewport_);
+  for (Tool tool : {Tool::Cut, Tool::CurlEdit, Tool::Regenerate}) {
+    viewport_->setTool(tool);
+    log.messages.clear();
+    drag(line(scalpPixel(), QPoint(4, 6), 6));
+    EXPECT_FALSE(viewport_->sketching());
+    ASSERT_FALSE(log.messages.empty());
+    EXPECT_EQ(log.messages.front(), kSelectFirst);
+  }
+  EXPECT_TRUE(log.edits.empty());
+  EXPECT_TRUE(log.regenerates.empty());
+}
+
+TEST_F(HairViewport, CutAndCurlToolsEmitTheirStrokeAndCamera) {
+  EditLog log(*viewport_);
+  viewport_->setSelection({0, 2, 2, 5});
+  EXPECT_EQ(viewport_->selection(), (std::vector<std::int32_t>{0, 2, 5}));
+  viewport_->setTool(Tool::Cut);
+  const auto cut = line(QPoint(kWidth / 3, kHeight / 2), QPoint(12, 1), 10);
+  drag(cut);
+  viewport_->setTool(Tool::CurlEdit);
+  std::vector<QPoint> wavy;
+  for (int i = 0; i < 12; ++i) {
+    wavy.emplace_back(kWidth / 2 + static_cast<int>(std::lround(6.0 * std::sin(i))),
+                      kHeight / 4 + 10 * i);
+  }
+  drag(wavy);
+
+  ASSERT_EQ(log.edits.size(), 2U);
+  EXPECT_EQ(log.edits[0].first, hf::EditType::Cut);
+  EXPECT_EQ(log.edits[1].first, hf::EditType::Curl);
+  for (std::size_t e = 0; e < 2; ++e) {
+    const auto& points = e == 0 ? cut : wavy;
+    const hf::Stroke& stroke = log.edits[e].second;
+    EXPECT_EQ(stroke.camera, viewport_->camera());
+    ASSERT_EQ(stroke.points.size(), points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_EQ(stroke.points[i], Eigen::Vector2d(points[i].x(), points[i].y()));
+    }
+  }
+  // The cutting stroke makes a cut plane.
+  EXPECT_TRUE(hf::cutPlaneOf(log.edits[0].second).has_value());
+  EXPECT_EQ(viewport_->selection(), (std::vector<std::int32_t>{0, 2, 5}));  // untouched
+}
+
+TEST_F(HairViewport, RegenerateToolEmitsAStrokeFromTheScalp) {
+  EditLog log(*viewport_);
+  viewport_->setSelection({1});
+  viewport_->setTool(Tool::Regenerate);
+  const auto points = line(scalpPixel(), QPoint(2, 10), 8);
+  drag(points);
+  ASSERT_EQ(log.regenerates.size(), 1U);
+  EXPECT_TRUE(log.edits.empty());
+  const hf::Stroke& stroke = log.regenerates[0];
+  EXPECT_EQ(stroke.camera, viewport_->camera());
+  ASSERT_EQ(stroke.points.size(), points.size());
+  EXPECT_EQ(stroke.points.front(), Eigen::Vector2d(points.front().x(), points.front().y()));
+  const auto curve = hf::unprojectStroke(stroke, head());
+  ASSERT_TRUE(curve.has_value()) << curve.error().message;
+}
+
+TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
+  EditLog log(*viewport_);
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::Camera camera = viewport_->camera();
+  const Eigen::Vector3d forward = (camera.focalPoint - camera.position).normalized();
+  // The master nearest the eye at its middle node.
+  std::size_t m = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    const double d = (masters.begin(i)[masters.size(i) / 2] - camera.position).norm();
+    if (d < best) {
+      best = d;
+      m = i;
+    }
+  }
+  const std::int32_t wisp = masters.wisp[m];
+  viewport_->setSelection({wisp});
+  viewport_->setTool(Tool::Drag);
+
+  const QPoint press = pixelOf(masters.begin(m)[masters.size(m) / 2]);
+  // The grabbed node: the selected master's node nearest the press, root excluded.
+  std::size_t node = 1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < masters.size(m); ++k) {
+    const double d = (hf::projectToPixel(camera, masters.begin(m)[k]) -
+                      Eigen::Vector2d(press.x(), press.y()))
+                         .norm();
+    if (d < nearest) {
+      nearest = d;
+      node = k;
+    }
+  }
+  const QPoint offset(36, -24);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, press);
+  EXPECT_TRUE(viewport_->sketching());
+  for (int i = 1; i <= 6; ++i) QTest::mouseMove(viewport_.get(), press + offset * i / 6);
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, press + offset);
+  EXPECT_FALSE(viewport_->sketching());
+  expectSameCamera(viewport_->camera(), camera);  // dragging never turned the camera
+
+  ASSERT_EQ(log.drags.size(), 1U);
+  const auto& dragged = log.drags[0];
+  EXPECT_EQ(dragged.wisp, wisp);
+  EXPECT_EQ(dragged.node, static_cast<std::int32_t>(node));
+  const Eigen::Vector3d p = masters.begin(m)[node];
+  EXPECT_NEAR(dragged.translation.dot(forward), 0.0, 1e-9);
+  const Eigen::Vector3d expected = onViewPlane(camera, press + offset, p) - p;
+  EXPECT_NEAR((dragged.translation - expected).norm(), 0.0, 1e-9);
+  // About 43 pixels at the node's depth.
+  const double metresPerPixel = 2.0 * (p - camera.position).dot(forward) *
+                                std::tan(0.5 * camera.viewAngle * M_PI / 180.0) / kHeight;
+  const double pixels = std::hypot(offset.x(), offset.y());
+  EXPECT_NEAR(dragged.translation.norm(), pixels * metresPerPixel, 0.2 * pixels * metresPerPixel);
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{wisp});
+
+  // Pressing far from every selected master's nodes grabs nothing.
+  log.messages.clear();
+  drag({QPoint(5, 5), QPoint(30, 30)});
+  EXPECT_EQ(log.drags.size(), 1U);
+  EXPECT_FALSE(log.messages.empty());
+}
+
+TEST_F(HairViewport, DragWithoutASelectionSelectsTheGrabbedWisp) {
+  EditLog log(*viewport_);
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::Camera camera = viewport_->camera();
+  std::size_t m = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    const double d = (masters.begin(i)[masters.size(i) - 1] - camera.position).norm();
+    if (d < best) {
+      best = d;
+      m = i;
+    }
+  }
+  viewport_->setTool(Tool::Drag);
+  const QPoint press = pixelOf(masters.begin(m)[masters.size(m) - 1]);
+  drag({press, press + QPoint(0, 10), press + QPoint(0, 20)});
+  ASSERT_EQ(log.drags.size(), 1U);
+  ASSERT_EQ(viewport_->selection().size(), 1U);
+  EXPECT_EQ(viewport_->selection()[0], log.drags[0].wisp);
+}
+
+TEST_F(HairViewport, SelectionSurvivesResultsWhileItsWispsExist) {
+  EditLog log(*viewport_);
+  viewport_->setSelection({2, 15, 999, -1});
+  EXPECT_EQ(viewport_->selection(), (std::vector<std::int32_t>{2, 15}));  // 20 wisps
+  viewport_->showResult(result_, pipelineFixture().document);
+  EXPECT_EQ(viewport_->selection(), (std::vector<std::int32_t>{2, 15}));
+  ASSERT_EQ(log.selections.size(), 1U);
+  viewport_->showResult(std::make_shared<const hf::PipelineResult>(hf::test::tinyResult(12, 2)),
+                        pipelineFixture().document);
+  EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{2});
+  ASSERT_EQ(log.selections.size(), 2U);
+  EXPECT_EQ(log.selections[1], std::vector<std::int32_t>{2});
+  EXPECT_EQ(viewport_->scene().selectedWisps(), std::vector<std::int32_t>{2});
+  viewport_->setSelection({});
+  EXPECT_EQ(log.selections.size(), 3U);
+  viewport_->setSelection({});
+  EXPECT_EQ(log.selections.size(), 3U);  // unchanged: no signal
+}
 
 TEST(HairScene, StrandColoringPicksTheArrayAndPalette) {
   hf::widgets::HairScene scene;

@@ -11,8 +11,8 @@
 #include <QStyle>
 #include <QTreeWidget>
 #include <QVBoxLayout>
-
 #include <array>
+#include <cmath>
 
 #include "hf/widgets/hair_scene.h"
 
@@ -43,9 +43,12 @@ QIcon typeIcon(CurveType type) {
 
 QString typeLabel(CurveType type) {
   switch (type) {
-    case CurveType::Straight: return CurvesPanel::tr("Straight");
-    case CurveType::Ponytail: return CurvesPanel::tr("Ponytail");
-    case CurveType::Curl: return CurvesPanel::tr("Curl");
+    case CurveType::Straight:
+      return CurvesPanel::tr("Straight");
+    case CurveType::Ponytail:
+      return CurvesPanel::tr("Ponytail");
+    case CurveType::Curl:
+      return CurvesPanel::tr("Curl");
   }
   return {};
 }
@@ -62,14 +65,39 @@ QString describeFit(const CurveGeometry& g) {
     case CurveType::Straight:
       return CurvesPanel::tr("%1 cm long").arg(100.0 * polylineLength(g.points), 0, 'f', 1);
     case CurveType::Ponytail:
-      return CurvesPanel::tr("tie O (%1, %2, %3)")
-          .arg(g.tiePoint.x(), 0, 'f', 2)
-          .arg(g.tiePoint.y(), 0, 'f', 2)
-          .arg(g.tiePoint.z(), 0, 'f', 2);
+      // Whole centimetres fit the column; the tooltip has the metres.
+      return CurvesPanel::tr("O (%1, %2, %3) cm")
+          .arg(std::round(100.0 * g.tiePoint.x()) + 0.0)
+          .arg(std::round(100.0 * g.tiePoint.y()) + 0.0)
+          .arg(std::round(100.0 * g.tiePoint.z()) + 0.0);
     case CurveType::Curl:
       return CurvesPanel::tr("A %1 mm · P %2/m")
           .arg(1000.0 * g.curl.amplitude, 0, 'f', 1)
           .arg(g.curl.frequency, 0, 'f', 0);
+  }
+  return {};
+}
+
+/// The fit with every digit, for the tooltip.
+QString describeFitInFull(const CurveGeometry& g) {
+  switch (g.type) {
+    case CurveType::Straight:
+      return CurvesPanel::tr("Length %1 m, %2 resampled points")
+          .arg(polylineLength(g.points), 0, 'f', 4)
+          .arg(g.points.size());
+    case CurveType::Ponytail:
+      return CurvesPanel::tr("Tie point O = (%1, %2, %3) m, circle of %4 points on the scalp")
+          .arg(g.tiePoint.x(), 0, 'f', 4)
+          .arg(g.tiePoint.y(), 0, 'f', 4)
+          .arg(g.tiePoint.z(), 0, 'f', 4)
+          .arg(g.circle.size());
+    case CurveType::Curl:
+      return CurvesPanel::tr(
+                 "Equation (4): A = %1 m, P = %2 per metre (period %3 cm), %4 inflexions")
+          .arg(g.curl.amplitude, 0, 'g', 4)
+          .arg(g.curl.frequency, 0, 'g', 4)
+          .arg(g.curl.frequency > 0.0 ? 100.0 / g.curl.frequency : 0.0, 0, 'f', 1)
+          .arg(g.curl.inflexions.size());
   }
   return {};
 }
@@ -79,7 +107,8 @@ QString describeSource(const HairCurve& curve) {
   QString text = curve.stroke ? CurvesPanel::tr("Sketched stroke, %1 samples").arg(samples)
                               : CurvesPanel::tr("3D points, %1").arg(samples);
   if (curve.type == CurveType::Ponytail) {
-    const std::size_t circle = curve.circleStroke ? curve.circleStroke->points.size() : curve.circle.size();
+    const std::size_t circle =
+        curve.circleStroke ? curve.circleStroke->points.size() : curve.circle.size();
     text += CurvesPanel::tr("; circle of %1 samples").arg(circle);
   }
   return text;
@@ -93,7 +122,9 @@ CurvesPanel::CurvesPanel(QWidget* parent) : QWidget(parent) {
   tree_->setColumnCount(kColumnCount);
   tree_->setHeaderLabels({QString(), "#", tr("Type"), tr("Fitted")});
   tree_->headerItem()->setToolTip(kColumnShown, tr("Shown in the view"));
-  tree_->headerItem()->setToolTip(kColumnFit, tr("What was fitted: a straight curve's length, a ponytail's tie point O (metres), a curl's A and P of equation (4)"));
+  tree_->headerItem()->setToolTip(kColumnFit,
+                                  tr("What was fitted: a straight curve's length, a ponytail's tie "
+                                     "point O (metres), a curl's A and P of equation (4)"));
   tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   tree_->setTextElideMode(Qt::ElideRight);
   tree_->setRootIsDecorated(false);
@@ -117,13 +148,15 @@ CurvesPanel::CurvesPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(tree_, 1);
   layout->addLayout(buttons);
 
-  connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item, QTreeWidgetItem*) {
-    delete_->setEnabled(item != nullptr);
-    if (!filling_) emit currentCurveChanged(currentCurve());
-  });
+  connect(tree_, &QTreeWidget::currentItemChanged, this,
+          [this](QTreeWidgetItem* item, QTreeWidgetItem*) {
+            delete_->setEnabled(item != nullptr);
+            if (!filling_) emit currentCurveChanged(currentCurve());
+          });
   connect(tree_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
     if (filling_ || column != kColumnShown) return;
-    emit curveHiddenChanged(tree_->indexOfTopLevelItem(item), item->checkState(kColumnShown) != Qt::Checked);
+    emit curveHiddenChanged(tree_->indexOfTopLevelItem(item),
+                            item->checkState(kColumnShown) != Qt::Checked);
   });
   connect(delete_, &QPushButton::clicked, this, [this] {
     if (currentCurve() >= 0) emit deleteRequested(currentCurve());
@@ -154,10 +187,12 @@ void CurvesPanel::setCurves(const std::vector<HairCurve>& curves,
     item->setText(kColumnType, typeLabel(curve.type));
     const CurveGeometry* geometry = index < fitted.size() ? fitted[index] : nullptr;
     item->setText(kColumnFit, geometry ? describeFit(*geometry) : tr("(not generated)"));
-    if (!geometry) item->setForeground(kColumnFit, palette().brush(QPalette::Disabled, QPalette::Text));
+    if (!geometry)
+      item->setForeground(kColumnFit, palette().brush(QPalette::Disabled, QPalette::Text));
     const QString source = describeSource(curve);
     for (int c = 0; c < kColumnCount; ++c) item->setToolTip(c, source);
-    if (geometry) item->setToolTip(kColumnFit, item->text(kColumnFit) + QStringLiteral("\n") + source);
+    if (geometry)
+      item->setToolTip(kColumnFit, describeFitInFull(*geometry) + QStringLiteral("\n") + source);
     tree_->addTopLevelItem(item);
   }
   if (selected >= 0 && selected < count) tree_->setCurrentItem(tree_->topLevelItem(selected));
@@ -192,7 +227,8 @@ QString CurvesPanel::fitText(int index) const {
 }
 
 void CurvesPanel::keyPressEvent(QKeyEvent* event) {
-  if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && currentCurve() >= 0) {
+  if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) &&
+      currentCurve() >= 0) {
     emit deleteRequested(currentCurve());
     event->accept();
     return;

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,7 @@ constexpr double kRootShadeLength = 0.35;        // fraction of a strand darkene
 constexpr double kHighlightThickening = 1.8;     // highlighted curve radius / normal radius
 constexpr double kHighlightLift = 0.45;          // highlighted colour: this far towards white
 constexpr double kHighlightGhostOpacity = 0.9;   // highlighted curve seen through the hair
+constexpr double kSelectedGhostOpacity = 0.55;  // selected masters seen through the hair
 constexpr int kParameterTableSize = 256;
 constexpr double kGoldenAngleTurns = 0.38196601125010515;  // 1 - 1/phi of a turn
 
@@ -508,6 +510,11 @@ struct HairScene::Impl {
 
   vtkSmartPointer<vtkActor> masters;
   vtkSmartPointer<vtkActor> members;
+  vtkSmartPointer<vtkPolyData> memberData;    ///< the members' polydata, for selection tints
+  std::shared_ptr<const StrandSet> masterSet;  ///< the result's masters, for the selection
+  std::vector<std::int32_t> selected;          ///< sorted, unique
+  vtkSmartPointer<vtkActor> selectedMasters;   ///< thick tubes of the selected masters
+  vtkSmartPointer<vtkActor> selectedGhost;     ///< their see-through copy in the overlay
   StrandColoring coloring = StrandColoring::Wisp;
   vtkSmartPointer<vtkLookupTable> stopTable = stopReasonTable();
   vtkSmartPointer<vtkLookupTable> sTable = parameterTable();
@@ -579,7 +586,10 @@ struct HairScene::Impl {
     if (members) {
       vtkMapper* mapper = members->GetMapper();
       switch (coloring) {
-        case StrandColoring::Wisp: colourBy(mapper, "colours", false, nullptr); break;
+        case StrandColoring::Wisp:
+          colourBy(mapper, hasSelectionColours() ? "selectionColours" : "colours", false,
+                   nullptr);
+          break;
         case StrandColoring::StopReason: colourBy(mapper, "stop", true, stop); break;
         case StrandColoring::Parameter: colourBy(mapper, "s", false, s); break;
         case StrandColoring::WispFalseColor: colourBy(mapper, "wispColours", true, nullptr); break;
@@ -594,6 +604,106 @@ struct HairScene::Impl {
         case StrandColoring::WispFalseColor: colourBy(mapper, "wispColours", true, nullptr); break;
       }
     }
+  }
+
+  bool isSelected(std::int32_t wisp) const {
+    return std::binary_search(selected.begin(), selected.end(), wisp);
+  }
+
+  bool hasSelectionColours() const {
+    return !selected.empty() && memberData &&
+           memberData->GetPointData()->GetArray("selectionColours") != nullptr;
+  }
+
+  /// Rebuilds the selection's actors and the members' `selectionColours` (point RGB: selected
+  /// wisps tinted towards the selection colour, the others dimmed), then the colouring.
+  void applySelection() {
+    if (selectedMasters) renderer->RemoveActor(selectedMasters);
+    if (selectedGhost) overlay->RemoveActor(selectedGhost);
+    selectedMasters = nullptr;
+    selectedGhost = nullptr;
+    if (memberData) memberData->GetPointData()->RemoveArray("selectionColours");
+    if (!selected.empty() && masterSet) {
+      StrandSet chosen;
+      std::vector<int> index;
+      for (std::size_t i = 0; i < masterSet->strandCount(); ++i) {
+        if (!isSelected(masterSet->wisp[i])) continue;
+        chosen.add(std::vector<Eigen::Vector3d>(masterSet->begin(i),
+                                                masterSet->begin(i) + masterSet->size(i)),
+                   masterSet->wisp[i], true, masterSet->stop[i]);
+        index.push_back(static_cast<int>(i));
+      }
+      if (chosen.strandCount() > 0) {
+        auto data = toPolyData(chosen);
+        // Name the masters' own indices, not the subset's.
+        if (auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("strand"))) {
+          for (vtkIdType c = 0; c < ids->GetNumberOfTuples(); ++c) {
+            ids->SetValue(c, index[static_cast<std::size_t>(c)]);
+          }
+        }
+        auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+        tube->SetInputData(data);
+        tube->SetRadius(style.selectedTubeRadius);
+        tube->SetNumberOfSides(kMasterTubeSides);
+        tube->CappingOn();
+        selectedMasters = actorFor(tube->GetOutputPort());
+        auto* property = selectedMasters->GetProperty();
+        setColour(property, style.selection);
+        property->SetInterpolationToPhong();
+        property->SetAmbient(0.45);
+        property->SetDiffuse(0.8);
+        property->SetSpecular(0.5);
+        property->SetSpecularPower(40.0);
+        selectedMasters->PickableOff();
+        renderer->AddActor(selectedMasters);
+        selectedGhost = vtkSmartPointer<vtkActor>::New();
+        selectedGhost->SetMapper(selectedMasters->GetMapper());
+        selectedGhost->GetProperty()->DeepCopy(property);
+        selectedGhost->GetProperty()->SetOpacity(kSelectedGhostOpacity);
+        selectedGhost->GetProperty()->SetSpecular(0.0);
+        selectedGhost->PickableOff();
+        overlay->AddActor(selectedGhost);
+      }
+    }
+    if (!selected.empty() && memberData) {
+      auto* base =
+          vtkUnsignedCharArray::SafeDownCast(memberData->GetPointData()->GetArray("colours"));
+      auto* wispArray = vtkIntArray::SafeDownCast(memberData->GetCellData()->GetArray("wisp"));
+      if (base != nullptr && wispArray != nullptr) {
+        auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+        colours->SetName("selectionColours");
+        colours->SetNumberOfComponents(3);
+        colours->SetNumberOfTuples(base->GetNumberOfTuples());
+        const double tint = std::clamp(style.selectionTint, 0.0, 1.0);
+        auto iterator = vtk::TakeSmartPointer(memberData->GetLines()->NewIterator());
+        for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+             iterator->GoToNextCell()) {
+          vtkIdType n = 0;
+          const vtkIdType* ids = nullptr;
+          iterator->GetCurrentCell(n, ids);
+          const bool chosen = isSelected(wispArray->GetValue(iterator->GetCurrentCellId()));
+          for (vtkIdType k = 0; k < n; ++k) {
+            unsigned char rgb[3];
+            base->GetTypedTuple(ids[k], rgb);
+            for (std::size_t c = 0; c < 3; ++c) {
+              const double v = rgb[c] / 255.0;
+              rgb[c] = toByte(chosen ? v + tint * (style.selection[c] - v)
+                                     : v * style.unselectedDim);
+            }
+            colours->SetTypedTuple(ids[k], rgb);
+          }
+        }
+        memberData->GetPointData()->AddArray(colours);
+      }
+    }
+    applySelectionVisibility();
+    applyColoring();
+  }
+
+  void applySelectionVisibility() {
+    const int shown = visible[layerIndex(Layer::Masters)] ? 1 : 0;
+    if (selectedMasters) selectedMasters->SetVisibility(shown);
+    if (selectedGhost) selectedGhost->SetVisibility(shown);
   }
 
   void addFramePoints(const std::vector<Eigen::Vector3d>& points, std::size_t stride) {
@@ -701,6 +811,8 @@ void HairScene::setResult(const PipelineResult& result) {
   impl.curves.clear();
   impl.masters = nullptr;
   impl.members = nullptr;
+  impl.memberData = nullptr;
+  impl.masterSet = result.masters;
   if (impl.occluder) impl.overlay->RemoveActor(impl.occluder);
   impl.occluder = nullptr;
   impl.framePoints.clear();
@@ -785,6 +897,7 @@ void HairScene::setResult(const PipelineResult& result) {
     hair->SetSpecularColor(1.0, 0.93, 0.85);
     impl.add(Layer::Members, actor);
     impl.members = actor;
+    impl.memberData = members;
     impl.addFramePoints(result.members->points, stride);
   }
 
@@ -816,7 +929,7 @@ void HairScene::setResult(const PipelineResult& result) {
     }
   }
   fillStopLegend(impl.stopLegend, stopCounts);
-  impl.applyColoring();
+  impl.applySelection();  // also applies the colouring
 
   if (result.curves) {
     for (const CurveGeometry& curve : *result.curves) {
@@ -880,6 +993,7 @@ void HairScene::setLayerVisible(Layer layer, bool visible) {
     }
   }
   if (layer == Layer::Head && impl_->occluder) impl_->occluder->SetVisibility(visible ? 1 : 0);
+  if (layer == Layer::Masters) impl_->applySelectionVisibility();
 }
 
 bool HairScene::layerVisible(Layer layer) const { return impl_->visible[layerIndex(layer)]; }
@@ -919,6 +1033,19 @@ std::vector<vtkActor*> HairScene::curveActors(int index) const {
   }
   return actors;
 }
+
+void HairScene::setSelectedWisps(const std::vector<std::int32_t>& wisps) {
+  std::vector<std::int32_t> sorted = wisps;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  if (sorted == impl_->selected) return;
+  impl_->selected = std::move(sorted);
+  impl_->applySelection();
+}
+
+const std::vector<std::int32_t>& HairScene::selectedWisps() const { return impl_->selected; }
+
+vtkActor* HairScene::selectedMastersActor() const { return impl_->selectedMasters.Get(); }
 
 vtkActor* HairScene::mastersActor() const { return impl_->masters.Get(); }
 

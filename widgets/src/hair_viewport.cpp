@@ -29,10 +29,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <string>
 #include <utility>
 
 #include "hf/constraints/curve_geometry.h"
+#include "hf/strands/edits.h"
 
 namespace hf::widgets {
 
@@ -43,6 +45,8 @@ constexpr double kStrokeOutlineWidth = 5.0;  // pixels, dark edge so the stroke 
 constexpr double kStrokeStartSize = 8.0;     // pixels, the dot at the stroke's first sample
 constexpr double kProbePickPixels = 0.5;     // probe: how near a surface must pass, pixels
 constexpr double kStrandPickPixels = 3.0;    // pick: how near a strand must pass, pixels
+constexpr double kNodeGrabPixels = 10.0;     // drag: how near a master node must be, pixels
+constexpr std::array<double, 3> kCutStroke{1.0, 0.25, 0.20};  // a cutting red
 constexpr std::array<double, 3> kOutline{0.08, 0.08, 0.10};
 constexpr std::array<double, 3> kPendingCircle{1.0, 0.55, 0.90};  // a paler ponytail magenta
 
@@ -51,9 +55,63 @@ Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v
 std::array<double, 3> strokeColour(Tool tool, const HairSceneStyle& style) {
   switch (tool) {
     case Tool::Ponytail: return style.ponytailCurve;
-    case Tool::Curl: return style.curlCurve;
+    case Tool::Curl:
+    case Tool::CurlEdit: return style.curlCurve;
+    case Tool::Cut: return kCutStroke;
+    case Tool::Lasso:
+    case Tool::Drag: return style.selection;
     default: return style.straightCurve;
   }
+}
+
+/// Whether `tool` edits the selected wisps, so needs a selection before it starts.
+bool needsSelection(Tool tool) {
+  return tool == Tool::Cut || tool == Tool::CurlEdit || tool == Tool::Regenerate;
+}
+
+/// Even-odd test of `p` against the closed polygon `polygon`.
+bool insidePolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+/// How a click or lasso combines with the selection: Shift adds, Ctrl removes (or toggles).
+enum class Combine { Replace, Add, Remove, Toggle };
+
+Combine combineFor(Qt::KeyboardModifiers modifiers, Combine ctrl) {
+  if (modifiers & Qt::ControlModifier) return ctrl;
+  if (modifiers & Qt::ShiftModifier) return Combine::Add;
+  return Combine::Replace;
+}
+
+/// `current` (sorted) combined with `wisps` (sorted) by `how`.
+std::vector<std::int32_t> combined(const std::vector<std::int32_t>& current,
+                                   const std::vector<std::int32_t>& wisps, Combine how) {
+  std::vector<std::int32_t> out;
+  switch (how) {
+    case Combine::Replace: return wisps;
+    case Combine::Add:
+      std::set_union(current.begin(), current.end(), wisps.begin(), wisps.end(),
+                     std::back_inserter(out));
+      break;
+    case Combine::Remove:
+      std::set_difference(current.begin(), current.end(), wisps.begin(), wisps.end(),
+                          std::back_inserter(out));
+      break;
+    case Combine::Toggle:
+      std::set_symmetric_difference(current.begin(), current.end(), wisps.begin(), wisps.end(),
+                                    std::back_inserter(out));
+      break;
+  }
+  return out;
 }
 
 std::array<double, 3> curveColour(CurveType type, const HairSceneStyle& style) {
@@ -72,7 +130,15 @@ QString toolHint(Tool tool) {
     case Tool::Ponytail: return QStringLiteral("Ponytail: draw the circle on the scalp");
     case Tool::Curl: return QStringLiteral("Curl curve: draw a wavy stroke from the scalp");
     case Tool::Probe: return QStringLiteral("Probe: click to read the field");
-    case Tool::Pick: return QStringLiteral("Pick: click a strand");
+    case Tool::Pick:
+      return QStringLiteral("Pick: click a strand to select its wisp (Shift adds, Ctrl toggles)");
+    case Tool::Lasso:
+      return QStringLiteral("Lasso: draw around wisps to select them (Shift adds, Ctrl removes)");
+    case Tool::Cut: return QStringLiteral("Cut: draw a stroke across the selected wisps");
+    case Tool::CurlEdit: return QStringLiteral("Curl: draw a wavy stroke along the selected wisps");
+    case Tool::Drag: return QStringLiteral("Drag: grab a node of a selected master and move it");
+    case Tool::Regenerate:
+      return QStringLiteral("Regenerate: draw a straight stroke from the scalp near the selection");
   }
   return {};
 }
@@ -113,8 +179,9 @@ class StrokeOverlay {
     line_->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
   }
 
-  /// Draws `display` (display coordinates: pixels, y up), closed into a loop when `closed`.
-  void show(const std::vector<Eigen::Vector2d>& display, bool closed) {
+  /// Draws `display` (display coordinates: pixels, y up), closed into a loop when `closed`,
+  /// with the dot on sample `dot`.
+  void show(const std::vector<Eigen::Vector2d>& display, bool closed, std::size_t dot = 0) {
     auto points = vtkSmartPointer<vtkPoints>::New();
     points->SetNumberOfPoints(static_cast<vtkIdType>(display.size()));
     for (std::size_t i = 0; i < display.size(); ++i) {
@@ -128,8 +195,8 @@ class StrokeOverlay {
       lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     }
     auto verts = vtkSmartPointer<vtkCellArray>::New();
-    if (!display.empty()) {
-      const vtkIdType first = 0;
+    if (dot < display.size()) {
+      const auto first = static_cast<vtkIdType>(dot);
       verts->InsertNextCell(1, &first);
     }
     data_->SetPoints(points);
@@ -176,12 +243,106 @@ struct HairViewport::Impl {
   StrokeOverlay strokeOverlay;
   StrokeOverlay circleOverlay;
 
+  std::vector<std::int32_t> selection;  ///< selected wisps, sorted
+
+  /// The Drag tool's grab, while the left button is down.
+  struct Grab {
+    std::size_t master = 0;  ///< index in the result's masters
+    std::int32_t wisp = -1;
+    std::size_t node = 0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the node before the drag
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  };
+  std::optional<Grab> grab;
+  StrokeOverlay dragOverlay;
+
   vtkSmartPointer<vtkCallbackCommand> renderTimer = vtkSmartPointer<vtkCallbackCommand>::New();
   std::chrono::steady_clock::time_point renderStart;
   unsigned long startObserver = 0;
   unsigned long endObserver = 0;
 
-  bool sketching() const { return drawing || circle.has_value(); }
+  bool sketching() const { return drawing || circle.has_value() || grab.has_value(); }
+
+  /// Wisps of the shown result: its regions, else one per master.
+  std::size_t wispCount() const {
+    if (!result) return 0;
+    if (result->regions && !result->regions->centres.empty()) {
+      return result->regions->centres.size();
+    }
+    return result->masters ? result->masters->strandCount() : 0;
+  }
+
+  bool isSelected(std::int32_t wisp) const {
+    return std::binary_search(selection.begin(), selection.end(), wisp);
+  }
+
+  /// Every wisp whose master's root or any node the camera sees inside `lasso` (Qt pixels).
+  std::vector<std::int32_t> wispsInside(const std::vector<Eigen::Vector2d>& lasso,
+                                        const Camera& cam) const {
+    std::vector<std::int32_t> wisps;
+    if (!result || !result->masters || lasso.size() < 3) return wisps;
+    const StrandSet& masters = *result->masters;
+    const Eigen::Vector3d forward = (cam.focalPoint - cam.position).normalized();
+    for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+      const Eigen::Vector3d* nodes = masters.begin(i);
+      for (std::size_t k = 0; k < masters.size(i); ++k) {
+        if ((nodes[k] - cam.position).dot(forward) <= 0.0) continue;  // behind the eye
+        if (insidePolygon(lasso, projectToPixel(cam, nodes[k]))) {
+          wisps.push_back(masters.wisp[i]);
+          break;
+        }
+      }
+    }
+    std::sort(wisps.begin(), wisps.end());
+    wisps.erase(std::unique(wisps.begin(), wisps.end()), wisps.end());
+    return wisps;
+  }
+
+  /// The master node (root excluded: it never moves) nearest `px` within `kNodeGrabPixels`,
+  /// among the selected wisps' masters, or among all when nothing is selected.
+  std::optional<Grab> grabAt(const Eigen::Vector2d& px, const Camera& cam) const {
+    if (!result || !result->masters) return std::nullopt;
+    const StrandSet& masters = *result->masters;
+    const Eigen::Vector3d forward = (cam.focalPoint - cam.position).normalized();
+    std::optional<Grab> best;
+    double bestDistance = kNodeGrabPixels;
+    for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+      if (!selection.empty() && !isSelected(masters.wisp[i])) continue;
+      const Eigen::Vector3d* nodes = masters.begin(i);
+      for (std::size_t k = 1; k < masters.size(i); ++k) {
+        if ((nodes[k] - cam.position).dot(forward) <= 0.0) continue;
+        const double d = (projectToPixel(cam, nodes[k]) - px).norm();
+        if (d <= bestDistance) {
+          bestDistance = d;
+          best = Grab{i, masters.wisp[i], k, nodes[k], Eigen::Vector3d::Zero()};
+        }
+      }
+    }
+    return best;
+  }
+
+  /// Where the eye ray through `px` meets the plane through `point` facing the camera.
+  static Eigen::Vector3d onViewPlane(const Camera& cam, const Eigen::Vector2d& px,
+                                     const Eigen::Vector3d& point) {
+    const auto [origin, direction] = pixelRay(cam, px);
+    const Eigen::Vector3d forward = (cam.focalPoint - cam.position).normalized();
+    const double along = direction.dot(forward);
+    if (std::abs(along) < 1e-9) return point;
+    return origin + direction * ((point - origin).dot(forward) / along);
+  }
+
+  /// Shows the grabbed master as `dragStrand` moves it, with a dot on the grabbed node.
+  void showDrag(const Camera& cam) {
+    if (!grab || !result || !result->masters) return;
+    const StrandSet& masters = *result->masters;
+    const Eigen::Vector3d* nodes = masters.begin(grab->master);
+    const std::vector<Eigen::Vector3d> strand(nodes, nodes + masters.size(grab->master));
+    const auto moved = dragStrand(strand, grab->node, grab->translation);
+    std::vector<Eigen::Vector2d> pixels;
+    pixels.reserve(moved.size());
+    for (const auto& p : moved) pixels.push_back(projectToPixel(cam, p));
+    dragOverlay.show(toDisplay(pixels), false, grab->node);
+  }
 
   /// Qt pixel (logical, y down) -> VTK display coordinates (device pixels, y up). Both are
   /// scaled by the actual render window size, so the normalised coordinates match
@@ -252,6 +413,8 @@ HairViewport::HairViewport(QWidget* parent)
   impl.strokeOverlay.addTo(impl.sketchLayer);
   impl.circleOverlay.addTo(impl.sketchLayer);
   impl.circleOverlay.setColour(kPendingCircle);
+  impl.dragOverlay.addTo(impl.sketchLayer);
+  impl.dragOverlay.setColour(HairSceneStyle{}.selection);
 
   impl.renderTimer->SetClientData(&impl);
   impl.renderTimer->SetCallback(&Impl::onRenderEvent);
@@ -279,6 +442,16 @@ void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
       return;
     }
     impl.scene.setResult(*impl.result);
+    // The selection outlives results while its wisps exist.
+    const auto count = impl.wispCount();
+    std::vector<std::int32_t> kept;
+    for (const std::int32_t wisp : impl.selection) {
+      if (wisp >= 0 && static_cast<std::size_t>(wisp) < count) kept.push_back(wisp);
+    }
+    const bool dropped = kept.size() != impl.selection.size();
+    impl.selection = std::move(kept);
+    impl.scene.setSelectedWisps(impl.selection);
+    if (dropped) emit selectionChanged(impl.selection);
     if (impl.result->field) {
       std::vector<Eigen::Vector3d> roots;
       if (impl.result->regions) roots = impl.result->regions->centres;
@@ -331,8 +504,10 @@ void HairViewport::cancelSketch() {
   impl.drawing = false;
   impl.points.clear();
   impl.circle.reset();
+  impl.grab.reset();
   impl.strokeOverlay.hide();
   impl.circleOverlay.hide();
+  impl.dragOverlay.hide();
   if (had) renderNow();
 }
 
@@ -358,6 +533,25 @@ void HairViewport::setCurveHidden(int index, bool hidden) {
   impl_->scene.setCurveHidden(index, hidden);
   renderNow();
 }
+
+// === Selection
+
+void HairViewport::setSelection(std::vector<std::int32_t> wisps) {
+  auto& impl = *impl_;
+  const auto count = impl.wispCount();
+  std::erase_if(wisps, [&](std::int32_t wisp) {
+    return wisp < 0 || (impl.result && static_cast<std::size_t>(wisp) >= count);
+  });
+  std::sort(wisps.begin(), wisps.end());
+  wisps.erase(std::unique(wisps.begin(), wisps.end()), wisps.end());
+  if (wisps == impl.selection) return;
+  impl.selection = std::move(wisps);
+  impl.scene.setSelectedWisps(impl.selection);
+  renderNow();
+  emit selectionChanged(impl.selection);
+}
+
+const std::vector<std::int32_t>& HairViewport::selection() const { return impl_->selection; }
 
 // === Camera and frames
 
@@ -505,17 +699,27 @@ void HairViewport::mousePressEvent(QMouseEvent* event) {
   event->accept();
   try {
     const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+    if (needsSelection(impl.tool) && impl.selection.empty()) {
+      emit statusMessage(QStringLiteral("Select wisps first (Pick or Lasso)"));
+      return;
+    }
     switch (impl.tool) {
       case Tool::Straight:
       case Tool::Ponytail:
-      case Tool::Curl: {
+      case Tool::Curl:
+      case Tool::Lasso:
+      case Tool::Cut:
+      case Tool::CurlEdit:
+      case Tool::Regenerate: {
         impl.drawing = true;
         impl.points = {px};
         impl.strokeOverlay.setColour(strokeColour(impl.tool, HairSceneStyle{}));
-        impl.strokeOverlay.show(impl.toDisplay(impl.points), false);
+        impl.strokeOverlay.show(impl.toDisplay(impl.points), impl.tool == Tool::Lasso);
         impl.renderSketch();
         // A straight, curl or tail stroke is unprojected from its first sample's scalp hit.
-        const bool needsScalp = impl.tool != Tool::Ponytail || impl.circle.has_value();
+        const bool needsScalp = impl.tool == Tool::Straight || impl.tool == Tool::Curl ||
+                                impl.tool == Tool::Regenerate ||
+                                (impl.tool == Tool::Ponytail && impl.circle.has_value());
         if (needsScalp && impl.result && impl.result->head) {
           const auto [origin, direction] = pixelRay(camera(), px);
           if (!impl.result->head->scalpRayHit(origin, direction)) {
@@ -527,13 +731,32 @@ void HairViewport::mousePressEvent(QMouseEvent* event) {
       case Tool::Probe:
         emit probed(probeAt(event->pos()));
         break;
-      case Tool::Pick:
+      case Tool::Pick: {
+        const Combine how = combineFor(event->modifiers(), Combine::Toggle);
         if (const auto report = pickAt(event->pos())) {
+          if (report->wisp >= 0) setSelection(combined(impl.selection, {report->wisp}, how));
           emit strandPicked(*report);
         } else {
+          if (how == Combine::Replace) setSelection({});
           emit statusMessage(QStringLiteral("No strand under the pointer"));
         }
         break;
+      }
+      case Tool::Drag: {
+        const Camera cam = camera();
+        impl.grab = impl.grabAt(px, cam);
+        if (!impl.grab) {
+          emit statusMessage(
+              impl.selection.empty()
+                  ? QStringLiteral("No master node under the pointer")
+                  : QStringLiteral("No node of a selected master under the pointer"));
+          break;
+        }
+        if (impl.selection.empty()) setSelection({impl.grab->wisp});
+        impl.showDrag(cam);
+        impl.renderSketch();
+        break;
+      }
       case Tool::Navigate:
         break;
     }
@@ -550,9 +773,19 @@ void HairViewport::mouseMoveEvent(QMouseEvent* event) {
       const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
       if (impl.points.empty() || impl.points.back() != px) {
         impl.points.push_back(px);
-        impl.strokeOverlay.show(impl.toDisplay(impl.points), false);
+        impl.strokeOverlay.show(impl.toDisplay(impl.points), impl.tool == Tool::Lasso);
         impl.renderSketch();
       }
+      return;
+    }
+    if (impl.grab) {
+      event->accept();
+      const Camera cam = camera();
+      const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+      impl.grab->translation = Impl::onViewPlane(cam, px, impl.grab->position) -
+                               impl.grab->position;
+      impl.showDrag(cam);
+      impl.renderSketch();
       return;
     }
     if (impl.tool == Tool::Probe && (event->buttons() & Qt::LeftButton)) {
@@ -569,6 +802,26 @@ void HairViewport::mouseMoveEvent(QMouseEvent* event) {
 
 void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
   auto& impl = *impl_;
+  if (event->button() == Qt::LeftButton && impl.grab) {
+    event->accept();
+    try {
+      const Camera cam = camera();
+      const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+      Impl::Grab grab = *impl.grab;
+      grab.translation = Impl::onViewPlane(cam, px, grab.position) - grab.position;
+      impl.grab.reset();
+      impl.dragOverlay.hide();
+      renderNow();
+      if (!(grab.translation.norm() > 0.0)) {
+        emit statusMessage(QStringLiteral("Drag ignored: move the node"));
+        return;
+      }
+      emit dragFinished(grab.wisp, static_cast<std::int32_t>(grab.node), grab.translation);
+    } catch (const std::exception& error) {
+      emit statusMessage(failure("the drag", error));
+    }
+    return;
+  }
   if (event->button() != Qt::LeftButton || !impl.drawing) {
     if (impl.tool != Tool::Navigate && event->button() == Qt::LeftButton) {
       event->accept();
@@ -587,11 +840,31 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
     impl.points.clear();
 
     const bool isCircle = impl.tool == Tool::Ponytail && !impl.circle;
-    const std::size_t needed = isCircle ? 3 : 2;
+    const bool isLasso = impl.tool == Tool::Lasso;
+    const std::size_t needed = isCircle || isLasso ? 3 : 2;
     if (stroke.points.size() < needed) {
       renderNow();
-      emit statusMessage(isCircle ? QStringLiteral("Circle ignored: draw at least three points")
-                                  : QStringLiteral("Stroke ignored: drag to draw it"));
+      emit statusMessage(isCircle  ? QStringLiteral("Circle ignored: draw at least three points")
+                         : isLasso ? QStringLiteral("Lasso ignored: draw around the wisps")
+                                   : QStringLiteral("Stroke ignored: drag to draw it"));
+      return;
+    }
+    if (isLasso) {
+      const auto inside = impl.wispsInside(stroke.points, stroke.camera);
+      renderNow();
+      setSelection(
+          combined(impl.selection, inside, combineFor(event->modifiers(), Combine::Remove)));
+      emit statusMessage(QStringLiteral("%1 wisps selected").arg(impl.selection.size()));
+      return;
+    }
+    if (impl.tool == Tool::Cut || impl.tool == Tool::CurlEdit) {
+      renderNow();
+      emit editStrokeDrawn(impl.tool == Tool::Cut ? EditType::Cut : EditType::Curl, stroke);
+      return;
+    }
+    if (impl.tool == Tool::Regenerate) {
+      renderNow();
+      emit regenerateStrokeDrawn(stroke);
       return;
     }
     if (isCircle) {

@@ -29,7 +29,8 @@ constexpr std::array<LayerInfo, kLayerCount> kLayers{{
     {"layer.masters", "Master strands", "One master strand per wisp, grown along the field (§1.2)"},
     {"layer.members", "Member strands", "Strands built around each master (§1.3)"},
     {"layer.curves", "Hairstyle curves", "Straight, ponytail and curl curves (§2.1)"},
-    {"layer.regions", "Scalp regions", "The scalp coloured by wisp region, one region per wisp (§1.3)"},
+    {"layer.regions", "Scalp regions",
+     "The scalp coloured by wisp region, one region per wisp (§1.3)"},
 }};
 
 constexpr std::array<LayerInfo, kFieldLayerCount> kFieldLayers{{
@@ -61,7 +62,8 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
     sceneGrid->addWidget(box, i, 0);
     layerBoxes_[static_cast<std::size_t>(i)] = box;
     const auto layer = static_cast<Layer>(i);
-    connect(box, &QCheckBox::toggled, this, [this, layer](bool on) { emit layerToggled(layer, on); });
+    connect(box, &QCheckBox::toggled, this,
+            [this, layer](bool on) { emit layerToggled(layer, on); });
   }
   coloring_ = new QComboBox;
   coloring_->setObjectName("strands.coloring");
@@ -69,14 +71,15 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
   coloring_->addItem(tr("By stop reason"), static_cast<int>(StrandColoring::StopReason));
   coloring_->addItem(tr("By wisp, false colour"), static_cast<int>(StrandColoring::WispFalseColor));
   coloring_->addItem(tr("By parameter s"), static_cast<int>(StrandColoring::Parameter));
-  coloring_->setToolTip(tr("How strands are coloured: natural per-wisp tint, by why growth stopped, one false colour per wisp (matching the scalp regions), or by s = k/(n-1) from root to tip"));
+  coloring_->setToolTip(
+      tr("How strands are coloured: natural per-wisp tint, by why growth stopped, one false colour "
+         "per wisp (matching the scalp regions), or by s = k/(n-1) from root to tip"));
   auto* colorRow = new QHBoxLayout;
   colorRow->addWidget(new QLabel(tr("Colour")));
   colorRow->addWidget(coloring_, 1);
   sceneGrid->addWidget(indented(colorRow), kLayerCount, 0, 1, 2);
-  connect(coloring_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
-    emit strandColoringChanged(strandColoring());
-  });
+  connect(coloring_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this](int) { emit strandColoringChanged(strandColoring()); });
 
   auto* field = new QGroupBox(tr("Vector field"));
   auto* fieldGrid = new QGridLayout(field);
@@ -88,7 +91,8 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
     box->setToolTip(tr(kFieldLayers[static_cast<std::size_t>(i)].tip));
     fieldBoxes_[static_cast<std::size_t>(i)] = box;
     const auto layer = static_cast<FieldLayer>(i);
-    connect(box, &QCheckBox::toggled, this, [this, layer](bool on) { emit fieldLayerToggled(layer, on); });
+    connect(box, &QCheckBox::toggled, this,
+            [this, layer](bool on) { emit fieldLayerToggled(layer, on); });
     fieldGrid->addWidget(box, row, 0);
 
     if (layer == FieldLayer::Glyphs) {

@@ -9,7 +9,6 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 namespace hf::widgets {
@@ -17,12 +16,18 @@ namespace {
 
 QString readableStopReason(StopReason reason) {
   switch (reason) {
-    case StopReason::WeakField: return StatisticsPanel::tr("Weak field (|v| < s)");
-    case StopReason::MaxNodes: return StatisticsPanel::tr("Max nodes");
-    case StopReason::LeftGrid: return StatisticsPanel::tr("Left the grid");
-    case StopReason::Collision: return StatisticsPanel::tr("Collision");
-    case StopReason::MemberLength: return StatisticsPanel::tr("Member length");
-    case StopReason::Cut: return StatisticsPanel::tr("Cut");
+    case StopReason::WeakField:
+      return StatisticsPanel::tr("Weak field (|v| < s)");
+    case StopReason::MaxNodes:
+      return StatisticsPanel::tr("Max nodes");
+    case StopReason::LeftGrid:
+      return StatisticsPanel::tr("Left the grid");
+    case StopReason::Collision:
+      return StatisticsPanel::tr("Collision");
+    case StopReason::MemberLength:
+      return StatisticsPanel::tr("Member length");
+    case StopReason::Cut:
+      return StatisticsPanel::tr("Cut");
   }
   return {};
 }
@@ -53,7 +58,8 @@ QString vectorText(const Eigen::Vector3d& v, int decimals) {
 
 QString milliseconds(double seconds) {
   const double ms = 1000.0 * seconds;
-  return ms < 10.0 ? QStringLiteral("%1 ms").arg(ms, 0, 'f', 2) : QStringLiteral("%1 ms").arg(ms, 0, 'f', 0);
+  return ms < 10.0 ? QStringLiteral("%1 ms").arg(ms, 0, 'f', 2)
+                   : QStringLiteral("%1 ms").arg(ms, 0, 'f', 0);
 }
 
 }  // namespace
@@ -89,7 +95,8 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
     stopBars_[static_cast<std::size_t>(i)] = bar;
     stopGrid->addWidget(new QLabel(readableStopReason(reason)), i, 0);
     stopGrid->addWidget(bar, i, 1);
-    stopGrid->addWidget(valueLabel(QStringLiteral("stats.stopcount.") + stopReasonName(reason)), i, 2);
+    stopGrid->addWidget(valueLabel(QStringLiteral("stats.stopcount.") + stopReasonName(reason)), i,
+                        2);
   }
 
   auto* times = new QGroupBox(tr("Last run"));
@@ -153,9 +160,12 @@ void StatisticsPanel::setResult(const PipelineResult& result, double wallSeconds
     }
     const auto& d = f.grid.dims;
     value("grid")->setText(QStringLiteral("%1 × %2 × %3").arg(d[0]).arg(d[1]).arg(d[2]));
-    value("grid")->setToolTip(tr("%1 nodes, cell %2 mm").arg(count(f.hops.size())).arg(1000.0 * f.grid.cell));
+    value("grid")->setToolTip(
+        tr("%1 nodes, cell %2 mm").arg(count(f.hops.size())).arg(1000.0 * f.grid.cell));
     value("constrained")->setText(count(constrained));
-    const double share = f.hops.empty() ? 0.0 : 100.0 * static_cast<double>(reached) / static_cast<double>(f.hops.size());
+    const double share =
+        f.hops.empty() ? 0.0
+                       : 100.0 * static_cast<double>(reached) / static_cast<double>(f.hops.size());
     value("reached")->setText(QStringLiteral("%1 (%2%)").arg(count(reached)).arg(share, 0, 'f', 0));
     value("blocked")->setText(count(blocked));
   }
@@ -196,7 +206,8 @@ void StatisticsPanel::setFrameTime(double ms) {
 
 void StatisticsPanel::clear() {
   for (QLabel* label : findChildren<QLabel*>()) {
-    if (label->objectName().startsWith(QStringLiteral("stats."))) label->setText(QStringLiteral("–"));
+    if (label->objectName().startsWith(QStringLiteral("stats.")))
+      label->setText(QStringLiteral("–"));
   }
   for (QProgressBar* bar : stopBars_) bar->setValue(0);
 }
@@ -277,7 +288,8 @@ void InspectorPanel::showStrand(const StrandReport& r) {
 
 void InspectorPanel::clear() {
   for (QLabel* label : findChildren<QLabel*>()) {
-    if (label->objectName().startsWith(QStringLiteral("inspector."))) label->setText(QStringLiteral("–"));
+    if (label->objectName().startsWith(QStringLiteral("inspector.")))
+      label->setText(QStringLiteral("–"));
   }
 }
 

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <vector>
 
 #include "hf/constraints/curve_geometry.h"
@@ -17,20 +16,22 @@ namespace hf::widgets {
 
 /// \brief Lists the document's hairstyle curves (§2.1): a visibility box, the index, the type and
 /// what was fitted to it (a straight curve's length, a ponytail's tie point O, a curl curve's
-/// A and P of equation (4)), with a Delete button.
+/// A and P of equation (4); every digit in the tooltip), with a Delete button.
 ///
 /// It owns no document: selecting, hiding and deleting only emit intent signals.
 class CurvesPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// \brief An empty list.
   explicit CurvesPanel(QWidget* parent = nullptr);
   ~CurvesPanel() override;
 
   /// \brief Lists `curves`; `fitted[i]` is curve i's geometry from the last run, or null when it
   /// has not been generated yet. The visibility boxes are kept when the count is unchanged and
   /// reset to visible otherwise. Emits nothing.
-  void setCurves(const std::vector<HairCurve>& curves, const std::vector<const CurveGeometry*>& fitted);
+  void setCurves(const std::vector<HairCurve>& curves,
+                 const std::vector<const CurveGeometry*>& fitted);
 
   /// \brief Number of listed curves.
   int curveCount() const;
@@ -52,6 +53,7 @@ class CurvesPanel : public QWidget {
   void deleteRequested(int index);
 
  protected:
+  /// \brief Delete or Backspace asks to delete the selected curve.
   void keyPressEvent(QKeyEvent* event) override;
 
  private:

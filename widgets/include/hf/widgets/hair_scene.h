@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct HairSceneStyle {
   std::array<double, 3> straightCurve{0.0, 0.80, 1.0};
   std::array<double, 3> ponytailCurve{1.0, 0.10, 0.80};
   std::array<double, 3> curlCurve{1.0, 0.85, 0.0};
+  std::array<double, 3> selection{0.35, 1.0, 0.20};  ///< selected wisps: a vivid lime
+  double selectionTint = 0.6;        ///< selected members: this far towards `selection`
+  double unselectedDim = 0.7;        ///< other members' brightness while a selection exists
+  double selectedTubeRadius = 0.0013;  ///< selected masters' tubes, metres
   double hairVariation = 0.18;       ///< per-wisp brightness spread, fraction of the hair colour
   double rootShade = 0.6;            ///< brightness at the root relative to the tip, in (0, 1]
   double memberLineWidth = 1.4;      ///< pixels
@@ -144,6 +149,18 @@ class HairScene {
   /// \brief The actors drawing curve `index` (tail, circle, tie point, wavy line, ...), empty
   /// when there is no such curve.
   std::vector<vtkActor*> curveActors(int index) const;
+
+  /// \brief Highlights the wisps `wisps` (ids without a wisp are ignored): their masters are
+  /// drawn again as thicker tubes in `HairSceneStyle::selection`, also faintly through the hair
+  /// in the overlay, and, in `StrandColoring::Wisp`, their members are tinted towards it while
+  /// the other members are dimmed. Empty: no highlight. Kept across `setResult`; the highlight
+  /// follows the Masters and Members layers' visibility.
+  void setSelectedWisps(const std::vector<std::int32_t>& wisps);
+  /// \brief The highlighted wisps, sorted and without duplicates.
+  const std::vector<std::int32_t>& selectedWisps() const;
+  /// \brief The selected masters' tubes (null when no master is selected); cell array
+  /// `strand` names the master index.
+  vtkActor* selectedMastersActor() const;
 
   /// \brief The master tubes' actor (null without masters). Its input carries the cell array
   /// `strand`: the picked cell's master index.

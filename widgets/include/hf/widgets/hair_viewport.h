@@ -26,7 +26,12 @@ enum class Tool {
   Ponytail,  ///< sketch the circle on the scalp, then the tail (§2.1.2)
   Curl,      ///< sketch a curl curve (§2.1.3)
   Probe,     ///< click to read the field
-  Pick,      ///< click a strand to inspect it
+  Pick,      ///< click a strand to inspect it and select its wisp (Shift adds, Ctrl toggles)
+  Lasso,     ///< drag a free-form lasso to select wisps (Shift adds, Ctrl removes)
+  Cut,       ///< draw a cutting stroke across the selected wisps (§2.2.1)
+  CurlEdit,  ///< draw a wavy stroke to curl the selected wisps (§2.2.2)
+  Drag,      ///< drag a node of a selected master (§2.2.3)
+  Regenerate,  ///< draw a straight stroke from the scalp to regrow the selected wisps (§2.2.4)
 };
 
 // `StrandColoring` (how strands are coloured) is declared in hair_scene.h.
@@ -95,6 +100,16 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   /// \brief Hides or shows curve `index` in the view (view state only).
   void setCurveHidden(int index, bool hidden);
 
+  // === Selection (view state, never the document)
+
+  /// \brief Replaces the selected wisps with `wisps` (sorted, duplicates and ids without a
+  /// wisp in the shown result dropped), highlights them and re-renders; emits
+  /// `selectionChanged` when the selection changed.
+  void setSelection(std::vector<std::int32_t> wisps);
+  /// \brief The selected wisps, sorted ascending. Kept by `showResult` for the wisps that still
+  /// exist.
+  const std::vector<std::int32_t>& selection() const;
+
   // === Camera and frames
 
   /// \brief "front", "side", "back" or "top" (see `HairScene::setView`); other names only emit
@@ -131,6 +146,17 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   void probed(const hf::FieldProbe& probe);
   /// \brief The strand the Pick tool's click hit.
   void strandPicked(const hf::widgets::StrandReport& report);
+  /// \brief A finished stroke of the Cut (`EditType::Cut`) or CurlEdit (`EditType::Curl`)
+  /// tool, with the camera it was drawn with; the selection is the wisps to edit.
+  void editStrokeDrawn(hf::EditType type, const hf::Stroke& stroke);
+  /// \brief A finished stroke of the Regenerate tool (meant to start on the scalp), for a new
+  /// straight curve that regrows the selected wisps.
+  void regenerateStrokeDrawn(const hf::Stroke& stroke);
+  /// \brief The Drag tool released node `node` of wisp `wisp`'s master, moved by
+  /// `translation` (metres, head space, in the plane through the node facing the camera).
+  void dragFinished(std::int32_t wisp, std::int32_t node, const Eigen::Vector3d& translation);
+  /// \brief The selected wisps changed (sorted ascending).
+  void selectionChanged(const std::vector<std::int32_t>& wisps);
   /// \brief A hint or a failure for the status bar ("now draw the tail", "no strand here").
   void statusMessage(const QString& message);
   /// \brief After every render of the window (ours, the trackball's and Qt's repaints), with

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <array>
 
 #include "hf/widgets/field_layers.h"
@@ -30,6 +29,7 @@ class LayersPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// \brief Scene layers checked (scalp regions unchecked), field layers unchecked, default styles.
   explicit LayersPanel(QWidget* parent = nullptr);
   ~LayersPanel() override;
 
@@ -45,8 +45,9 @@ class LayersPanel : public QWidget {
   StrandColoring strandColoring() const;
   /// \brief The glyph mode the combo box shows.
   GlyphMode glyphMode() const;
-  /// \brief The slice axis (0, 1, 2 for x, y, z) and position fraction in [0, 1] shown.
+  /// \brief The slice axis shown (0, 1, 2 for x, y, z).
   int sliceAxis() const;
+  /// \brief The slice position shown, a fraction in [0, 1] across the grid.
   double slicePosition() const;
   /// \brief The sub-sampling stride shown.
   int stride() const;
@@ -54,13 +55,19 @@ class LayersPanel : public QWidget {
   SeedMode seedMode() const;
 
  signals:
+  /// \brief The user checked or unchecked a scene layer.
   void layerToggled(hf::widgets::Layer layer, bool visible);
+  /// \brief The user checked or unchecked a field layer.
   void fieldLayerToggled(hf::widgets::FieldLayer layer, bool visible);
+  /// \brief The user chose how strands are coloured.
   void strandColoringChanged(hf::widgets::StrandColoring coloring);
+  /// \brief The user switched between sub-sampled and slice glyphs.
   void glyphModeChanged(hf::widgets::GlyphMode mode);
   /// \brief The slice plane moved: `axis` 0, 1, 2 for x, y, z and `fraction` in [0, 1].
   void sliceChanged(int axis, double fraction);
+  /// \brief The sub-sampling stride changed (nodes along each axis).
   void strideChanged(int stride);
+  /// \brief The user chose where streamlines start.
   void seedModeChanged(hf::widgets::SeedMode mode);
 
  private:

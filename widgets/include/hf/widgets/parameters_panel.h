@@ -2,7 +2,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <functional>
 #include <vector>
 
@@ -30,6 +29,7 @@ class ParametersPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// \brief The form, filled from a default document.
   explicit ParametersPanel(QWidget* parent = nullptr);
   ~ParametersPanel() override;
 
@@ -45,6 +45,7 @@ class ParametersPanel : public QWidget {
   void openHeadRequested();
 
  protected:
+  /// \brief Lets the wheel scroll the panel instead of changing an editor without focus.
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:

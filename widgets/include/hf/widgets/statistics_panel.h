@@ -2,7 +2,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <array>
 
 #include "hf/field/vector_field.h"
@@ -28,6 +27,7 @@ class StatisticsPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// \brief Every value empty ("–").
   explicit StatisticsPanel(QWidget* parent = nullptr);
   ~StatisticsPanel() override;
 
@@ -61,6 +61,7 @@ class InspectorPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// \brief Every value empty ("–").
   explicit InspectorPanel(QWidget* parent = nullptr);
   ~InspectorPanel() override;
 
