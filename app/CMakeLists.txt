@@ -24,6 +24,10 @@ if(HF_BUILD_APP)
   target_link_libraries(hf_app_lib PUBLIC hf::widgets hf::core hf_cli Qt5::Widgets Qt5::Concurrent PRIVATE hf_warnings)
   target_compile_features(hf_app_lib PUBLIC cxx_std_20)
   set_target_properties(hf_app_lib PROPERTIES AUTOMOC ON AUTOUIC ON AUTORCC ON)
+  # The example hairstyle the window starts on, and the version the About box shows.
+  target_compile_definitions(hf_app_lib PRIVATE
+    HF_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    HF_VERSION="${PROJECT_VERSION}")
 
   add_executable(hairflow-gui main.cpp)
   target_link_libraries(hairflow-gui PRIVATE hf_app_lib hf_warnings)

@@ -2,7 +2,6 @@
 #include "commands.h"
 
 #include <QHash>
-
 #include <functional>
 #include <system_error>
 #include <utility>
@@ -58,7 +57,8 @@ const std::vector<ParameterKey>& parameterKeys() {
       {"wisps.count", [](D a, D b) { return a.wisps.count == b.wisps.count; }},
       {"wisps.strands", [](D a, D b) { return a.wisps.strands == b.wisps.strands; }},
       {"wisps.density", [](D a, D b) { return a.wisps.density == b.wisps.density; }},
-      {"wisps.length_spread", [](D a, D b) { return a.wisps.lengthSpread == b.wisps.lengthSpread; }},
+      {"wisps.length_spread",
+       [](D a, D b) { return a.wisps.lengthSpread == b.wisps.lengthSpread; }},
       {"wisps.deviation", [](D a, D b) { return a.wisps.deviation == b.wisps.deviation; }},
       {"wisps.twist", [](D a, D b) { return a.wisps.twist == b.wisps.twist; }},
       {"seed", [](D a, D b) { return a.seed == b.seed; }},

@@ -3,7 +3,6 @@
 
 #include <QString>
 #include <QUndoCommand>
-
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -18,8 +17,8 @@ namespace hf::app {
 /// \brief A document together with the folder its relative paths (head and scalp meshes) are
 /// resolved in, so an undo after "Save As" into another folder still finds the same files.
 struct DocumentState {
-  HairstyleDocument document;
-  std::filesystem::path baseDir;
+  HairstyleDocument document;     ///< the user's intent
+  std::filesystem::path baseDir;  ///< folder of relative mesh paths; empty: the working folder
   bool operator==(const DocumentState&) const = default;
 };
 
@@ -56,6 +55,7 @@ std::optional<std::string> changedParameter(const HairstyleDocument& before,
 /// document makes the command obsolete and Qt drops it.
 class DocumentCommand : public QUndoCommand {
  public:
+  /// \brief Installs a state in the application (the window's `applyState`).
   using Apply = std::function<void(const DocumentState&)>;
 
   /// \param text the undo menu's description ("Add straight curve").
@@ -63,13 +63,19 @@ class DocumentCommand : public QUndoCommand {
   DocumentCommand(DocumentState before, DocumentState after, const QString& text, Apply apply,
                   std::string mergeKey = {});
 
+  /// \brief Applies the state before the change.
   void undo() override;
+  /// \brief Applies the state after the change (also when first pushed).
   void redo() override;
   /// \brief A stable id per merge key, or -1 (no merging).
   int id() const override;
+  /// \brief Takes `other`'s after-state when both edit the same key; obsolete when the merged
+  /// command changes nothing.
   bool mergeWith(const QUndoCommand* other) override;
 
+  /// \brief The state the command undoes to.
   const DocumentState& before() const noexcept { return before_; }
+  /// \brief The state the command redoes to.
   const DocumentState& after() const noexcept { return after_; }
 
  private:

@@ -3,7 +3,6 @@
 
 #include <QMainWindow>
 #include <QString>
-
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -51,7 +50,10 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// \brief The window with an empty document (nothing generated yet); call `openExample`,
+  /// `openPath` or `newDocument` to start. Restores the saved geometry and dock layout.
   explicit MainWindow(QWidget* parent = nullptr);
+  /// \brief Drops the undo history; the runner's job is cancelled and awaited.
   ~MainWindow() override;
 
   // === Documents (no prompts: the menu actions ask about unsaved changes first)
@@ -82,6 +84,7 @@ class MainWindow : public QMainWindow {
 
   // === State, for the application and its tests
 
+  /// \brief The document as edited (possibly newer than the result on screen).
   const HairstyleDocument& document() const noexcept { return document_; }
   /// \brief The file the document was read from or saved to; empty when untitled.
   QString documentPath() const;
@@ -89,9 +92,13 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const PipelineResult> lastResult() const { return lastResult_; }
   /// \brief The error shown in the status bar (empty when the last run succeeded).
   QString lastError() const { return lastError_; }
+  /// \brief The central 3D view.
   widgets::HairViewport* viewport() const noexcept { return viewport_; }
+  /// \brief Every document change, as `DocumentCommand`s.
   QUndoStack* undoStack() const noexcept { return undoStack_; }
+  /// \brief Regenerates the document off the GUI thread.
   PipelineRunner* runner() const noexcept { return runner_; }
+  /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
   widgets::ParametersPanel* parametersPanel() const noexcept { return parametersPanel_; }
@@ -99,11 +106,13 @@ class MainWindow : public QMainWindow {
   widgets::InspectorPanel* inspectorPanel() const noexcept { return inspectorPanel_; }
 
  protected:
+  /// \brief Asks about unsaved changes, then saves the geometry and dock layout.
   void closeEvent(QCloseEvent* event) override;
 
  private:
   void createViewport();
   void createDocks();
+  void applyDefaultDockSizes();
   void createActions();
   void createMenus();
   void createToolBars();
@@ -155,6 +164,7 @@ class MainWindow : public QMainWindow {
   HairstyleDocument resultDocument_;
   QString lastError_;
   bool frameNextResult_ = true;
+  QByteArray defaultLayout_;
 
   widgets::HairViewport* viewport_ = nullptr;
   widgets::LayersPanel* layersPanel_ = nullptr;

@@ -2,7 +2,6 @@
 #include "pipeline_runner.h"
 
 #include <QtConcurrent/QtConcurrentRun>
-
 #include <atomic>
 #include <chrono>
 #include <new>
@@ -35,7 +34,8 @@ PipelineRunner::~PipelineRunner() {
   watcher_.waitForFinished();
 }
 
-void PipelineRunner::submit(const HairstyleDocument& document, const std::filesystem::path& baseDir) {
+void PipelineRunner::submit(const HairstyleDocument& document,
+                            const std::filesystem::path& baseDir) {
   Job job{document, baseDir};
   if (running_) {
     pending_ = std::move(job);

@@ -5,7 +5,6 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
-
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -30,6 +29,7 @@ class PipelineRunner : public QObject {
   Q_OBJECT
 
  public:
+  /// \brief An idle runner with its own (empty) `Pipeline` cache.
   explicit PipelineRunner(QObject* parent = nullptr);
   /// \brief Cancels the running job and waits for it to end.
   ~PipelineRunner() override;

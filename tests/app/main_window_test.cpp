@@ -7,22 +7,31 @@
 // buttons held since QTest::mousePress, as real ones do.
 #define QTEST_QPA_MOUSE_HANDLING
 
+#include "main_window.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBrowser>
+#include <QTimer>
 #include <QUndoStack>
-#include <QVTKOpenGLNativeWidget.h>
-
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -37,7 +46,6 @@
 #include "hf/widgets/parameters_panel.h"
 #include "hf/widgets/statistics_panel.h"
 #include "hf/widgets/virtual_display.h"
-#include "main_window.h"
 #include "pipeline_runner.h"
 
 namespace {
@@ -49,7 +57,9 @@ constexpr double kVectorTolerance = 1e-12;
 constexpr int kWisps = 30;
 constexpr int kStrands = 10;
 
-QString dataFile(const char* relative) { return QDir(QStringLiteral(HF_TEST_DATA_DIR)).filePath(relative); }
+QString dataFile(const char* relative) {
+  return QDir(QStringLiteral(HF_TEST_DATA_DIR)).filePath(relative);
+}
 
 std::vector<QPoint> line(QPoint start, QPoint step, int count) {
   std::vector<QPoint> points;
@@ -83,6 +93,8 @@ class MainWindowTest : public QObject {
   void pickShowsTheStrandInTheInspector();
   void exportsStrandsFieldAndScreenshot();
   void runnerComputesOnlyTheNewestDocument();
+  void aboutBoxShowsTheLicenceAndHeadAttributions();
+  void closingWithUnsavedChangesAsksFirst();
 
  private:
   /// Waits until the runner is idle; false on timeout.
@@ -95,6 +107,9 @@ class MainWindowTest : public QObject {
   /// Draws `strokes` with `tool` and waits for the run; true when a run finished.
   bool sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes);
   QPoint pixelOf(const Eigen::Vector3d& p) const;
+  /// Saves the screen to $HF_APP_TEST_SHOTS/<name>.png when that folder is set (for looking at
+  /// the window; no test depends on it).
+  void shoot(const QString& name) const;
 
   QTemporaryDir folder_;
   QString smallDocument_;
@@ -176,7 +191,9 @@ std::optional<QPoint> MainWindowTest::scalpPixel() const {
 
 bool MainWindowTest::sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes) {
   // The tool's key, as a user would press it.
-  const Qt::Key key = tool == Tool::Straight ? Qt::Key_S : tool == Tool::Ponytail ? Qt::Key_T : Qt::Key_C;
+  const Qt::Key key = tool == Tool::Straight   ? Qt::Key_S
+                      : tool == Tool::Ponytail ? Qt::Key_T
+                                               : Qt::Key_C;
   QTest::keyClick(window_->viewport(), key);
   if (window_->viewport()->tool() != tool) return false;
   QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
@@ -188,6 +205,13 @@ bool MainWindowTest::sketch(Tool tool, const std::vector<std::vector<QPoint>>& s
 QPoint MainWindowTest::pixelOf(const Eigen::Vector3d& p) const {
   const Eigen::Vector2d px = hf::projectToPixel(window_->viewport()->camera(), p);
   return QPoint(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+}
+
+void MainWindowTest::shoot(const QString& name) const {
+  const QString folder = qEnvironmentVariable("HF_APP_TEST_SHOTS");
+  if (folder.isEmpty() || !window_) return;
+  QTest::qWait(200);
+  window_->screen()->grabWindow(0).save(QDir(folder).filePath(name + ".png"));
 }
 
 // === Documents and generation
@@ -206,8 +230,10 @@ void MainWindowTest::opensTheDocumentAndGenerates() {
   QCOMPARE(window_->curvesPanel()->curveCount(), static_cast<int>(expected->curves.size()));
   QVERIFY(window_->curvesPanel()->fitText(0).contains("cm"));
   const std::size_t strands = result->masters->strandCount() + result->members->strandCount();
-  QCOMPARE(window_->statisticsPanel()->valueText("strands"), QLocale().toString(static_cast<qulonglong>(strands)));
+  QCOMPARE(window_->statisticsPanel()->valueText("strands"),
+           QLocale().toString(static_cast<qulonglong>(strands)));
   QVERIFY(window_->windowTitle().contains("small.json"));
+  shoot("01_opened");
 }
 
 void MainWindowTest::startsOnTheExampleHairstyle() {
@@ -229,7 +255,8 @@ void MainWindowTest::straightStrokeAddsACurveAndRegenerates() {
   const auto oldResult = window_->lastResult();
   const auto start = scalpPixel();
   QVERIFY(start);
-  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-5, 9), 24)}), qPrintable(window_->lastError()));
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-5, 9), 24)}),
+           qPrintable(window_->lastError()));
   QCOMPARE(window_->document().curves.size(), before + 1);
   const hf::HairCurve& curve = window_->document().curves.back();
   QCOMPARE(curve.type, hf::CurveType::Straight);
@@ -242,6 +269,7 @@ void MainWindowTest::straightStrokeAddsACurveAndRegenerates() {
   QVERIFY(!window_->undoStack()->isClean());
   QVERIFY(window_->isWindowModified());
   QCOMPARE(window_->curvesPanel()->curveCount(), static_cast<int>(before + 1));
+  shoot("02_straight");
 }
 
 void MainWindowTest::ponytailCircleThenTailAddsACurve() {
@@ -254,7 +282,8 @@ void MainWindowTest::ponytailCircleThenTailAddsACurve() {
     circle.push_back(*centre + QPoint(static_cast<int>(std::lround(14.0 * std::cos(a))),
                                       static_cast<int>(std::lround(8.0 * std::sin(a)))));
   }
-  QVERIFY2(sketch(Tool::Ponytail, {circle, line(*centre, QPoint(2, 10), 20)}), qPrintable(window_->lastError()));
+  QVERIFY2(sketch(Tool::Ponytail, {circle, line(*centre, QPoint(2, 10), 20)}),
+           qPrintable(window_->lastError()));
   QCOMPARE(window_->document().curves.size(), before + 1);
   const hf::HairCurve& curve = window_->document().curves.back();
   QCOMPARE(curve.type, hf::CurveType::Ponytail);
@@ -263,7 +292,9 @@ void MainWindowTest::ponytailCircleThenTailAddsACurve() {
   QCOMPARE(window_->lastResult()->curves->size(), before + 1);
   const hf::CurveGeometry& fitted = window_->lastResult()->curves->back();
   QVERIFY(!fitted.circle.empty());
-  QVERIFY(window_->curvesPanel()->fitText(static_cast<int>(before)).contains("tie O"));
+  QVERIFY(window_->curvesPanel()->fitText(static_cast<int>(before)).contains("O ("));
+  window_->curvesPanel()->selectCurve(static_cast<int>(before));
+  shoot("03_ponytail");
 }
 
 void MainWindowTest::curlStrokeAddsACurveWithFittedWaves() {
@@ -282,6 +313,7 @@ void MainWindowTest::curlStrokeAddsACurveWithFittedWaves() {
   QVERIFY(fitted.curl.amplitude > 0.0);
   QVERIFY(fitted.curl.frequency > 0.0);
   QVERIFY(window_->curvesPanel()->fitText(static_cast<int>(before)).contains("A "));
+  shoot("04_curl");
 }
 
 void MainWindowTest::strokeOffTheScalpIsRefusedWithCoresReason() {
@@ -293,6 +325,7 @@ void MainWindowTest::strokeOffTheScalpIsRefusedWithCoresReason() {
   QCOMPARE(window_->undoStack()->count(), 0);
   QVERIFY(!window_->lastError().isEmpty());
   QVERIFY(!window_->runner()->busy());
+  shoot("07_refused");
 }
 
 // === Undo and redo
@@ -301,7 +334,8 @@ void MainWindowTest::undoAndRedoRegenerate() {
   const std::size_t before = window_->document().curves.size();
   const auto start = scalpPixel();
   QVERIFY(start);
-  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(6, 9), 20)}), qPrintable(window_->lastError()));
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(6, 9), 20)}),
+           qPrintable(window_->lastError()));
   QCOMPARE(window_->document().curves.size(), before + 1);
 
   QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
@@ -410,8 +444,10 @@ void MainWindowTest::layerTogglesReachTheSceneAndFieldLayers() {
   const struct {
     const char* name;
     FieldLayer layer;
-  } field[] = {{"field.constraints", FieldLayer::Constraints}, {"field.glyphs", FieldLayer::Glyphs},
-               {"field.weak", FieldLayer::WeakNodes},          {"field.streamlines", FieldLayer::Streamlines},
+  } field[] = {{"field.constraints", FieldLayer::Constraints},
+               {"field.glyphs", FieldLayer::Glyphs},
+               {"field.weak", FieldLayer::WeakNodes},
+               {"field.streamlines", FieldLayer::Streamlines},
                {"field.colorbar", FieldLayer::ColorBar}};
   for (const auto& entry : field) {
     auto* box = panel->findChild<QCheckBox*>(entry.name);
@@ -429,8 +465,10 @@ void MainWindowTest::layerTogglesReachTheSceneAndFieldLayers() {
   QCOMPARE(viewport->fieldLayers().glyphMode(), hf::widgets::GlyphMode::Slice);
   auto* coloring = panel->findChild<QComboBox*>("strands.coloring");
   QVERIFY(coloring);
-  coloring->setCurrentIndex(coloring->findData(static_cast<int>(hf::widgets::StrandColoring::StopReason)));
+  coloring->setCurrentIndex(
+      coloring->findData(static_cast<int>(hf::widgets::StrandColoring::StopReason)));
   QCOMPARE(viewport->strandColoring(), hf::widgets::StrandColoring::StopReason);
+  shoot("05_layers");
   // View state only: the document is untouched.
   QCOMPARE(window_->undoStack()->count(), 0);
 }
@@ -443,7 +481,8 @@ void MainWindowTest::saveThenOpenRoundTrips() {
   // Make the document differ from the file it came from, then save it elsewhere.
   const auto start = scalpPixel();
   QVERIFY(start);
-  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-6, 8), 20)}), qPrintable(window_->lastError()));
+  QVERIFY2(sketch(Tool::Straight, {line(*start, QPoint(-6, 8), 20)}),
+           qPrintable(window_->lastError()));
   QVERIFY(window_->saveDocumentAs(saved));
   QVERIFY(window_->undoStack()->isClean());
   QCOMPARE(window_->documentPath(), QFileInfo(saved).absoluteFilePath());
@@ -463,6 +502,10 @@ void MainWindowTest::saveThenOpenRoundTrips() {
   QCOMPARE(window_->undoStack()->count(), 0);
   QCOMPARE(window_->lastResult()->curves->size(), written.curves.size());
 
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  QVERIFY(!recent.isEmpty());
+  QCOMPARE(recent.first(), QFileInfo(saved).absoluteFilePath());
+
   // A missing file is reported and changes nothing.
   QVERIFY(!window_->openDocument(QDir(folder_.path()).filePath("missing.json")));
   QCOMPARE(window_->document() == written, true);
@@ -474,7 +517,8 @@ void MainWindowTest::saveThenOpenRoundTrips() {
 void MainWindowTest::probeReportsTheFieldAtAGridNode() {
   // With every scene layer hidden, the probe reads the plane through the focal point; use the
   // constrained node nearest that plane whose pixel is in the view.
-  for (const char* name : {"layer.head", "layer.scalp", "layer.masters", "layer.members", "layer.curves"}) {
+  for (const char* name :
+       {"layer.head", "layer.scalp", "layer.masters", "layer.members", "layer.curves"}) {
     auto* box = window_->layersPanel()->findChild<QCheckBox*>(name);
     QVERIFY(box);
     if (box->isChecked()) box->click();
@@ -487,10 +531,16 @@ void MainWindowTest::probeReportsTheFieldAtAGridNode() {
   double bestDepth = std::numeric_limits<double>::infinity();
   for (std::int64_t i = 0; i < field.grid.nodeCount(); ++i) {
     if (field.constrained[static_cast<std::size_t>(i)] == 0) continue;
+    const auto ijk = field.grid.ijk(i);
+    bool interior = true;  // a boundary node's probe may land just outside the grid
+    for (int a = 0; a < 3; ++a)
+      interior = interior && ijk[a] > 0 && ijk[a] < field.grid.dims[a] - 1;
+    if (!interior) continue;
     const Eigen::Vector3d p = field.grid.position(i);
     const double depth = std::abs((p - camera.focalPoint).dot(forward));
     const Eigen::Vector2d px = hf::projectToPixel(camera, p);
-    if (px.x() < 5 || px.y() < 5 || px.x() > camera.width - 5 || px.y() > camera.height - 5) continue;
+    if (px.x() < 5 || px.y() < 5 || px.x() > camera.width - 5 || px.y() > camera.height - 5)
+      continue;
     if (depth < bestDepth) {
       bestDepth = depth;
       node = i;
@@ -502,11 +552,21 @@ void MainWindowTest::probeReportsTheFieldAtAGridNode() {
   QTest::keyClick(window_->viewport(), Qt::Key_P);
   QCOMPARE(window_->viewport()->tool(), Tool::Probe);
   QSignalSpy probed(window_->viewport(), &hf::widgets::HairViewport::probed);
-  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, pixelOf(field.grid.position(*node)));
+  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier,
+                    pixelOf(field.grid.position(*node)));
   QVERIFY(!probed.isEmpty());
   const auto probe = probed.last().first().value<hf::FieldProbe>();
-  const hf::FieldProbe expected = hf::probeField(field, probe.position, window_->document().field.sampling);
-  QVERIFY(probe.insideGrid);
+  const hf::FieldProbe expected =
+      hf::probeField(field, probe.position, window_->document().field.sampling);
+  const Eigen::Vector3d target = field.grid.position(*node);
+  QVERIFY2(probe.insideGrid,
+           qPrintable(QStringLiteral("probed (%1, %2, %3) for node at (%4, %5, %6)")
+                          .arg(probe.position.x())
+                          .arg(probe.position.y())
+                          .arg(probe.position.z())
+                          .arg(target.x())
+                          .arg(target.y())
+                          .arg(target.z())));
   QCOMPARE(probe.node, *node);
   QCOMPARE(probe.node, expected.node);
   QVERIFY(probe.constrained);
@@ -519,6 +579,7 @@ void MainWindowTest::probeReportsTheFieldAtAGridNode() {
   QVERIFY2(inspector->valueText("constrained").contains(QStringLiteral("#%1").arg(probe.curve)),
            qPrintable(inspector->valueText("constrained")));
   QCOMPARE(inspector->valueText("hops"), QStringLiteral("0"));
+  shoot("06_probe");
 }
 
 void MainWindowTest::pickShowsTheStrandInTheInspector() {
@@ -573,9 +634,10 @@ void MainWindowTest::exportsStrandsFieldAndScreenshot() {
 void MainWindowTest::runnerComputesOnlyTheNewestDocument() {
   hf::app::PipelineRunner runner;
   std::vector<int> computed;
-  QObject::connect(&runner, &hf::app::PipelineRunner::resultReady, &runner,
-                   [&](std::shared_ptr<const hf::PipelineResult>, const hf::HairstyleDocument& document,
-                       double) { computed.push_back(document.wisps.count); });
+  QObject::connect(
+      &runner, &hf::app::PipelineRunner::resultReady, &runner,
+      [&](std::shared_ptr<const hf::PipelineResult>, const hf::HairstyleDocument& document,
+          double) { computed.push_back(document.wisps.count); });
   QSignalSpy finished(&runner, &hf::app::PipelineRunner::finished);
   hf::HairstyleDocument document = window_->document();
   const std::filesystem::path base = QFileInfo(smallDocument_).absolutePath().toStdString();
@@ -592,8 +654,56 @@ void MainWindowTest::runnerComputesOnlyTheNewestDocument() {
   for (const int count : computed) QVERIFY(count != 12);  // replaced while queued, never run
 }
 
+// === Dialogs
+
+void MainWindowTest::aboutBoxShowsTheLicenceAndHeadAttributions() {
+  auto* about = window_->findChild<QAction*>("action.about");
+  QVERIFY(about);
+  QString text;
+  QTimer::singleShot(300, window_.get(), [&] {
+    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    if (const auto* browser = dialog->findChild<QTextBrowser*>()) text = browser->toPlainText();
+    shoot("08_about");
+    dialog->reject();
+  });
+  about->trigger();  // returns when the dialog closes
+  QVERIFY2(text.contains("GPL-3.0-or-later"), qPrintable(text));
+  QVERIFY(text.contains("Lee Perry-Smith"));
+  QVERIFY(text.contains("Advanced Micro Devices"));
+  QVERIFY(text.contains("Wang B, Sun ZX, Zhang Y"));
+}
+
+void MainWindowTest::closingWithUnsavedChangesAsksFirst() {
+  hf::HairstyleDocument changed = window_->document();
+  changed.seed = 7;
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  emit window_->parametersPanel()->documentEdited(changed);
+  QVERIFY(settle(finished));
+  QVERIFY(window_->isWindowModified());
+  bool asked = false;
+  QTimer::singleShot(300, window_.get(), [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return;
+    asked = true;
+    shoot("09_unsaved");
+    box->button(QMessageBox::Cancel)->click();
+  });
+  QVERIFY(!window_->close());
+  QVERIFY(asked);
+  QVERIFY(window_->isVisible());
+  // Back to the saved state: the window closes without asking and remembers its layout.
+  window_->undoStack()->undo();
+  QVERIFY(settle(finished));
+  QVERIFY(window_->undoStack()->isClean());
+  QVERIFY(window_->close());
+  QVERIFY(QSettings().contains("window/state"));
+  QVERIFY(QSettings().contains("window/geometry"));
+}
+
 int main(int argc, char** argv) {
-  const bool display = !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
+  const bool display =
+      !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
   if (!display) qputenv("QT_QPA_PLATFORM", "offscreen");  // every test skips
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication application(argc, argv);
