@@ -25,6 +25,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -32,6 +33,7 @@
 #include <QTextBrowser>
 #include <QTimer>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -41,6 +43,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
 #include "hf/widgets/curves_panel.h"
+#include "hf/widgets/edits_panel.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
 #include "hf/widgets/parameters_panel.h"
@@ -65,6 +68,12 @@ std::vector<QPoint> line(QPoint start, QPoint step, int count) {
   std::vector<QPoint> points;
   for (int i = 0; i < count; ++i) points.push_back(start + i * step);
   return points;
+}
+
+/// Whether strand `i` has the same nodes in `a` and `b`.
+bool sameStrand(const hf::StrandSet& a, const hf::StrandSet& b, std::size_t i) {
+  return a.size(i) == b.size(i) &&
+         std::equal(a.begin(i), a.begin(i) + static_cast<std::ptrdiff_t>(a.size(i)), b.begin(i));
 }
 
 }  // namespace
@@ -96,6 +105,13 @@ class MainWindowTest : public QObject {
   void aboutBoxShowsTheLicenceAndHeadAttributions();
   void closingWithUnsavedChangesAsksFirst();
 
+  void editToolsAreOnTheToolBar();
+  void cutStrokeShortensThePickedMaster();
+  void dragMovesTheGrabbedNode();
+  void curlEditStrokeCurlsTheSelection();
+  void regenerateStrokeRegrowsTheSelection();
+  void cutThatCrossesNothingIsReportedAndNotKept();
+
  private:
   /// Waits until the runner is idle; false on timeout.
   bool settle(QSignalSpy& finished);
@@ -107,6 +123,19 @@ class MainWindowTest : public QObject {
   /// Draws `strokes` with `tool` and waits for the run; true when a run finished.
   bool sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes);
   QPoint pixelOf(const Eigen::Vector3d& p) const;
+  /// Waits until the runner is idle and stays idle once queued events ran (an edit that does
+  /// not apply is undone from the event loop, which starts another run).
+  bool settleAll(QSignalSpy& finished);
+  /// A master (= wisp) of at least 10 nodes whose middle is in the view, nearest the eye, with
+  /// its middle segment running more up-down than sideways on screen.
+  std::optional<std::size_t> editableMaster() const;
+  /// Selects the wisp of the master under its middle pixel with a real Pick click (members
+  /// hidden); returns the selected wisp.
+  std::optional<std::int32_t> pickWisp();
+  /// Presses `key` and draws `strokes`; true when runs finished and the runner is idle.
+  bool drawEdit(Qt::Key key, Tool tool, const std::vector<std::vector<QPoint>>& strokes);
+  /// Master `wisp`'s nodes in the last result.
+  std::vector<Eigen::Vector3d> masterNodes(std::size_t wisp) const;
   /// Saves the screen to $HF_APP_TEST_SHOTS/<name>.png when that folder is set (for looking at
   /// the window; no test depends on it).
   void shoot(const QString& name) const;
@@ -205,6 +234,71 @@ bool MainWindowTest::sketch(Tool tool, const std::vector<std::vector<QPoint>>& s
 QPoint MainWindowTest::pixelOf(const Eigen::Vector3d& p) const {
   const Eigen::Vector2d px = hf::projectToPixel(window_->viewport()->camera(), p);
   return QPoint(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+}
+
+bool MainWindowTest::settleAll(QSignalSpy& finished) {
+  for (int round = 0; round < 10; ++round) {
+    if (!settle(finished)) return false;
+    QTest::qWait(20);
+    if (!window_->runner()->busy()) return true;
+  }
+  return false;
+}
+
+std::vector<Eigen::Vector3d> MainWindowTest::masterNodes(std::size_t wisp) const {
+  const hf::StrandSet& masters = *window_->lastResult()->masters;
+  const auto* first = &masters.begin(wisp)[0];
+  return {first, first + masters.size(wisp)};
+}
+
+std::optional<std::size_t> MainWindowTest::editableMaster() const {
+  const hf::StrandSet& masters = *window_->lastResult()->masters;
+  const hf::Camera camera = window_->viewport()->camera();
+  std::optional<std::size_t> best;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    const std::size_t n = masters.size(i);
+    if (n < 10) continue;
+    const Eigen::Vector3d mid = masters.begin(i)[n / 2];
+    const Eigen::Vector2d px = hf::projectToPixel(camera, mid);
+    if (px.x() < 60 || px.y() < 60 || px.x() > camera.width - 60 || px.y() > camera.height - 60)
+      continue;
+    const Eigen::Vector2d d = hf::projectToPixel(camera, masters.begin(i)[n / 2 + 1]) -
+                              hf::projectToPixel(camera, masters.begin(i)[n / 2 - 1]);
+    if (std::abs(d.y()) < 2.0 * std::abs(d.x())) continue;
+    const double distance = (mid - camera.position).norm();
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::optional<std::int32_t> MainWindowTest::pickWisp() {
+  auto* members = window_->layersPanel()->findChild<QCheckBox*>("layer.members");
+  if (!members) return std::nullopt;
+  if (members->isChecked()) members->click();  // masters only: the click hits a master tube
+  const auto master = editableMaster();
+  if (!master) return std::nullopt;
+  const auto nodes = masterNodes(*master);
+  QTest::keyClick(window_->viewport(), Qt::Key_I);
+  if (window_->viewport()->tool() != Tool::Pick) return std::nullopt;
+  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier,
+                    pixelOf(nodes[nodes.size() / 2]));
+  const auto& selection = window_->viewport()->selection();
+  if (selection.size() != 1) return std::nullopt;
+  return selection.front();
+}
+
+bool MainWindowTest::drawEdit(Qt::Key key, Tool tool,
+                              const std::vector<std::vector<QPoint>>& strokes) {
+  QTest::keyClick(window_->viewport(), key);
+  if (window_->viewport()->tool() != tool) return false;
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  for (const auto& stroke : strokes) drag(stroke);
+  if (!settleAll(finished)) return false;
+  return !finished.isEmpty();
 }
 
 void MainWindowTest::shoot(const QString& name) const {
@@ -699,6 +793,175 @@ void MainWindowTest::closingWithUnsavedChangesAsksFirst() {
   QVERIFY(window_->close());
   QVERIFY(QSettings().contains("window/state"));
   QVERIFY(QSettings().contains("window/geometry"));
+}
+
+// === Wisp edits (§2.2)
+
+void MainWindowTest::editToolsAreOnTheToolBar() {
+  const struct {
+    const char* name;
+    Qt::Key key;
+    Tool tool;
+  } tools[] = {{"tool.lasso", Qt::Key_L, Tool::Lasso},
+               {"tool.cut", Qt::Key_X, Tool::Cut},
+               {"tool.curl edit", Qt::Key_U, Tool::CurlEdit},
+               {"tool.drag", Qt::Key_D, Tool::Drag},
+               {"tool.regenerate", Qt::Key_G, Tool::Regenerate}};
+  for (const auto& tool : tools) {
+    auto* action = window_->findChild<QAction*>(tool.name);
+    QVERIFY2(action, tool.name);
+    QCOMPARE(action->shortcut(), QKeySequence(tool.key));
+    QVERIFY(!action->icon().isNull());
+    QTest::keyClick(window_->viewport(), tool.key);
+    QCOMPARE(window_->viewport()->tool(), tool.tool);
+    QVERIFY(action->isChecked());
+  }
+  // Selection reaches the panel, and its Clear button clears the viewport's.
+  window_->viewport()->setSelection({1, 4});
+  QVERIFY2(window_->editsPanel()->selectionText().contains("2"),
+           qPrintable(window_->editsPanel()->selectionText()));
+  emit window_->editsPanel()->selectionClearRequested();
+  QVERIFY(window_->viewport()->selection().empty());
+}
+
+void MainWindowTest::cutStrokeShortensThePickedMaster() {
+  const auto wisp = pickWisp();
+  QVERIFY2(wisp, "the Pick click selected no single wisp");
+  const auto w = static_cast<std::size_t>(*wisp);
+  const auto before = window_->lastResult();
+  const auto nodes = masterNodes(w);
+  const QPoint mid = pixelOf(nodes[nodes.size() / 2]);
+  QVERIFY2(drawEdit(Qt::Key_X, Tool::Cut, {line(mid - QPoint(40, 0), QPoint(5, 0), 17)}),
+           qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().edits.size(), std::size_t{1});
+  const hf::WispEdit& edit = window_->document().edits.front();
+  QCOMPARE(edit.type, hf::EditType::Cut);
+  QCOMPARE(edit.wisps, std::vector<std::int32_t>{*wisp});
+  const auto result = window_->lastResult();
+  QVERIFY2((*result->editReports)[0].applied, (*result->editReports)[0].message.c_str());
+  QVERIFY(result->masters->size(w) < nodes.size());
+  for (std::size_t i = 0; i < result->masters->strandCount(); ++i) {
+    if (i == w) continue;
+    QVERIFY(sameStrand(*result->masters, *before->masters, i));
+  }
+  QCOMPARE(window_->editsPanel()->editCount(), 1);
+  QCOMPARE(window_->undoStack()->count(), 1);
+  // A few wisps selected over the cut, for the screenshot.
+  window_->viewport()->setSelection({*wisp, (*wisp + 1) % kWisps, (*wisp + 2) % kWisps});
+  shoot("10_cut");
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->undoStack()->undo();
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.empty());
+  QCOMPARE(window_->lastResult()->masters->size(w), nodes.size());
+  QCOMPARE(window_->editsPanel()->editCount(), 0);
+}
+
+void MainWindowTest::dragMovesTheGrabbedNode() {
+  const auto master = editableMaster();
+  QVERIFY(master);
+  const auto w = static_cast<std::int32_t>(*master);
+  window_->viewport()->setSelection({w});
+  const auto nodes = masterNodes(*master);
+  const std::size_t node = nodes.size() / 2;
+  const QPoint start = pixelOf(nodes[node]);
+  QVERIFY2(drawEdit(Qt::Key_D, Tool::Drag, {line(start, QPoint(5, 0), 9)}),
+           qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().edits.size(), std::size_t{1});
+  const hf::WispEdit& edit = window_->document().edits.front();
+  QCOMPARE(edit.type, hf::EditType::Drag);
+  QVERIFY(std::find(edit.wisps.begin(), edit.wisps.end(), w) != edit.wisps.end());
+  QCOMPARE(edit.node, static_cast<std::int32_t>(node));
+  QVERIFY(edit.translation.norm() > 0.005);
+  QVERIFY((*window_->lastResult()->editReports)[0].applied);
+  const auto moved = masterNodes(*master);
+  QCOMPARE(moved.size(), nodes.size());
+  QVERIFY((moved[node] - nodes[node]).norm() > 0.005);
+  QCOMPARE(moved.front(), nodes.front());  // the root never moves
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->undoStack()->undo();
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.empty());
+  QVERIFY((masterNodes(*master)[node] - nodes[node]).norm() < 1e-12);
+}
+
+void MainWindowTest::curlEditStrokeCurlsTheSelection() {
+  const auto master = editableMaster();
+  QVERIFY(master);
+  const auto w = static_cast<std::int32_t>(*master);
+  window_->viewport()->setSelection({w});
+  const auto nodes = masterNodes(*master);
+  const QPoint top = pixelOf(nodes[nodes.size() / 4]);
+  std::vector<QPoint> wave;
+  for (int i = 0; i < 48; ++i) {
+    const double x = 16.0 * std::sin(2.0 * M_PI * i / 12.0);
+    wave.push_back(top + QPoint(static_cast<int>(std::lround(x)), 4 * i));
+  }
+  QVERIFY2(drawEdit(Qt::Key_U, Tool::CurlEdit, {wave}), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().edits.size(), std::size_t{1});
+  QCOMPARE(window_->document().edits.front().type, hf::EditType::Curl);
+  QCOMPARE(window_->document().edits.front().wisps, std::vector<std::int32_t>{w});
+  const auto& report = (*window_->lastResult()->editReports)[0];
+  QVERIFY2(report.applied, report.message.c_str());
+  QVERIFY(masterNodes(*master) != nodes);
+  QVERIFY(window_->lastResult()->edited->at(*master));
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->undoStack()->undo();
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.empty());
+  QVERIFY(masterNodes(*master) == nodes);
+}
+
+void MainWindowTest::regenerateStrokeRegrowsTheSelection() {
+  const auto master = editableMaster();
+  QVERIFY(master);
+  const auto w = static_cast<std::int32_t>(*master);
+  window_->viewport()->setSelection({w});
+  const auto before = window_->lastResult();
+  const auto start = scalpPixel(masterNodes(*master).front());
+  QVERIFY(start);
+  QVERIFY2(drawEdit(Qt::Key_G, Tool::Regenerate, {line(*start, QPoint(8, 6), 24)}),
+           qPrintable(window_->lastError()));
+  QCOMPARE(window_->document().edits.size(), std::size_t{1});
+  const hf::WispEdit& edit = window_->document().edits.front();
+  QCOMPARE(edit.type, hf::EditType::Regenerate);
+  QCOMPARE(edit.wisps, std::vector<std::int32_t>{w});
+  QCOMPARE(edit.curves.size(), std::size_t{1});
+  QVERIFY(edit.curves.front().stroke.has_value());
+  const auto result = window_->lastResult();
+  QVERIFY2((*result->editReports)[0].applied, (*result->editReports)[0].message.c_str());
+  for (std::size_t i = 0; i < result->masters->strandCount(); ++i) {
+    QCOMPARE(sameStrand(*result->masters, *before->masters, i), i != *master);
+  }
+
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->undoStack()->undo();
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.empty());
+
+  // A stroke off the scalp is refused before anything is added.
+  QTest::keyClick(window_->viewport(), Qt::Key_G);
+  drag(line(QPoint(12, 12), QPoint(4, 4), 12));
+  QVERIFY(window_->document().edits.empty());
+  QVERIFY(!window_->lastError().isEmpty());
+}
+
+void MainWindowTest::cutThatCrossesNothingIsReportedAndNotKept() {
+  const auto master = editableMaster();
+  QVERIFY(master);
+  window_->viewport()->setSelection({static_cast<std::int32_t>(*master)});
+  const auto before = masterNodes(*master);
+  QVERIFY(drawEdit(Qt::Key_X, Tool::Cut, {line(QPoint(12, 12), QPoint(5, 0), 12)}));
+  QVERIFY(window_->document().edits.empty());
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->undoStack()->canRedo());
+  QVERIFY2(window_->statusBar()->currentMessage().contains("crosses none"),
+           qPrintable(window_->statusBar()->currentMessage()));
+  QVERIFY(masterNodes(*master) == before);
+  QCOMPARE(window_->editsPanel()->editCount(), 0);
 }
 
 int main(int argc, char** argv) {

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <unordered_map>
 
+#include "geometry/triangle_distance.h"
 #include "hf/exception.h"
 
 namespace hf {
@@ -20,6 +21,9 @@ namespace {
 
 /// Nodes closer than this many cells to the surface get exact samples.
 constexpr double kBandCells = 3.0;
+/// Largest gap (metres) between the candidate faces' distance and the interpolated one that
+/// still counts as agreement (trilinear error next to a smooth sheet is far smaller).
+constexpr double kAgreement = 0.0002;
 
 /// The outward gradient of the signed distance at p (the surface normal when p is on it).
 Eigen::Vector3d outwardDirection(const Eigen::Vector3d& p, const ClosestPoint& h) {
@@ -33,30 +37,6 @@ struct NearestFaces {
   std::vector<std::int32_t> face;
   std::vector<float> distance2;
 };
-
-/// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
 
 NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>& subset,
                        const Grid& grid, double band) {
@@ -90,7 +70,7 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
         for (int j = ja; j <= jb; ++j) {
           for (int i = ia; i <= ib; ++i) {
             const Eigen::Vector3d p = grid.position(i, j, k);
-            const double d2 = (closestOnTriangle(p, a, b, c) - p).squaredNorm();
+            const double d2 = (detail::closestOnTriangle(p, a, b, c) - p).squaredNorm();
             const auto idx = static_cast<std::size_t>(grid.index(i, j, k));
             if (d2 <= band2 && d2 < out.distance2[idx]) {
               out.distance2[idx] = static_cast<float>(d2);
@@ -263,9 +243,11 @@ SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
       }
     }
     h = head_->headIndex().closestPointAmong(p, faces.data(), count);
-    // The candidates bound the distance from above; the tree, started from that bound, finds
-    // the true nearest face even where the surface folds (ears) or the mesh is open.
-    h = head_->headIndex().closestPoint(p, h);
+    // The candidates bound the distance from above. Where they agree with the interpolated
+    // distance the surface is a smooth sheet and they are the answer; where they do not (a fold
+    // such as an ear, or the rim of a hole) the tree, started from that bound, decides.
+    const double candidate = h.inside ? -h.distance : h.distance;
+    if (std::abs(candidate - distance(p)) > kAgreement) h = head_->headIndex().closestPoint(p, h);
   }
   return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
 }

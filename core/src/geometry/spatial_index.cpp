@@ -12,6 +12,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "geometry/triangle_distance.h"
 #include "hf/exception.h"
 
 namespace hf {
@@ -186,7 +187,6 @@ ClosestPoint SpatialIndex::closestPoint(const Eigen::Vector3d& p, const ClosestP
 ClosestPoint SpatialIndex::closestPointAmong(const Eigen::Vector3d& p, const std::int32_t* faceIds,
                                              std::size_t count) const {
   const auto& m = *impl_;
-  const Point query = toCgal(p);
   double best = std::numeric_limits<double>::infinity();
   std::size_t bestLocal = 0;
   Point bestPoint(0.0, 0.0, 0.0);
@@ -195,8 +195,10 @@ ClosestPoint SpatialIndex::closestPointAmong(const Eigen::Vector3d& p, const std
     const auto f = static_cast<std::size_t>(faceIds[i]);
     if (faceIds[i] < 0 || f >= m.localOf.size() || m.localOf[f] < 0) continue;
     const auto local = static_cast<std::size_t>(m.localOf[f]);
-    const Point q = Kernel().construct_projected_point_3_object()(m.triangles[local], query);
-    const double d = CGAL::squared_distance(q, query);
+    const Triangle& t = m.triangles[local];
+    const Eigen::Vector3d e = detail::closestOnTriangle(p, toEigen(t.vertex(0)), toEigen(t.vertex(1)), toEigen(t.vertex(2)));
+    const Point q = toCgal(e);
+    const double d = (e - p).squaredNorm();
     if (d < best) {
       best = d;
       bestLocal = local;
