@@ -101,6 +101,37 @@ HairstyleDocument withHead(const HairstyleDocument& document, const fs::path& me
   return out;
 }
 
+HairstyleDocument withEditAdded(const HairstyleDocument& document, WispEdit edit) {
+  HairstyleDocument out = document;
+  out.edits.push_back(std::move(edit));
+  return out;
+}
+
+HairstyleDocument withEditRemoved(const HairstyleDocument& document, std::size_t index) {
+  HairstyleDocument out = document;
+  if (index < out.edits.size()) {
+    out.edits.erase(out.edits.begin() + static_cast<std::ptrdiff_t>(index));
+  }
+  return out;
+}
+
+HairstyleDocument withEditMoved(const HairstyleDocument& document, std::size_t from,
+                                std::size_t to) {
+  HairstyleDocument out = document;
+  if (from >= out.edits.size() || to >= out.edits.size() || from == to) return out;
+  WispEdit moved = std::move(out.edits[from]);
+  out.edits.erase(out.edits.begin() + static_cast<std::ptrdiff_t>(from));
+  out.edits.insert(out.edits.begin() + static_cast<std::ptrdiff_t>(to), std::move(moved));
+  return out;
+}
+
+HairstyleDocument withEditEnabled(const HairstyleDocument& document, std::size_t index,
+                                  bool enabled) {
+  HairstyleDocument out = document;
+  if (index < out.edits.size()) out.edits[index].enabled = enabled;
+  return out;
+}
+
 std::optional<std::string> changedParameter(const HairstyleDocument& before,
                                             const HairstyleDocument& after) {
   if (before.curves != after.curves || before.edits != after.edits) return std::nullopt;
@@ -123,6 +154,8 @@ DocumentCommand::DocumentCommand(DocumentState before, DocumentState after, cons
 
 void DocumentCommand::undo() {
   if (apply_) apply_(before_);
+  // QUndoStack deletes a command that is obsolete after its undo.
+  if (discardOnUndo_) setObsolete(true);
 }
 
 void DocumentCommand::redo() {

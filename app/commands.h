@@ -39,6 +39,18 @@ HairstyleDocument withCurveRemoved(const HairstyleDocument& document, std::size_
 HairstyleDocument withHead(const HairstyleDocument& document, const std::filesystem::path& meshFile,
                            const std::filesystem::path& baseDir);
 
+/// \brief `document` with `edit` appended to its edit list.
+HairstyleDocument withEditAdded(const HairstyleDocument& document, WispEdit edit);
+/// \brief `document` without edit `index` (unchanged when out of range).
+HairstyleDocument withEditRemoved(const HairstyleDocument& document, std::size_t index);
+/// \brief `document` whose edit `from` is moved to position `to` (unchanged when either is out
+/// of range).
+HairstyleDocument withEditMoved(const HairstyleDocument& document, std::size_t from,
+                                std::size_t to);
+/// \brief `document` with edit `index` enabled or disabled (unchanged when out of range).
+HairstyleDocument withEditEnabled(const HairstyleDocument& document, std::size_t index,
+                                  bool enabled);
+
 /// \brief The document key ("grid.cell", "wisps.deviation", ...) of the single parameter in
 /// which `before` and `after` differ, or nullopt when none or several differ (curves and
 /// edits are not parameters).
@@ -73,6 +85,10 @@ class DocumentCommand : public QUndoCommand {
   /// command changes nothing.
   bool mergeWith(const QUndoCommand* other) override;
 
+  /// \brief Makes the next undo the last: the command applies its before-state, then becomes
+  /// obsolete so the stack deletes it (no redo). For a change that turned out not to apply.
+  void discardOnUndo() noexcept { discardOnUndo_ = true; }
+
   /// \brief The state the command undoes to.
   const DocumentState& before() const noexcept { return before_; }
   /// \brief The state the command redoes to.
@@ -83,6 +99,7 @@ class DocumentCommand : public QUndoCommand {
   DocumentState after_;
   Apply apply_;
   std::string mergeKey_;
+  bool discardOnUndo_ = false;
 };
 
 /// \brief Builds the command for a parameter edit: the text names the key and the command

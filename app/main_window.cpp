@@ -36,12 +36,15 @@
 #include <cmath>
 #include <exception>
 #include <new>
+#include <utility>
+#include <vector>
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
 #include "hf/io/strand_export.h"
 #include "hf/widgets/curves_panel.h"
+#include "hf/widgets/edits_panel.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
 #include "hf/widgets/parameters_panel.h"
@@ -209,11 +212,67 @@ QIcon toolIcon(Tool tool, const QPalette& palette) {
         p.drawPath(cursor);
       });
     case Tool::Lasso:
+      return paintedIcon([&](QPainter& p) {
+        p.setPen(QPen(QColor(255, 140, 0), 1.8, Qt::DashLine, Qt::RoundCap));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(QRectF(3, 3, 18, 13));
+        QPainterPath tail(QPointF(8, 15));
+        tail.cubicTo(QPointF(6, 19), QPointF(10, 20), QPointF(9, 23));
+        p.setPen(QPen(QColor(255, 140, 0), 1.8, Qt::SolidLine, Qt::RoundCap));
+        p.drawPath(tail);
+      });
     case Tool::Cut:
+      return paintedIcon([&](QPainter& p) {
+        p.setPen(QPen(QColor(120, 70, 30), 1.6, Qt::SolidLine, Qt::RoundCap));
+        for (const double x : {7.0, 12.0, 17.0}) p.drawLine(QPointF(x, 2), QPointF(x, 12));
+        p.setPen(QPen(QColor(120, 70, 30, 90), 1.6, Qt::DotLine, Qt::RoundCap));
+        for (const double x : {7.0, 12.0, 17.0}) p.drawLine(QPointF(x, 15), QPointF(x, 22));
+        p.setPen(QPen(QColor(220, 40, 40), 2.4, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(2, 13.5), QPointF(22, 13.5));
+      });
     case Tool::CurlEdit:
+      return paintedIcon([&](QPainter& p) {
+        for (const double x0 : {7.0, 15.0}) {
+          QPainterPath wave(QPointF(x0, 2));
+          for (int i = 1; i <= 30; ++i) {
+            const double t = i / 30.0;
+            wave.lineTo(QPointF(x0 + 3.0 * std::sin(t * 3.0 * 2.0 * M_PI) * t, 2 + 20 * t));
+          }
+          p.setPen(QPen(QColor(120, 70, 30), 1.6, Qt::SolidLine, Qt::RoundCap));
+          p.setBrush(Qt::NoBrush);
+          p.drawPath(wave);
+        }
+        p.setPen(QPen(QColor(255, 140, 0), 1.4));
+        p.drawRect(QRectF(2.5, 1.5, 19, 21));
+      });
     case Tool::Drag:
+      return paintedIcon([&](QPainter& p) {
+        QPainterPath strand(QPointF(6, 2));
+        strand.cubicTo(QPointF(6, 10), QPointF(12, 14), QPointF(18, 20));
+        p.setPen(QPen(QColor(120, 70, 30), 2.0, Qt::SolidLine, Qt::RoundCap));
+        p.setBrush(Qt::NoBrush);
+        p.drawPath(strand);
+        p.setPen(QPen(QColor(40, 120, 230), 2.0, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(9, 11), QPointF(20, 7));
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(40, 120, 230));
+        p.drawEllipse(QPointF(9, 11), 2.2, 2.2);
+        QPainterPath arrow;
+        arrow.moveTo(22, 6);
+        arrow.lineTo(17, 4.5);
+        arrow.lineTo(18.5, 9.5);
+        arrow.closeSubpath();
+        p.drawPath(arrow);
+      });
     case Tool::Regenerate:
-      break;  // not on the tool bar yet
+      return paintedIcon([&](QPainter& p) {
+        scalp(p);
+        p.setPen(QPen(QColor(0, 170, 220), 2.4, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(12, 5), QPointF(19, 22));
+        p.setPen(QPen(QColor(255, 140, 0), 1.6));
+        p.setBrush(Qt::NoBrush);
+        p.drawArc(QRectF(1, 12, 10, 10), 30 * 16, 270 * 16);
+      });
   }
   return {};
 }
@@ -262,13 +321,20 @@ QString toolHint(Tool tool) {
     case Tool::Probe:
       return MainWindow::tr("Probe: click to read the vector field");
     case Tool::Pick:
-      return MainWindow::tr("Pick: click a strand to inspect it");
+      return MainWindow::tr(
+          "Pick: click a strand to inspect it and select its wisp (Shift adds, Ctrl toggles)");
     case Tool::Lasso:
+      return MainWindow::tr(
+          "Lasso: drag around wisps to select them (Shift adds, Ctrl removes)");
     case Tool::Cut:
+      return MainWindow::tr("Cut: draw a stroke across the selected wisps to shorten them");
     case Tool::CurlEdit:
+      return MainWindow::tr("Curl edit: draw a wavy stroke along the selected wisps to curl them");
     case Tool::Drag:
+      return MainWindow::tr("Drag: grab a node of a selected master and move it");
     case Tool::Regenerate:
-      break;  // the wisp edit tools (§2.2) are not on this window's tool bar yet
+      return MainWindow::tr(
+          "Re-generate: drag a straight stroke from the scalp to regrow the selected wisps");
   }
   return {};
 }
@@ -398,6 +464,7 @@ void MainWindow::createDocks() {
   parametersPanel_ = new widgets::ParametersPanel;
   inspectorPanel_ = new widgets::InspectorPanel;
   statisticsPanel_ = new widgets::StatisticsPanel;
+  editsPanel_ = new widgets::EditsPanel;
   layersDock_ = dock(tr("Layers"), "layersDock", layersPanel_, Qt::LeftDockWidgetArea, true);
   curvesDock_ = dock(tr("Curves"), "curvesDock", curvesPanel_, Qt::LeftDockWidgetArea, false);
   parametersDock_ =
@@ -406,9 +473,11 @@ void MainWindow::createDocks() {
       dock(tr("Statistics"), "statisticsDock", statisticsPanel_, Qt::RightDockWidgetArea, true);
   inspectorDock_ =
       dock(tr("Inspector"), "inspectorDock", inspectorPanel_, Qt::RightDockWidgetArea, true);
+  editsDock_ = dock(tr("Edits"), "editsDock", editsPanel_, Qt::RightDockWidgetArea, false);
   splitDockWidget(layersDock_, curvesDock_, Qt::Vertical);
   splitDockWidget(parametersDock_, statisticsDock_, Qt::Vertical);
   tabifyDockWidget(statisticsDock_, inspectorDock_);
+  tabifyDockWidget(inspectorDock_, editsDock_);
   statisticsDock_->raise();
 }
 
@@ -525,18 +594,28 @@ void MainWindow::createActions() {
     Tool tool;
     QString text;
     Qt::Key key;
+    const char* name;
   };
+  // The sketch tools, then the wisp edit tools of §2.2 (a separator between the groups).
   const ToolInfo tools[] = {
-      {Tool::Navigate, tr("Navigate"), Qt::Key_N}, {Tool::Straight, tr("Straight"), Qt::Key_S},
-      {Tool::Ponytail, tr("Ponytail"), Qt::Key_T}, {Tool::Curl, tr("Curl"), Qt::Key_C},
-      {Tool::Probe, tr("Probe"), Qt::Key_P},       {Tool::Pick, tr("Pick Strand"), Qt::Key_I},
+      {Tool::Navigate, tr("Navigate"), Qt::Key_N, "navigate"},
+      {Tool::Straight, tr("Straight"), Qt::Key_S, "straight"},
+      {Tool::Ponytail, tr("Ponytail"), Qt::Key_T, "ponytail"},
+      {Tool::Curl, tr("Curl"), Qt::Key_C, "curl"},
+      {Tool::Probe, tr("Probe"), Qt::Key_P, "probe"},
+      {Tool::Pick, tr("Pick Strand"), Qt::Key_I, "pick strand"},
+      {Tool::Lasso, tr("Lasso Select"), Qt::Key_L, "lasso"},
+      {Tool::Cut, tr("Cut"), Qt::Key_X, "cut"},
+      {Tool::CurlEdit, tr("Curl Edit"), Qt::Key_U, "curl edit"},
+      {Tool::Drag, tr("Drag"), Qt::Key_D, "drag"},
+      {Tool::Regenerate, tr("Re-generate"), Qt::Key_G, "regenerate"},
   };
   for (const auto& info : tools) {
     auto* action = new QAction(toolIcon(info.tool, palette()), info.text, toolGroup_);
     action->setCheckable(true);
     action->setShortcut(QKeySequence(info.key));
     action->setData(static_cast<int>(info.tool));
-    action->setObjectName(QStringLiteral("tool.") + info.text.toLower());
+    action->setObjectName(QStringLiteral("tool.") + QString::fromLatin1(info.name));
     action->setToolTip(QStringLiteral("%1 (%2)<br><small>%3</small>")
                            .arg(info.text,
                                 QKeySequence(info.key).toString(QKeySequence::NativeText),
@@ -575,6 +654,17 @@ void MainWindow::createActions() {
   viewActions_.push_back(reset);
 }
 
+void MainWindow::addToolActions(QWidget* container) const {
+  for (QAction* action : toolGroup_->actions()) {
+    if (action->data().toInt() == static_cast<int>(Tool::Lasso)) {
+      auto* separator = new QAction(container);
+      separator->setSeparator(true);
+      container->addAction(separator);
+    }
+    container->addAction(action);
+  }
+}
+
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(newAction_);
@@ -602,7 +692,7 @@ void MainWindow::createMenus() {
   edit->addAction(cancelAction_);
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-  tools->addActions(toolGroup_->actions());
+  addToolActions(tools);
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   for (QAction* action : viewActions_) {
@@ -612,7 +702,7 @@ void MainWindow::createMenus() {
   viewMenu_->addSeparator();
   QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
   for (QDockWidget* dock :
-       {layersDock_, curvesDock_, parametersDock_, inspectorDock_, statisticsDock_}) {
+       {layersDock_, curvesDock_, parametersDock_, inspectorDock_, statisticsDock_, editsDock_}) {
     panels->addAction(dock->toggleViewAction());
   }
   panels->addSeparator();
@@ -641,7 +731,7 @@ void MainWindow::createToolBars() {
   QToolBar* tools = addToolBar(tr("Tools"));
   tools->setObjectName("toolsToolBar");
   tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  tools->addActions(toolGroup_->actions());
+  addToolActions(tools);
 
   QToolBar* views = addToolBar(tr("Views"));
   views->setObjectName("viewsToolBar");
@@ -785,6 +875,53 @@ void MainWindow::connectPanels() {
       });
   connect(parametersPanel_, &widgets::ParametersPanel::openHeadRequested, this,
           &MainWindow::openHeadTriggered);
+
+  // Wisp edits (§2.2): the selection is view state; the edit list is changed by commands.
+  connect(viewport_, &widgets::HairViewport::selectionChanged, this,
+          [this](const std::vector<std::int32_t>& wisps) { editsPanel_->setSelection(wisps); });
+  connect(viewport_, &widgets::HairViewport::editStrokeDrawn, this,
+          &MainWindow::onEditStrokeDrawn);
+  connect(viewport_, &widgets::HairViewport::regenerateStrokeDrawn, this,
+          &MainWindow::onRegenerateStrokeDrawn);
+  connect(viewport_, &widgets::HairViewport::dragFinished, this, &MainWindow::onDragFinished);
+  connect(editsPanel_, &widgets::EditsPanel::selectionClearRequested, this, [this] {
+    try {
+      viewport_->setSelection({});
+    } catch (const std::exception& e) {
+      showError(tr("Clear selection: %1").arg(QString::fromUtf8(e.what())));
+    }
+  });
+  connect(editsPanel_, &widgets::EditsPanel::editSelected, this, [this](int index) {
+    try {
+      if (index < 0 || index >= static_cast<int>(document_.edits.size())) return;
+      viewport_->setSelection(document_.edits[static_cast<std::size_t>(index)].wisps);
+    } catch (const std::exception& e) {
+      showError(tr("Select edit: %1").arg(QString::fromUtf8(e.what())));
+    }
+  });
+  connect(editsPanel_, &widgets::EditsPanel::editEnabledToggled, this,
+          [this](int index, bool enabled) {
+            if (index < 0 || index >= static_cast<int>(document_.edits.size())) return;
+            const auto i = static_cast<std::size_t>(index);
+            if (document_.edits[i].enabled == enabled) return;
+            pushDocument(withEditEnabled(document_, i, enabled),
+                         (enabled ? tr("Enable edit %1") : tr("Disable edit %1")).arg(index));
+          });
+  connect(editsPanel_, &widgets::EditsPanel::editRemoveRequested, this, [this](int index) {
+    if (index < 0 || index >= static_cast<int>(document_.edits.size())) return;
+    pushDocument(withEditRemoved(document_, static_cast<std::size_t>(index)),
+                 tr("Remove edit %1").arg(index));
+  });
+  connect(editsPanel_, &widgets::EditsPanel::editMoveRequested, this,
+          [this](int index, int newIndex) {
+            const int count = static_cast<int>(document_.edits.size());
+            if (index < 0 || index >= count || newIndex < 0 || newIndex >= count ||
+                index == newIndex)
+              return;
+            pushDocument(withEditMoved(document_, static_cast<std::size_t>(index),
+                                       static_cast<std::size_t>(newIndex)),
+                         tr("Move edit %1").arg(index));
+          });
 }
 
 // --- Documents
@@ -795,6 +932,7 @@ void MainWindow::applyState(const DocumentState& state) {
     document_ = rebased(state, baseDir_).document;
     parametersPanel_->setDocument(document_);
     refreshCurvesPanel();
+    refreshEditsPanel();
     runner_->submit(document_, baseDir_);
     updateTitle();
     updateActions();
@@ -989,6 +1127,133 @@ void MainWindow::onStrokeDrawn(CurveType type, const Stroke& stroke,
                tr("Add %1 curve").arg(curveTypeLabel(type)));
 }
 
+// --- Wisp edits (§2.2)
+
+namespace {
+
+QString editLabel(EditType type) {
+  switch (type) {
+    case EditType::Cut:
+      return MainWindow::tr("cut");
+    case EditType::Curl:
+      return MainWindow::tr("curl");
+    case EditType::Drag:
+      return MainWindow::tr("drag");
+    case EditType::Regenerate:
+      return MainWindow::tr("re-generate");
+  }
+  return {};
+}
+
+}  // namespace
+
+void MainWindow::onEditStrokeDrawn(EditType type, const Stroke& stroke) {
+  try {
+    WispEdit edit;
+    edit.type = type;
+    edit.wisps = viewport_->selection();
+    edit.stroke = stroke;
+    pushEdit(std::move(edit), tr("Add %1 edit").arg(editLabel(type)));
+  } catch (const std::exception& e) {
+    showError(tr("Edit not added: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+void MainWindow::onRegenerateStrokeDrawn(const Stroke& stroke) {
+  try {
+    HairCurve curve;
+    curve.type = CurveType::Straight;
+    curve.stroke = stroke;
+    // As for a sketched curve: a stroke core cannot turn into a curve is refused with its reason.
+    if (lastResult_ && lastResult_->head && resultDocument_.head == document_.head) {
+      const auto geometry =
+          buildCurveGeometry(curve, document_.curves.size(), *lastResult_->head, document_.field);
+      if (!geometry) {
+        showError(tr("Re-generate not added: %1")
+                      .arg(QString::fromStdString(geometry.error().message)));
+        return;
+      }
+    }
+    WispEdit edit;
+    edit.type = EditType::Regenerate;
+    edit.wisps = viewport_->selection();
+    edit.curves.push_back(std::move(curve));
+    pushEdit(std::move(edit), tr("Add %1 edit").arg(editLabel(EditType::Regenerate)));
+  } catch (const std::exception& e) {
+    showError(tr("Re-generate not added: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+void MainWindow::onDragFinished(std::int32_t wisp, std::int32_t node,
+                                const Eigen::Vector3d& translation) {
+  try {
+    WispEdit edit;
+    edit.type = EditType::Drag;
+    edit.wisps = viewport_->selection();
+    if (std::find(edit.wisps.begin(), edit.wisps.end(), wisp) == edit.wisps.end()) {
+      edit.wisps.insert(std::lower_bound(edit.wisps.begin(), edit.wisps.end(), wisp), wisp);
+    }
+    edit.node = node;
+    edit.translation = translation;
+    pushEdit(std::move(edit), tr("Add %1 edit").arg(editLabel(EditType::Drag)));
+  } catch (const std::exception& e) {
+    showError(tr("Drag not added: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+void MainWindow::pushEdit(WispEdit edit, const QString& text) {
+  if (edit.wisps.empty()) {
+    showError(tr("Select wisps first (Pick or Lasso), then draw the %1 edit")
+                  .arg(editLabel(edit.type)));
+    return;
+  }
+  clearError();
+  HairstyleDocument after = withEditAdded(document_, std::move(edit));
+  auto* command = new DocumentCommand({document_, baseDir_}, {after, baseDir_}, text,
+                                      [this](const DocumentState& s) { applyState(s); });
+  pendingEdit_ = std::move(after);
+  pendingCommand_ = command;
+  undoStack_->push(command);
+}
+
+void MainWindow::checkPendingEdit(const HairstyleDocument& document) {
+  if (!pendingEdit_) return;
+  if (document != *pendingEdit_) {
+    // The document moved on (another change, an undo) before the edit's run reported.
+    if (document_ != *pendingEdit_) pendingEdit_.reset();
+    return;
+  }
+  const HairstyleDocument edited = *std::exchange(pendingEdit_, std::nullopt);
+  if (!lastResult_ || !lastResult_->editReports || edited.edits.empty()) return;
+  const std::size_t index = edited.edits.size() - 1;
+  if (index >= lastResult_->editReports->size()) return;
+  const EditReport& report = (*lastResult_->editReports)[index];
+  if (report.applied) return;
+  // The newest command is this edit's: undo it and drop it, so the hairstyle is as it was.
+  // Later, from the event loop: a document submitted while the runner reports would wait for
+  // a run that never starts. `command` is only dereferenced once the stack shows it is still
+  // the newest command.
+  DocumentCommand* command = std::exchange(pendingCommand_, nullptr);
+  const QString message = QString::fromStdString(report.message);
+  QTimer::singleShot(0, this, [this, command, edited, message] {
+    try {
+      const int top = undoStack_->index() - 1;
+      if (top < 0 || undoStack_->command(top) != command || document_ != edited) return;
+      command->discardOnUndo();
+      undoStack_->undo();
+      statusBar()->showMessage(tr("Edit not applied, undone: %1").arg(message), 10000);
+    } catch (const std::exception& e) {
+      showError(tr("Could not undo the edit: %1").arg(QString::fromUtf8(e.what())));
+    }
+  });
+}
+
+void MainWindow::refreshEditsPanel() {
+  const bool current = lastResult_ && lastResult_->editReports && resultDocument_ == document_;
+  editsPanel_->setEdits(document_.edits,
+                        current ? *lastResult_->editReports : std::vector<EditReport>{});
+}
+
 void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
                           const HairstyleDocument& document, double wallSeconds) {
   try {
@@ -1000,6 +1265,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
       frameNextResult_ = false;
     }
     refreshCurvesPanel();
+    refreshEditsPanel();
     const int curves = lastResult_->curves ? static_cast<int>(lastResult_->curves->size()) : 0;
     for (int i = 0; i < curves; ++i) {
       if (curvesPanel_->curveHidden(i)) viewport_->setCurveHidden(i, true);
@@ -1017,6 +1283,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
                                .arg(1000.0 * wallSeconds, 0, 'f', 0));
     if (document == document_) clearError();
     updateActions();
+    checkPendingEdit(document);
   } catch (const std::exception& e) {
     showError(tr("Could not show the result: %1").arg(QString::fromUtf8(e.what())));
   }
@@ -1051,6 +1318,11 @@ void MainWindow::setTool(Tool tool) {
     if (action->data().toInt() == static_cast<int>(tool)) action->setChecked(true);
   }
   statusBar()->showMessage(toolHint(tool), 6000);
+  if (tool == Tool::Lasso || tool == Tool::Cut || tool == Tool::CurlEdit || tool == Tool::Drag ||
+      tool == Tool::Regenerate) {
+    editsDock_->show();
+    editsDock_->raise();
+  }
 }
 
 // --- Menu actions

@@ -3,6 +3,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@ class QUndoStack;
 
 namespace hf::widgets {
 class CurvesPanel;
+class EditsPanel;
 class HairViewport;
 class InspectorPanel;
 class LayersPanel;
@@ -38,14 +40,16 @@ class PipelineRunner;
 // === Main window
 
 /// \brief HairFlow's main window: one large `HairViewport`, dock panels (layers, curves,
-/// parameters, inspector, statistics), menus, tool bars and a status bar.
+/// parameters, inspector, statistics, edits), menus, tool bars and a status bar.
 ///
 /// It only wires things together. The document is a value held here and changed only through
 /// `DocumentCommand`s on the undo stack; every change is handed to the `PipelineRunner`, whose
 /// results go to the viewport and panels. Sketch strokes, parameter edits, curve deletion and
-/// Open Head all become commands. Errors from core (a bad file, a stroke that misses the scalp,
-/// a parameter out of range) are shown in the status bar, or in a dialog for file operations,
-/// and the last good result stays on screen.
+/// Open Head all become commands, and so do the wisp edits (§2.2: cut, curl, drag, regenerate)
+/// drawn on the viewport's selection; an edit whose run reports that it could not apply is
+/// undone again, with core's reason in the status bar. Errors from core (a bad file, a stroke
+/// that misses the scalp, a parameter out of range) are shown in the status bar, or in a dialog
+/// for file operations, and the last good result stays on screen.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -104,6 +108,7 @@ class MainWindow : public QMainWindow {
   widgets::ParametersPanel* parametersPanel() const noexcept { return parametersPanel_; }
   widgets::StatisticsPanel* statisticsPanel() const noexcept { return statisticsPanel_; }
   widgets::InspectorPanel* inspectorPanel() const noexcept { return inspectorPanel_; }
+  widgets::EditsPanel* editsPanel() const noexcept { return editsPanel_; }
 
  protected:
   /// \brief Asks about unsaved changes, then saves the geometry and dock layout.
@@ -116,6 +121,8 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createMenus();
   void createToolBars();
+  /// Adds the tool actions to a menu or tool bar, a separator between sketch and edit tools.
+  void addToolActions(QWidget* container) const;
   void createStatusBar();
   void connectPanels();
   void restoreSettings();
@@ -128,6 +135,15 @@ class MainWindow : public QMainWindow {
                        const QString& path);
 
   void onStrokeDrawn(CurveType type, const Stroke& stroke, const std::optional<Stroke>& circle);
+  // Wisp edits (§2.2): each becomes a command; `pushEdit` remembers it until its run reports.
+  void onEditStrokeDrawn(EditType type, const Stroke& stroke);
+  void onRegenerateStrokeDrawn(const Stroke& stroke);
+  void onDragFinished(std::int32_t wisp, std::int32_t node, const Eigen::Vector3d& translation);
+  void pushEdit(WispEdit edit, const QString& text);
+  /// Undoes the newest edit's command when the run of its document reports it not applied.
+  void checkPendingEdit(const HairstyleDocument& document);
+  void refreshEditsPanel();
+
   void onResult(std::shared_ptr<const PipelineResult> result, const HairstyleDocument& document,
                 double wallSeconds);
   void onRunFailed(const QString& message);
@@ -164,6 +180,9 @@ class MainWindow : public QMainWindow {
   HairstyleDocument resultDocument_;
   QString lastError_;
   bool frameNextResult_ = true;
+  /// The document of the newest edit command, until its run says whether the edit applied.
+  std::optional<HairstyleDocument> pendingEdit_;
+  DocumentCommand* pendingCommand_ = nullptr;  ///< its command; compared, owned by the stack
   QByteArray defaultLayout_;
 
   widgets::HairViewport* viewport_ = nullptr;
@@ -172,11 +191,13 @@ class MainWindow : public QMainWindow {
   widgets::ParametersPanel* parametersPanel_ = nullptr;
   widgets::StatisticsPanel* statisticsPanel_ = nullptr;
   widgets::InspectorPanel* inspectorPanel_ = nullptr;
+  widgets::EditsPanel* editsPanel_ = nullptr;
   QDockWidget* layersDock_ = nullptr;
   QDockWidget* curvesDock_ = nullptr;
   QDockWidget* parametersDock_ = nullptr;
   QDockWidget* inspectorDock_ = nullptr;
   QDockWidget* statisticsDock_ = nullptr;
+  QDockWidget* editsDock_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   PipelineRunner* runner_ = nullptr;
 

@@ -101,7 +101,9 @@ void PipelineRunner::onJobDone() {
   // A superseded job's result is still newer than what is on screen; its failures are not
   // reported because the queued document may already fix them.
   if (out.result) emit resultReady(out.result, out.document, out.wallSeconds);
-  if (superseded) {
+  // A document submitted while the result was being handed over (from a resultReady handler)
+  // is pending now too: start it rather than going idle.
+  if (superseded || pending_) {
     Job next = std::move(*pending_);
     pending_.reset();
     start(std::move(next));
