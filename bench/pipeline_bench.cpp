@@ -10,6 +10,7 @@
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
 #include "hf/geometry/mannequin.h"
+#include "hf/io/document_io.h"
 #include "hf/io/mesh_io.h"
 #include "hf/pipeline.h"
 #include "hf/strands/growth.h"
@@ -238,6 +239,28 @@ void editUpdate(benchmark::State& state) {
   }
 }
 
+/// The update after one sketched stroke on an example document (data/styles, 100 x 100 on the
+/// built-in head, head and regions cached as in the application): curves, constraints, field,
+/// masters and members. Alternates two versions of the last curve so every iteration
+/// recomputes.
+void strokeUpdate(benchmark::State& state) {
+  static const char* const kStyles[] = {"fig10_straight.json", "fig11_ponytail.json", "fig12_curly.json"};
+  auto doc = readDocument(test::dataPath(std::string("styles/") + kStyles[state.range(0)]));
+  if (!doc) {
+    state.SkipWithError(doc.error().message.c_str());
+    return;
+  }
+  Pipeline pipeline;
+  if (!pipeline.run(*doc, ".")) state.SkipWithError("pipeline failed");
+  HairstyleDocument other = *doc;
+  other.curves.back().points.back().x() += 0.002;
+  int flip = 0;
+  for (auto _ : state) {
+    const auto r = pipeline.run((flip++ % 2) ? other : *doc, ".");
+    benchmark::DoNotOptimize(r->members->points.data());
+  }
+}
+
 void headArgs(benchmark::internal::Benchmark* b) { b->ArgNames({"head"})->Arg(kMannequin)->Arg(kLps); }
 void sizeArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"head", "wisps"});
@@ -254,6 +277,7 @@ BENCHMARK(masters)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(members)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(strands)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(pipeline)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(strokeUpdate)->ArgNames({"style"})->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(editUpdate)
     ->ArgNames({"head", "edit"})
     ->Args({kMannequin, static_cast<int>(EditType::Drag)})

@@ -525,11 +525,14 @@ void HairViewport::setStrandColoring(StrandColoring coloring) {
 StrandColoring HairViewport::strandColoring() const { return impl_->scene.strandColoring(); }
 
 void HairViewport::highlightCurve(int index) {
+  // A frame of 10,000 strands costs hundreds of milliseconds in software GL: skip no-ops.
+  if (impl_->scene.highlightedCurve() == std::max(-1, index)) return;
   impl_->scene.highlightCurve(index);
   renderNow();
 }
 
 void HairViewport::setCurveHidden(int index, bool hidden) {
+  if (impl_->scene.curveHidden(index) == hidden) return;
   impl_->scene.setCurveHidden(index, hidden);
   renderNow();
 }
