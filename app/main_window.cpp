@@ -823,6 +823,10 @@ void MainWindow::connectPanels() {
     viewport_->scene().setLayerVisible(layer, on);
     viewport_->renderNow();
   });
+  connect(layersPanel_, &widgets::LayersPanel::headOpacityChanged, this, [this](double opacity) {
+    viewport_->scene().setHeadOpacity(opacity);
+    viewport_->renderNow();
+  });
   connect(layersPanel_, &widgets::LayersPanel::fieldLayerToggled, this,
           [this](FieldLayer layer, bool on) {
             viewport_->fieldLayers().setLayerVisible(layer, on);

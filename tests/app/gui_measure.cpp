@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     strokeMs.push_back(ms);
+    if (r == 0 && !qEnvironmentVariableIsEmpty("HF_MEASURE_SHOTS")) {
+      window.grab().save(qEnvironmentVariable("HF_MEASURE_SHOTS") + "/after_stroke.png");  // for looking at it
+    }
     double compute = 0.0;
     for (const double s : viewport->result()->seconds) compute += s;
     if (r == 0) {

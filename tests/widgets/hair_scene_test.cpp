@@ -213,3 +213,27 @@ TEST(HairScene, SelectedWispsAreHighlightedAndKeptAcrossResults) {
   EXPECT_EQ(scene.selectedMastersActor(), nullptr);
   EXPECT_STREQ(scene.membersActor()->GetMapper()->GetArrayName(), "colours");
 }
+
+namespace hf::widgets {
+namespace {
+
+TEST(HairScene, HeadOpacityAppliesToTheHeadAndSurvivesNewResults) {
+  const PipelineResult result = hf::test::tinyResult();
+  HairScene scene;
+  scene.setResult(result);
+  scene.setHeadOpacity(0.35);
+  EXPECT_NEAR(scene.headOpacity(), 0.35, 1e-12);
+  scene.setResult(result);
+  int checked = 0;
+  vtkActorCollection* actors = scene.renderer()->GetActors();
+  actors->InitTraversal();
+  for (vtkActor* a = actors->GetNextActor(); a != nullptr; a = actors->GetNextActor()) {
+    if (a->GetProperty()->GetOpacity() < 0.99) ++checked;
+  }
+  EXPECT_GE(checked, 2);  // head and scalp
+  scene.setHeadOpacity(7.0);
+  EXPECT_NEAR(scene.headOpacity(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hf::widgets

@@ -505,6 +505,16 @@ struct HairScene::Impl {
   std::vector<vtkSmartPointer<vtkActor>> ghosts;  ///< see-through copies of the curve actors
   vtkSmartPointer<vtkActor> occluder;  ///< depth-only head in the overlay, hides ghosts behind it
   std::array<bool, kLayerCount> visible{true, true, true, true, true, false};
+  double headOpacity = 1.0;
+
+  /// Applies `headOpacity` to the head-surface layers; a see-through head no longer hides the
+  /// curves' overlay copies.
+  void applyHeadOpacity() {
+    for (const Layer layer : {Layer::Head, Layer::Scalp, Layer::Regions}) {
+      for (const auto& actor : actors[static_cast<std::size_t>(layer)]) actor->GetProperty()->SetOpacity(headOpacity);
+    }
+    if (occluder) occluder->SetVisibility(visible[static_cast<std::size_t>(Layer::Head)] && headOpacity > 0.99 ? 1 : 0);
+  }
   std::vector<Eigen::Vector3d> framePoints;
   Box3 bounds;
 
@@ -959,6 +969,7 @@ void HairScene::setResult(const PipelineResult& result) {
     }
   }
   impl.applyCurveState();
+  impl.applyHeadOpacity();
 }
 
 Expected<void> HairScene::setView(const std::string& view) {
@@ -983,6 +994,13 @@ void HairScene::resetCamera() {
   impl_->frame(d, up.normalized());
 }
 
+void HairScene::setHeadOpacity(double opacity) {
+  impl_->headOpacity = std::clamp(opacity, 0.0, 1.0);
+  impl_->applyHeadOpacity();
+}
+
+double HairScene::headOpacity() const { return impl_->headOpacity; }
+
 void HairScene::setLayerVisible(Layer layer, bool visible) {
   impl_->visible[layerIndex(layer)] = visible;
   if (layer == Layer::Curves) {
@@ -992,7 +1010,7 @@ void HairScene::setLayerVisible(Layer layer, bool visible) {
       actor->SetVisibility(visible ? 1 : 0);
     }
   }
-  if (layer == Layer::Head && impl_->occluder) impl_->occluder->SetVisibility(visible ? 1 : 0);
+  if (layer == Layer::Head) impl_->applyHeadOpacity();
   if (layer == Layer::Masters) impl_->applySelectionVisibility();
 }
 

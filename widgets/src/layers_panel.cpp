@@ -64,6 +64,16 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
     const auto layer = static_cast<Layer>(i);
     connect(box, &QCheckBox::toggled, this,
             [this, layer](bool on) { emit layerToggled(layer, on); });
+    if (layer == Layer::Head) {
+      auto* opacity = new QSlider(Qt::Horizontal);
+      opacity->setObjectName("head.opacity");
+      opacity->setRange(0, 100);
+      opacity->setValue(100);
+      opacity->setToolTip(tr("Head opacity: lower it to see curves and hair behind the head"));
+      sceneGrid->addWidget(opacity, i, 1);
+      connect(opacity, &QSlider::valueChanged, this,
+              [this](int value) { emit headOpacityChanged(static_cast<double>(value) / 100.0); });
+    }
   }
   coloring_ = new QComboBox;
   coloring_->setObjectName("strands.coloring");

@@ -121,6 +121,11 @@ class HairScene {
   /// \returns ErrorCode::BadParameter for any other name.
   Expected<void> setView(const std::string& view);
 
+  /// \brief Opacity of the head, scalp and regions, in [0, 1] (kept across results); below 1 the
+  /// curves behind the head show through.
+  void setHeadOpacity(double opacity);
+  double headOpacity() const;
+
   /// \brief Shows or hides one layer; takes effect on the next render.
   void setLayerVisible(Layer layer, bool visible);
   /// \brief Whether `layer` is shown.

@@ -57,6 +57,8 @@ class LayersPanel : public QWidget {
  signals:
   /// \brief The user checked or unchecked a scene layer.
   void layerToggled(hf::widgets::Layer layer, bool visible);
+  /// \brief The head opacity slider moved, in [0, 1].
+  void headOpacityChanged(double opacity);
   /// \brief The user checked or unchecked a field layer.
   void fieldLayerToggled(hf::widgets::FieldLayer layer, bool visible);
   /// \brief The user chose how strands are coloured.
