@@ -247,7 +247,6 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     c.baseMembers.reset();
   }
   r.grownMasters = c.grownMasters;
-  r.masters = c.masters;
   r.curlOwner = c.curlOwner;
   checkCancel();
 

@@ -22,6 +22,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/widgets/hair_viewport.h"
 #include "main_window.h"
+#include "support/scalp_pixel.h"
 #include "pipeline_runner.h"
 
 namespace {
@@ -49,22 +50,9 @@ bool settle(hf::app::MainWindow& window) {
 /// A pixel whose eye ray meets the scalp, near the projection of the scalp centroid.
 QPoint scalpPixel(hf::app::MainWindow& window) {
   const hf::HeadModel& head = *window.lastResult()->head;
-  const hf::Camera camera = window.viewport()->camera();
-  const Eigen::Vector2d aim = hf::projectToPixel(camera, head.scalpCentroid() + Eigen::Vector3d(0.02, 0.03, 0.03));
-  QPoint best;
-  double bestDistance = 1e300;
-  for (int y = 8; y < camera.height - 8; y += 4) {
-    for (int x = 8; x < camera.width - 8; x += 4) {
-      const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(x, y));
-      if (!head.scalpRayHit(origin, direction)) continue;
-      const double d = (Eigen::Vector2d(x, y) - aim).norm();
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = QPoint(x, y);
-      }
-    }
-  }
-  return best;
+  const auto px = hf::test::scalpPixelNear(head, window.viewport()->camera(),
+                                           head.scalpCentroid() + Eigen::Vector3d(0.02, 0.03, 0.03), 4);
+  return px ? QPoint(px->x(), px->y()) : QPoint();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // buttons held since QTest::mousePress, as real ones do.
 #define QTEST_QPA_MOUSE_HANDLING
 
+#include "support/scalp_pixel.h"
 #include "main_window.h"
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -195,23 +196,9 @@ void MainWindowTest::drag(const std::vector<QPoint>& points) {
 }
 
 std::optional<QPoint> MainWindowTest::scalpPixel(const Eigen::Vector3d& target) const {
-  const hf::HeadModel& head = *window_->lastResult()->head;
-  const hf::Camera camera = window_->viewport()->camera();
-  const Eigen::Vector2d aim = hf::projectToPixel(camera, target);
-  std::optional<QPoint> best;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (int y = 8; y < camera.height - 8; y += 6) {
-    for (int x = 8; x < camera.width - 8; x += 6) {
-      const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(x, y));
-      if (!head.scalpRayHit(origin, direction)) continue;
-      const double d = (Eigen::Vector2d(x, y) - aim).norm();
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = QPoint(x, y);
-      }
-    }
-  }
-  return best;
+  const auto px = hf::test::scalpPixelNear(*window_->lastResult()->head, window_->viewport()->camera(), target);
+  if (!px) return std::nullopt;
+  return QPoint(px->x(), px->y());
 }
 
 std::optional<QPoint> MainWindowTest::scalpPixel() const {
