@@ -12,7 +12,7 @@ jobs=$(nproc)
 cmake --preset ci
 cmake --build --preset ci -j "$jobs"
 if [[ -z "${DISPLAY:-}" ]]; then
-  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset ci -j "$jobs"
+  xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --preset ci -j "$jobs"
 else
   ctest --preset ci -j "$jobs"
 fi

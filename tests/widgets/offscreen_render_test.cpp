@@ -4,16 +4,20 @@
 #include "hf/widgets/offscreen_render.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vtkImageData.h>
 #include <vtkPNGReader.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "hf/widgets/virtual_display.h"
 #include "widgets/tiny_result.h"
@@ -202,4 +206,59 @@ TEST(VirtualDisplay, KeepsAReachableDisplay) {
   ASSERT_TRUE(reused.has_value());
   EXPECT_FALSE(reused->ownsServer());
   EXPECT_EQ(reused->display(), server->display());
+}
+
+/// Two processes connecting and disconnecting in turn to a server that resets whenever its last
+/// client leaves (what xvfb-run starts): a client arriving during the reset is dropped, and
+/// VTK aborts on that. XConnection retries, so every open succeeds.
+TEST(XConnection, OpensThroughTheResetsOfAServerStartedWithoutNoreset) {
+  const DisplayOverride noDisplay(std::nullopt);
+  if (!canRender()) GTEST_SKIP() << "no Xvfb on PATH";
+  TempFolder folder;
+  const fs::path wrapper = folder.path() / "xvfb-that-resets";
+  {
+    std::ofstream script(wrapper);
+    script << "#!/bin/sh\n"
+              "for a; do shift; [ \"$a\" = -noreset ] || set -- \"$@\" \"$a\"; done\n"
+              "exec Xvfb \"$@\"\n";
+  }
+  fs::permissions(wrapper, fs::perms::owner_all);
+  auto server = hf::widgets::VirtualDisplay::start({.program = wrapper.string()});
+  ASSERT_TRUE(server.has_value()) << server.error().message;
+
+  constexpr int kClients = 2;
+  constexpr int kOpens = 40;
+  std::vector<pid_t> children;
+  for (int c = 0; c < kClients; ++c) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      int failures = 0;
+      for (int i = 0; i < kOpens; ++i) {
+        if (!hf::widgets::XConnection::open()) ++failures;
+      }
+      ::_exit(std::min(failures, 100));
+    }
+    children.push_back(child);
+  }
+  for (const pid_t child : children) {
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "opens that failed in one client";
+  }
+}
+
+TEST(XConnection, NoDisplayOrAStaleOneIsAnErrorNamingIt) {
+  {
+    const DisplayOverride noDisplay(std::nullopt);
+    const auto connection = hf::widgets::XConnection::open();
+    ASSERT_FALSE(connection.has_value());
+    EXPECT_EQ(connection.error().message, "render: DISPLAY is not set");
+  }
+  const DisplayOverride stale(std::string(":9731"));
+  const auto connection = hf::widgets::XConnection::open();
+  ASSERT_FALSE(connection.has_value());
+  EXPECT_EQ(connection.error().code, hf::ErrorCode::WriteFailed);
+  EXPECT_EQ(connection.error().message, "render: cannot open X display ':9731'");
 }

@@ -98,10 +98,10 @@ vtkSmartPointer<vtkImageData> shrinkRgb(vtkImageData* image, int factor) {
   return result;
 }
 
-/// Renders into `temporary`; every VTK object is released on return, before the caller lets
-/// go of the X display.
+/// Renders into `temporary` through the open X connection `display`; every VTK object is
+/// released on return, before the caller closes the connection and lets go of the display.
 Expected<void> renderToFile(const PipelineResult& result, const std::string& view, int width,
-                            int height, const std::filesystem::path& temporary,
+                            int height, void* display, const std::filesystem::path& temporary,
                             const std::filesystem::path& target) {
   const int factor =
       std::max(width, height) * kSupersample <= kMaxSupersampledSide ? kSupersample : 1;
@@ -109,6 +109,7 @@ Expected<void> renderToFile(const PipelineResult& result, const std::string& vie
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   if (!window) return writeFailed("VTK has no render window (OpenGL2 module not initialised)");
   errors.watch(window);
+  window->SetDisplayId(display);  // VTK would abort the process if it failed to open one itself
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(width * factor, height * factor);
@@ -175,10 +176,12 @@ Expected<void> renderResultToPng(const PipelineResult& result, const std::string
 
   auto display = VirtualDisplay::ensure();
   if (!display) return Unexpected{display.error()};
+  auto connection = XConnection::open();
+  if (!connection) return Unexpected{connection.error()};
 
   const std::filesystem::path temporary =
       folder / ("." + png.filename().string() + ".tmp" + std::to_string(::getpid()) + ".png");
-  auto rendered = renderToFile(result, view, width, height, temporary, png);
+  auto rendered = renderToFile(result, view, width, height, connection->handle(), temporary, png);
   if (!rendered) {
     std::filesystem::remove(temporary, error);
     return rendered;

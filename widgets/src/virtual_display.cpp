@@ -121,24 +121,55 @@ std::string readDisplayNumber(int fd, double timeoutSeconds) {
   return text;
 }
 
-/// Whether Xlib can open `display`, asked through a libX11 loaded at run time (VTK links it
-/// already; we do not); nullopt when libX11 cannot be loaded. Unlike VTK, which aborts the
-/// process when XOpenDisplay fails, this only reports.
-std::optional<bool> xlibOpens(const std::string& display) {
-  void* library = ::dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (library == nullptr) return std::nullopt;
+/// libX11, loaded at run time (VTK links it already; we do not), and the two calls we need.
+struct Xlib {
   using OpenFunction = void* (*)(const char*);
   using CloseFunction = int (*)(void*);
-  auto open = reinterpret_cast<OpenFunction>(::dlsym(library, "XOpenDisplay"));
-  auto close = reinterpret_cast<CloseFunction>(::dlsym(library, "XCloseDisplay"));
-  std::optional<bool> result;
-  if (open != nullptr && close != nullptr) {
-    void* connection = open(display.c_str());
-    result = connection != nullptr;
-    if (connection != nullptr) close(connection);
+  void* library = nullptr;
+  OpenFunction open = nullptr;
+  CloseFunction close = nullptr;
+
+  /// nullopt when libX11 or its entry points cannot be loaded.
+  static std::optional<Xlib> load() {
+    Xlib xlib;
+    xlib.library = ::dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+    if (xlib.library == nullptr) return std::nullopt;
+    xlib.open = reinterpret_cast<OpenFunction>(::dlsym(xlib.library, "XOpenDisplay"));
+    xlib.close = reinterpret_cast<CloseFunction>(::dlsym(xlib.library, "XCloseDisplay"));
+    if (xlib.open == nullptr || xlib.close == nullptr) {
+      ::dlclose(xlib.library);
+      return std::nullopt;
+    }
+    return xlib;
   }
-  ::dlclose(library);
-  return result;
+};
+
+/// Whether the local socket of `display` (":N", "unix:N") accepts connections; nullopt for a
+/// remote or TCP display, or a name that is not of that form.
+std::optional<bool> localSocketAccepts(const std::string& display) {
+  const std::size_t colon = display.rfind(':');
+  if (colon == std::string::npos) return false;
+  const std::string host = display.substr(0, colon);
+  if (!host.empty() && host != "unix") return std::nullopt;
+  const std::string rest = display.substr(colon + 1);
+  const std::string number = rest.substr(0, rest.find('.'));
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return false;
+  const std::string socketPath = "/tmp/.X11-unix/X" + number;
+  // Xlib tries the abstract socket first on Linux, then the file.
+  return unixSocketAccepts(std::string(1, '\0') + socketPath) || unixSocketAccepts(socketPath);
+}
+
+/// XOpenDisplay(display), retried every 50 ms for up to `patience` while the display's socket
+/// still accepts connections (a server resetting after its last client left drops newcomers).
+void* openWithRetries(const Xlib& xlib, const std::string& display,
+                      std::chrono::milliseconds patience) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  while (true) {
+    if (void* connection = xlib.open(display.c_str())) return connection;
+    if (std::chrono::steady_clock::now() >= deadline) return nullptr;
+    if (localSocketAccepts(display) == false) return nullptr;  // nothing listens: stale
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
 }
 
 }  // namespace
@@ -146,17 +177,57 @@ std::optional<bool> xlibOpens(const std::string& display) {
 bool hasReachableDisplay() {
   const auto display = environmentDisplay();
   if (!display) return false;
-  if (const auto opened = xlibOpens(*display)) return *opened;
-  const std::size_t colon = display->rfind(':');
-  if (colon == std::string::npos) return false;
-  const std::string host = display->substr(0, colon);
-  if (!host.empty() && host != "unix") return true;  // remote or TCP display: trust it
-  const std::string rest = display->substr(colon + 1);
-  const std::string number = rest.substr(0, rest.find('.'));
-  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return false;
-  const std::string socketPath = "/tmp/.X11-unix/X" + number;
-  // Xlib tries the abstract socket first on Linux, then the file.
-  return unixSocketAccepts(std::string(1, '\0') + socketPath) || unixSocketAccepts(socketPath);
+  if (const auto xlib = Xlib::load()) {
+    void* connection = openWithRetries(*xlib, *display, std::chrono::milliseconds(500));
+    if (connection != nullptr) xlib->close(connection);
+    ::dlclose(xlib->library);
+    return connection != nullptr;
+  }
+  return localSocketAccepts(*display).value_or(true);  // remote or TCP display: trust it
+}
+
+Expected<XConnection> XConnection::open(std::chrono::milliseconds patience) {
+  const auto display = environmentDisplay();
+  if (!display) return makeError(ErrorCode::WriteFailed, "render: DISPLAY is not set");
+  const auto xlib = Xlib::load();
+  if (!xlib) {
+    return makeError(ErrorCode::WriteFailed, "render: cannot load libX11 to open the display");
+  }
+  XConnection connection;
+  connection.library_ = xlib->library;
+  connection.display_ = openWithRetries(*xlib, *display, patience);
+  if (connection.display_ == nullptr) {
+    return makeError(ErrorCode::WriteFailed, "render: cannot open X display '" + *display + "'");
+  }
+  return connection;
+}
+
+XConnection::XConnection(XConnection&& other) noexcept
+    : library_(std::exchange(other.library_, nullptr)),
+      display_(std::exchange(other.display_, nullptr)) {}
+
+XConnection& XConnection::operator=(XConnection&& other) noexcept {
+  if (this != &other) {
+    close();
+    library_ = std::exchange(other.library_, nullptr);
+    display_ = std::exchange(other.display_, nullptr);
+  }
+  return *this;
+}
+
+XConnection::~XConnection() { close(); }
+
+void XConnection::close() noexcept {
+  if (library_ == nullptr) return;
+  if (display_ != nullptr) {
+    if (auto closeDisplay =
+            reinterpret_cast<Xlib::CloseFunction>(::dlsym(library_, "XCloseDisplay"))) {
+      closeDisplay(display_);
+    }
+  }
+  ::dlclose(library_);
+  library_ = nullptr;
+  display_ = nullptr;
 }
 
 Expected<VirtualDisplay> VirtualDisplay::ensure(const VirtualDisplayOptions& options) {
@@ -188,7 +259,8 @@ Expected<VirtualDisplay> VirtualDisplay::start(const VirtualDisplayOptions& opti
 
   std::vector<std::string> arguments = {program->string(), "-displayfd", std::to_string(fds[1]),
                                         "-screen",         "0",          options.screen,
-                                        "-nolisten",       "tcp"};
+                                        "-nolisten",       "tcp",
+                                        "-noreset"};
   std::vector<char*> argv;
   for (auto& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -27,12 +28,46 @@ struct VirtualDisplayOptions {
 /// socket and remote ones are trusted. False when DISPLAY is unset or empty.
 bool hasReachableDisplay();
 
+// === Connection
+
+/// \brief An open Xlib connection (a `Display*`) to the display DISPLAY names, closed on
+/// destruction.
+///
+/// Hand `handle()` to a VTK render window (`SetDisplayId`) before its first render so VTK never
+/// opens the display itself: VTK aborts the process when XOpenDisplay fails. An X server started
+/// without `-noreset` (xvfb-run's default) resets when its last client leaves and drops clients
+/// that connect meanwhile, so `open` retries while the display's socket accepts connections.
+/// Destroy every window using the handle before the connection.
+class XConnection {
+ public:
+  /// \brief Connects to DISPLAY, retrying for up to `patience` while the server is reachable.
+  /// \returns an error (ErrorCode::WriteFailed) naming the display when it cannot be opened.
+  static Expected<XConnection> open(
+      std::chrono::milliseconds patience = std::chrono::milliseconds(2000));
+
+  XConnection(const XConnection&) = delete;
+  XConnection& operator=(const XConnection&) = delete;
+  XConnection(XConnection&& other) noexcept;
+  XConnection& operator=(XConnection&& other) noexcept;
+  ~XConnection();
+
+  /// \brief The Xlib `Display*`, for `vtkRenderWindow::SetDisplayId`.
+  void* handle() const noexcept { return display_; }
+
+ private:
+  XConnection() = default;
+  void close() noexcept;
+
+  void* library_ = nullptr;  ///< libX11, loaded at run time
+  void* display_ = nullptr;
+};
+
 // === Virtual display
 
 /// \brief RAII owner of an X display for offscreen VTK rendering.
 ///
 /// `ensure()` keeps a reachable DISPLAY as it is; otherwise it starts `Xvfb -displayfd <fd>
-/// -screen 0 <screen> -nolisten tcp` as a child process, reads the display number it picked from
+/// -screen 0 <screen> -nolisten tcp -noreset` as a child process, reads the display number it picked from
 /// the pipe, and sets DISPLAY=":N" for this process. The destructor restores the previous DISPLAY
 /// and terminates and reaps the server (SIGTERM, then SIGKILL after a grace period).
 ///
