@@ -413,6 +413,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       progressTimer_->stop();
       progressBar_->hide();
       cancelButton_->hide();
+      viewport_->clearPendingStroke();  // its run failed or was cancelled: no result erases it
     }
   });
 
@@ -1517,6 +1518,7 @@ void MainWindow::updateActions() {
 
 void MainWindow::showError(const QString& message) {
   lastError_ = message;
+  if (viewport_ != nullptr) viewport_->clearPendingStroke();
   statusBar()->clearMessage();  // a temporary message would be drawn over the error
   errorLabel_->setText(QStringLiteral("⚠ ") + message);
   errorLabel_->setToolTip(message);

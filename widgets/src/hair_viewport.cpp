@@ -50,6 +50,11 @@ constexpr std::array<double, 3> kCutStroke{1.0, 0.25, 0.20};  // a cutting red
 constexpr std::array<double, 3> kOutline{0.08, 0.08, 0.10};
 constexpr std::array<double, 3> kPendingCircle{1.0, 0.55, 0.90};  // a paler ponytail magenta
 
+/// `rgb` halfway to white: a stroke waiting for its result.
+std::array<double, 3> paler(const std::array<double, 3>& rgb) {
+  return {0.5 + 0.5 * rgb[0], 0.5 + 0.5 * rgb[1], 0.5 + 0.5 * rgb[2]};
+}
+
 Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 std::array<double, 3> strokeColour(Tool tool, const HairSceneStyle& style) {
@@ -242,6 +247,26 @@ struct HairViewport::Impl {
   std::optional<Stroke> circle;         ///< a ponytail's circle, waiting for the tail
   StrokeOverlay strokeOverlay;
   StrokeOverlay circleOverlay;
+  /// A finished stroke stays on screen, paler, until the result it asked for is shown: the
+  /// frame that would erase it at once costs as much as the frame showing the result.
+  bool pending = false;
+
+  /// Keeps the released stroke (and a ponytail's circle) drawn, paler, and draws just that.
+  void holdPending() {
+    strokeOverlay.setColour(paler(strokeColour(tool, HairSceneStyle{})));
+    pending = true;
+    renderSketch();
+  }
+
+  /// Hides the pending stroke (not a stroke being drawn or a circle waiting for its tail);
+  /// true when there was one, so the caller renders.
+  bool dropPending() {
+    if (!pending) return false;
+    pending = false;
+    if (!drawing) strokeOverlay.hide();
+    if (!circle) circleOverlay.hide();
+    return true;
+  }
 
   std::vector<std::int32_t> selection;  ///< selected wisps, sorted
 
@@ -434,6 +459,7 @@ void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
                               const HairstyleDocument& document) {
   try {
     auto& impl = *impl_;
+    impl.dropPending();
     impl.result = std::move(result);
     impl.sampling = document.field.sampling;
     if (!impl.result) {
@@ -500,7 +526,8 @@ Tool HairViewport::tool() const { return impl_->tool; }
 
 void HairViewport::cancelSketch() {
   auto& impl = *impl_;
-  const bool had = impl.sketching();
+  const bool had = impl.sketching() || impl.pending;
+  impl.pending = false;
   impl.drawing = false;
   impl.points.clear();
   impl.circle.reset();
@@ -512,6 +539,12 @@ void HairViewport::cancelSketch() {
 }
 
 bool HairViewport::sketching() const { return impl_->sketching(); }
+
+void HairViewport::clearPendingStroke() {
+  if (impl_->dropPending()) renderNow();
+}
+
+bool HairViewport::strokePending() const { return impl_->pending; }
 
 bool HairViewport::ponytailPending() const { return impl_->circle.has_value(); }
 
@@ -715,6 +748,7 @@ void HairViewport::mousePressEvent(QMouseEvent* event) {
       case Tool::CurlEdit:
       case Tool::Regenerate: {
         impl.drawing = true;
+        impl.pending = false;  // the overlay now draws the new stroke
         impl.points = {px};
         impl.strokeOverlay.setColour(strokeColour(impl.tool, HairSceneStyle{}));
         impl.strokeOverlay.show(impl.toDisplay(impl.points), impl.tool == Tool::Lasso);
@@ -838,7 +872,6 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
     const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
     if (impl.points.empty() || impl.points.back() != px) impl.points.push_back(px);
     impl.drawing = false;
-    impl.strokeOverlay.hide();
     Stroke stroke{camera(), std::move(impl.points)};
     impl.points.clear();
 
@@ -846,6 +879,7 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
     const bool isLasso = impl.tool == Tool::Lasso;
     const std::size_t needed = isCircle || isLasso ? 3 : 2;
     if (stroke.points.size() < needed) {
+      impl.strokeOverlay.hide();
       renderNow();
       emit statusMessage(isCircle  ? QStringLiteral("Circle ignored: draw at least three points")
                          : isLasso ? QStringLiteral("Lasso ignored: draw around the wisps")
@@ -854,27 +888,30 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
     }
     if (isLasso) {
       const auto inside = impl.wispsInside(stroke.points, stroke.camera);
+      impl.strokeOverlay.hide();
       renderNow();
       setSelection(
           combined(impl.selection, inside, combineFor(event->modifiers(), Combine::Remove)));
       emit statusMessage(QStringLiteral("%1 wisps selected").arg(impl.selection.size()));
       return;
     }
-    if (impl.tool == Tool::Cut || impl.tool == Tool::CurlEdit) {
-      renderNow();
-      emit editStrokeDrawn(impl.tool == Tool::Cut ? EditType::Cut : EditType::Curl, stroke);
-      return;
-    }
-    if (impl.tool == Tool::Regenerate) {
-      renderNow();
-      emit regenerateStrokeDrawn(stroke);
-      return;
-    }
     if (isCircle) {
+      impl.strokeOverlay.hide();
       impl.circleOverlay.show(impl.toDisplay(stroke.points), true);
       impl.circle = std::move(stroke);
       renderNow();
       emit statusMessage(QStringLiteral("Ponytail: now draw the tail from the scalp"));
+      return;
+    }
+    // The stroke stays drawn until its result is shown (showResult) or refused
+    // (clearPendingStroke); meanwhile the work runs and no frame is spent erasing it.
+    impl.holdPending();
+    if (impl.tool == Tool::Cut || impl.tool == Tool::CurlEdit) {
+      emit editStrokeDrawn(impl.tool == Tool::Cut ? EditType::Cut : EditType::Curl, stroke);
+      return;
+    }
+    if (impl.tool == Tool::Regenerate) {
+      emit regenerateStrokeDrawn(stroke);
       return;
     }
     std::optional<Stroke> circle;
@@ -883,9 +920,7 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
       type = CurveType::Ponytail;
       circle = std::move(impl.circle);
       impl.circle.reset();
-      impl.circleOverlay.hide();
     }
-    renderNow();
     // Last, with the viewport's state settled: the receiver may show a new result at once.
     emit strokeDrawn(type, stroke, circle);
   } catch (const std::exception& error) {

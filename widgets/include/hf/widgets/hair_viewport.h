@@ -83,6 +83,12 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   Tool tool() const;
   /// \brief Drops the stroke being drawn and a ponytail's pending circle, if any.
   void cancelSketch();
+  /// \brief Erases a finished stroke still shown while its result is computed (a stroke stays
+  /// on screen, paler, from its release until `showResult` or this); call it when the stroke
+  /// was refused or its run failed or was cancelled.
+  void clearPendingStroke();
+  /// \brief Whether a finished stroke is still shown, waiting for its result.
+  bool strokePending() const;
   /// \brief Whether a sketch is under way: a stroke being drawn, or a ponytail circle waiting
   /// for its tail. The camera does not move meanwhile.
   bool sketching() const;
