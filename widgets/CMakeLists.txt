@@ -12,12 +12,14 @@ add_library(hf_widgets STATIC
   src/parameters_panel.cpp
   src/statistics_panel.cpp
   src/edits_panel.cpp
+  src/wisps_panel.cpp
   include/hf/widgets/hair_viewport.h
   include/hf/widgets/layers_panel.h
   include/hf/widgets/curves_panel.h
   include/hf/widgets/parameters_panel.h
   include/hf/widgets/statistics_panel.h
   include/hf/widgets/edits_panel.h
+  include/hf/widgets/wisps_panel.h
 )
 add_library(hf::widgets ALIAS hf_widgets)
 target_include_directories(hf_widgets PUBLIC

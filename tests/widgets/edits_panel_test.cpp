@@ -18,21 +18,11 @@
 #include <vector>
 
 #include "hf/widgets/virtual_display.h"
+#include "qt_fixture.h"
 
 namespace {
 
 using hf::widgets::EditsPanel;
-
-/// The process's QApplication, made on first use exactly as the viewport tests make it.
-QApplication& application() {
-  if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance())) return *app;
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  static int argc = 1;
-  static char name[] = "hf_widgets_tests";
-  static char* argv[] = {name, nullptr};
-  static auto* app = new QApplication(argc, argv);
-  return *app;
-}
 
 std::vector<hf::WispEdit> sampleEdits() {
   std::vector<hf::WispEdit> edits(3);
@@ -52,17 +42,8 @@ std::vector<hf::EditReport> sampleReports() {
   return {{true, ""}, {false, "edits[1]: wisp 5 does not exist"}, {false, ""}};
 }
 
-class EditsPanelTest : public ::testing::Test {
+class EditsPanelTest : public hf::test::PanelTest<EditsPanel, 480, 320> {
  protected:
-  void SetUp() override {
-    if (!hf::widgets::hasReachableDisplay()) GTEST_SKIP() << "no X display";
-    application();
-    panel_ = std::make_unique<EditsPanel>();
-    panel_->resize(480, 320);
-    panel_->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(panel_.get()));
-  }
-
   QTreeWidget* tree() const { return panel_->findChild<QTreeWidget*>("edits.list"); }
   QPushButton* button(const char* name) const { return panel_->findChild<QPushButton*>(name); }
 
@@ -75,7 +56,6 @@ class EditsPanelTest : public ::testing::Test {
                       QPoint(x, rect.center().y()));
   }
 
-  std::unique_ptr<EditsPanel> panel_;
 };
 
 }  // namespace

@@ -45,6 +45,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/strands/edits.h"
 #include "hf/widgets/virtual_display.h"
+#include "qt_fixture.h"
 #include "support/builders.h"
 #include "widgets/tiny_result.h"
 
@@ -79,18 +80,6 @@ vtkLegendBoxActor* stopLegend(vtkRenderer* renderer) {
     if (auto* legend = vtkLegendBoxActor::SafeDownCast(prop)) return legend;
   }
   return nullptr;
-}
-
-/// The process's QApplication, made on first use with VTK's surface format set beforehand.
-/// Never destroyed: tearing Qt down in static destruction, after VTK, gains nothing.
-QApplication& application() {
-  if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance())) return *app;
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  static int argc = 1;
-  static char name[] = "hf_widgets_tests";
-  static char* argv[] = {name, nullptr};
-  static auto* app = new QApplication(argc, argv);
-  return *app;
 }
 
 /// A small pipeline run (20 wisps of 5 strands from one falling curve), shared by the tests.
@@ -137,7 +126,7 @@ class HairViewport : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!hf::widgets::hasReachableDisplay()) GTEST_SKIP() << "no X display";
-    application();
+    hf::test::application();
     const Fixture& fixture = pipelineFixture();
     ASSERT_NE(fixture.result, nullptr) << "the pipeline failed on the test document";
     result_ = fixture.result;
@@ -259,9 +248,36 @@ TEST_F(HairViewport, StrokeIsDrawnOverTheSceneWhileTheButtonIsHeld) {
   EXPECT_NEAR(colour.greenF(), yellow[1], 0.1);
   EXPECT_NEAR(colour.blueF(), yellow[2], 0.1);
   QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(100, 0));
+  // Released, it waits for its result, paler: halfway to white.
+  EXPECT_TRUE(viewport_->strokePending());
+  const QColor waiting = viewport_->grabFrame().pixelColor(start.x() + 50, start.y());
+  EXPECT_NEAR(waiting.redF(), 0.5 + 0.5 * yellow[0], 0.1);
+  EXPECT_NEAR(waiting.greenF(), 0.5 + 0.5 * yellow[1], 0.1);
+  EXPECT_NEAR(waiting.blueF(), 0.5 + 0.5 * yellow[2], 0.1);
+  // Refused (or its run failed): erased.
+  viewport_->clearPendingStroke();
+  EXPECT_FALSE(viewport_->strokePending());
   const QColor after = viewport_->grabFrame().pixelColor(start.x() + 50, start.y());
-  EXPECT_GT(std::abs(after.blueF() - colour.blueF()) + std::abs(after.redF() - colour.redF()),
-            0.1);  // the stroke is gone once emitted
+  EXPECT_GT(std::abs(after.blueF() - waiting.blueF()) + std::abs(after.redF() - waiting.redF()),
+            0.1);
+}
+
+TEST_F(HairViewport, APendingStrokeIsErasedByTheNextResult) {
+  viewport_->setTool(Tool::Straight);
+  const QPoint start = scalpPixel();
+  drag({start, start + QPoint(-10, 20), start + QPoint(-20, 40)});
+  EXPECT_TRUE(viewport_->strokePending());
+  viewport_->showResult(result_, pipelineFixture().document);
+  EXPECT_FALSE(viewport_->strokePending());
+  // A stroke being drawn is not a pending one: a result arriving meanwhile leaves it.
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, start);
+  QTest::mouseMove(viewport_.get(), start + QPoint(0, 30));
+  viewport_->showResult(result_, pipelineFixture().document);
+  EXPECT_TRUE(viewport_->sketching());
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(0, 40));
+  EXPECT_TRUE(viewport_->strokePending());
+  viewport_->cancelSketch();
+  EXPECT_FALSE(viewport_->strokePending());
 }
 
 TEST_F(HairViewport, ClickWithoutDraggingIsIgnored) {

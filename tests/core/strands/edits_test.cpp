@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include "hf/constraints/curve_geometry.h"
@@ -199,6 +200,106 @@ TEST(Edits, PipelineCurlDragAndRegenerate) {
   ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
   expectOnlyTheseWispsChanged(style.base, *r, {0, 1});
   expectNothingInside(*r);
+}
+
+/// The helix a curled straight strand winds around (§2.1.3, equation (4)).
+struct Helix {
+  double radius = 0.0;  ///< metres: A
+  double turns = 0.0;   ///< full turns from the root to the end: P times the strand's length
+};
+
+/// Measures the helix of `curled` about `straight`, without knowing the node frames: the node
+/// offsets, in the plane across the strand, lie on a circle (Kåsa's least-squares fit of
+/// x² + y² = 2ax + 2by + c gives its centre and radius), and the unwrapped angle about that
+/// centre counts the turns.
+Helix measureHelix(const std::vector<Eigen::Vector3d>& straight,
+                   const std::vector<Eigen::Vector3d>& curled) {
+  const Eigen::Vector3d axis = (straight.back() - straight.front()).normalized();
+  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+  std::vector<Eigen::Vector2d> offsets;
+  for (std::size_t k = 0; k < straight.size(); ++k) {
+    const Eigen::Vector3d d = curled[k] - straight[k];
+    offsets.emplace_back(d.dot(u), d.dot(v));
+  }
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(offsets.size()), 3);
+  Eigen::VectorXd r(M.rows());
+  for (Eigen::Index k = 0; k < M.rows(); ++k) {
+    const Eigen::Vector2d& q = offsets[static_cast<std::size_t>(k)];
+    M.row(k) << 2.0 * q.x(), 2.0 * q.y(), 1.0;
+    r(k) = q.squaredNorm();
+  }
+  const Eigen::Vector3d abc = M.colPivHouseholderQr().solve(r);
+  const Eigen::Vector2d centre = abc.head<2>();
+  Helix helix;
+  helix.radius = std::sqrt(abc.z() + centre.squaredNorm());
+  double angle = 0.0;
+  for (std::size_t k = 1; k < offsets.size(); ++k) {
+    const Eigen::Vector2d a = offsets[k - 1] - centre, b = offsets[k] - centre;
+    // Each step turns by less than half a turn, so atan2's (-π, π] unwraps it.
+    angle += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  }
+  helix.turns = std::abs(angle) / (2.0 * M_PI);
+  return helix;
+}
+
+TEST(Edits, CurlEditGivesTheStrokesPeriodAndAmplitude) {
+  // A straight master of 100 nodes hanging 0.297 m beside a sphere head, clear of it so no node
+  // is pushed out, seen from the front.
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.15));
+  EditContext context;
+  context.samples = &samples;
+  context.upTarget = Eigen::Vector3d(0.0, 0.25, 0.0);
+  std::vector<Eigen::Vector3d> straight;
+  for (int k = 0; k < 100; ++k) straight.emplace_back(0.3, 0.3 - 0.003 * k, 0.0);
+  const double length = 0.003 * 99;
+  StrandSet masters;
+  masters.add(straight, 0, true, StopReason::MaxNodes);
+  const Eigen::Vector3d middle = 0.5 * (straight.front() + straight.back());
+  Camera camera;
+  camera.position = middle + Eigen::Vector3d(0.0, 0.0, 0.6);
+  camera.focalPoint = middle;
+
+  constexpr double kStrokeTolerance = 0.05;  // relative: smoothing the stroke costs A about 2 %
+  constexpr double kFitTolerance = 0.01;    // relative: the curl uses the fitted A and P as is
+  struct Wave {
+    double wavelength;  ///< metres on the strand's plane
+    double amplitude;   ///< metres
+  };
+  for (const Wave wave : {Wave{0.04, 0.005}, Wave{0.025, 0.003}}) {
+    SCOPED_TRACE(testing::Message() << "wavelength " << wave.wavelength << " m");
+    // Four waves drawn down the strand's plane (the depth the edit unprojects the stroke to),
+    // sampled every millimetre and projected to pixels.
+    Stroke stroke{camera, {}};
+    const double drawn = 4.0 * wave.wavelength;
+    for (int i = 0; i <= 1000 * drawn; ++i) {
+      const double s = 0.001 * i;
+      const double across = wave.amplitude * std::sin(2.0 * M_PI * s / wave.wavelength);
+      const Eigen::Vector3d p = middle + Eigen::Vector3d(across, 0.5 * drawn - s, 0.0);
+      stroke.points.push_back(projectToPixel(camera, p));
+    }
+    WispEdit curl;
+    curl.type = EditType::Curl;
+    curl.wisps = {0};
+    curl.stroke = stroke;
+    const EditResult result = applyEdits(masters, {curl}, context);
+    ASSERT_TRUE(result.reports.at(0).applied) << result.reports[0].message;
+    EXPECT_TRUE(result.touched.at(0));
+    const std::vector<Eigen::Vector3d> curled(result.masters.begin(0),
+                                              result.masters.begin(0) + result.masters.size(0));
+    ASSERT_EQ(curled.size(), straight.size());
+    EXPECT_EQ(curled.front(), straight.front()) << "the root stays where it was";
+
+    const Helix helix = measureHelix(straight, curled);
+    const double frequency = helix.turns / length;  // P, 1/m
+    EXPECT_NEAR(helix.radius, wave.amplitude, kStrokeTolerance * wave.amplitude);
+    EXPECT_NEAR(frequency, 1.0 / wave.wavelength, kStrokeTolerance / wave.wavelength);
+    // And exactly what the edit fitted to the stroke (as it unprojects and resamples it).
+    const auto wavy = resampleCurve(unprojectAtDepth(stroke, middle), 0.001, 1);
+    const auto fit = fitCurl(wavy, 0.004).value();
+    EXPECT_NEAR(helix.radius, fit.curl.amplitude, kFitTolerance * fit.curl.amplitude);
+    EXPECT_NEAR(frequency, fit.curl.frequency, kFitTolerance * fit.curl.frequency);
+  }
 }
 
 TEST(Edits, EditsThatCannotApplyLeaveTheHairstyleAsItWas) {
