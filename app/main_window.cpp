@@ -45,6 +45,7 @@
 #include "hf/io/strand_export.h"
 #include "hf/widgets/curves_panel.h"
 #include "hf/widgets/edits_panel.h"
+#include "hf/widgets/wisps_panel.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
 #include "hf/widgets/parameters_panel.h"
@@ -466,6 +467,7 @@ void MainWindow::createDocks() {
   inspectorPanel_ = new widgets::InspectorPanel;
   statisticsPanel_ = new widgets::StatisticsPanel;
   editsPanel_ = new widgets::EditsPanel;
+  wispsPanel_ = new widgets::WispsPanel;
   layersDock_ = dock(tr("Layers"), "layersDock", layersPanel_, Qt::LeftDockWidgetArea, true);
   curvesDock_ = dock(tr("Curves"), "curvesDock", curvesPanel_, Qt::LeftDockWidgetArea, false);
   parametersDock_ =
@@ -475,10 +477,12 @@ void MainWindow::createDocks() {
   inspectorDock_ =
       dock(tr("Inspector"), "inspectorDock", inspectorPanel_, Qt::RightDockWidgetArea, true);
   editsDock_ = dock(tr("Edits"), "editsDock", editsPanel_, Qt::RightDockWidgetArea, false);
+  wispsDock_ = dock(tr("Wisps"), "wispsDock", wispsPanel_, Qt::RightDockWidgetArea, false);
   splitDockWidget(layersDock_, curvesDock_, Qt::Vertical);
   splitDockWidget(parametersDock_, statisticsDock_, Qt::Vertical);
   tabifyDockWidget(statisticsDock_, inspectorDock_);
   tabifyDockWidget(inspectorDock_, editsDock_);
+  tabifyDockWidget(editsDock_, wispsDock_);
   statisticsDock_->raise();
 }
 
@@ -703,7 +707,8 @@ void MainWindow::createMenus() {
   viewMenu_->addSeparator();
   QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
   for (QDockWidget* dock :
-       {layersDock_, curvesDock_, parametersDock_, inspectorDock_, statisticsDock_, editsDock_}) {
+       {layersDock_, curvesDock_, parametersDock_, inspectorDock_, statisticsDock_, editsDock_,
+        wispsDock_}) {
     panels->addAction(dock->toggleViewAction());
   }
   panels->addSeparator();
@@ -883,7 +888,25 @@ void MainWindow::connectPanels() {
 
   // Wisp edits (§2.2): the selection is view state; the edit list is changed by commands.
   connect(viewport_, &widgets::HairViewport::selectionChanged, this,
-          [this](const std::vector<std::int32_t>& wisps) { editsPanel_->setSelection(wisps); });
+          [this](const std::vector<std::int32_t>& wisps) {
+            editsPanel_->setSelection(wisps);
+            wispsPanel_->setSelection(wisps);
+          });
+  connect(wispsPanel_, &widgets::WispsPanel::selectionRequested, this,
+          [this](const std::vector<std::int32_t>& wisps) {
+            try {
+              viewport_->setSelection(wisps);
+            } catch (const std::exception& e) {
+              showError(tr("Select wisps: %1").arg(QString::fromUtf8(e.what())));
+            }
+          });
+  connect(wispsPanel_, &widgets::WispsPanel::wispActivated, this, [this](std::int32_t wisp) {
+    if (auto framed = viewport_->scene().frameWisp(wisp); !framed) {
+      showError(QString::fromStdString(framed.error().message));
+      return;
+    }
+    viewport_->renderNow();
+  });
   connect(viewport_, &widgets::HairViewport::editStrokeDrawn, this,
           &MainWindow::onEditStrokeDrawn);
   connect(viewport_, &widgets::HairViewport::regenerateStrokeDrawn, this,
@@ -1271,6 +1294,8 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
     }
     refreshCurvesPanel();
     refreshEditsPanel();
+    wispsPanel_->setWisps(*lastResult_);
+    wispsPanel_->setSelection(viewport_->selection());
     const int curves = lastResult_->curves ? static_cast<int>(lastResult_->curves->size()) : 0;
     for (int i = 0; i < curves; ++i) {
       if (curvesPanel_->curveHidden(i)) viewport_->setCurveHidden(i, true);

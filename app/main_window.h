@@ -25,6 +25,7 @@ class QUndoStack;
 namespace hf::widgets {
 class CurvesPanel;
 class EditsPanel;
+class WispsPanel;
 class HairViewport;
 class InspectorPanel;
 class LayersPanel;
@@ -109,6 +110,7 @@ class MainWindow : public QMainWindow {
   widgets::StatisticsPanel* statisticsPanel() const noexcept { return statisticsPanel_; }
   widgets::InspectorPanel* inspectorPanel() const noexcept { return inspectorPanel_; }
   widgets::EditsPanel* editsPanel() const noexcept { return editsPanel_; }
+  widgets::WispsPanel* wispsPanel() const noexcept { return wispsPanel_; }
 
  protected:
   /// \brief Asks about unsaved changes, then saves the geometry and dock layout.
@@ -192,12 +194,14 @@ class MainWindow : public QMainWindow {
   widgets::StatisticsPanel* statisticsPanel_ = nullptr;
   widgets::InspectorPanel* inspectorPanel_ = nullptr;
   widgets::EditsPanel* editsPanel_ = nullptr;
+  widgets::WispsPanel* wispsPanel_ = nullptr;
   QDockWidget* layersDock_ = nullptr;
   QDockWidget* curvesDock_ = nullptr;
   QDockWidget* parametersDock_ = nullptr;
   QDockWidget* inspectorDock_ = nullptr;
   QDockWidget* statisticsDock_ = nullptr;
   QDockWidget* editsDock_ = nullptr;
+  QDockWidget* wispsDock_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   PipelineRunner* runner_ = nullptr;
 

@@ -9,6 +9,8 @@
 
 #include "support/scalp_pixel.h"
 #include "main_window.h"
+#include "hf/widgets/edits_panel.h"
+#include "hf/widgets/wisps_panel.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -18,8 +20,10 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QHeaderView>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
@@ -32,6 +36,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTreeWidget>
 #include <QTimer>
 #include <QUndoStack>
 #include <algorithm>
@@ -112,8 +117,12 @@ class MainWindowTest : public QObject {
   void curlEditStrokeCurlsTheSelection();
   void regenerateStrokeRegrowsTheSelection();
   void cutThatCrossesNothingIsReportedAndNotKept();
+  void wispsListSelectsAndFollowsTheView();
+  void editsPanelEnableAndRemoveUpdateTheHair();
 
  private:
+  /// Clicks column `column` of the row shown at position `row` of the tree named `name`.
+  void clickRow(const char* name, int row, int column, Qt::KeyboardModifiers modifiers = {});
   /// Waits until the runner is idle; false on timeout.
   bool settle(QSignalSpy& finished);
   /// Presses at the first point, moves through the rest and releases at the last.
@@ -949,6 +958,87 @@ void MainWindowTest::cutThatCrossesNothingIsReportedAndNotKept() {
            qPrintable(window_->statusBar()->currentMessage()));
   QVERIFY(masterNodes(*master) == before);
   QCOMPARE(window_->editsPanel()->editCount(), 0);
+}
+
+void MainWindowTest::clickRow(const char* name, int row, int column,
+                              Qt::KeyboardModifiers modifiers) {
+  auto* list = window_->findChild<QTreeWidget*>(name);
+  QVERIFY(list != nullptr);
+  QTreeWidgetItem* item = list->topLevelItem(row);
+  QVERIFY(item != nullptr);
+  list->scrollToItem(item);
+  const QRect rect = list->visualItemRect(item);
+  const int x = list->header()->sectionViewportPosition(column) + 4;
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, modifiers, QPoint(x, rect.center().y()));
+}
+
+void MainWindowTest::wispsListSelectsAndFollowsTheView() {
+  auto* panel = window_->wispsPanel();
+  QCOMPARE(panel->wispCount(), kWisps);
+  window_->findChild<QDockWidget*>("wispsDock")->raise();
+  QTest::qWait(20);
+  // A click selects the row's wisp in the view; Ctrl+click adds one, and again removes it.
+  const std::int32_t first = panel->wispAt(2);
+  const std::int32_t second = panel->wispAt(5);
+  clickRow("wisps.list", 2, 0);
+  QCOMPARE(window_->viewport()->selection(), std::vector<std::int32_t>{first});
+  QCOMPARE(window_->editsPanel()->selectionText(), QStringLiteral("1 wisp: %1").arg(first));
+  clickRow("wisps.list", 5, 0, Qt::ControlModifier);
+  std::vector<std::int32_t> both{first, second};
+  std::sort(both.begin(), both.end());
+  QCOMPARE(window_->viewport()->selection(), both);
+  clickRow("wisps.list", 5, 0, Qt::ControlModifier);
+  QCOMPARE(window_->viewport()->selection(), std::vector<std::int32_t>{first});
+  // A selection made in the view shows in the list.
+  window_->viewport()->setSelection({3, 7});
+  QCOMPARE(panel->selectedWisps(), (std::vector<std::int32_t>{3, 7}));
+  // The list keeps up with new results.
+  QCOMPARE(panel->wispText(first, hf::widgets::WispsPanel::Column::Nodes).toULongLong(),
+           static_cast<qulonglong>(window_->lastResult()->masters->size(
+               static_cast<std::size_t>(first))));
+}
+
+void MainWindowTest::editsPanelEnableAndRemoveUpdateTheHair() {
+  const auto wisp = pickWisp();
+  QVERIFY2(wisp, "the Pick click selected no single wisp");
+  const auto w = static_cast<std::size_t>(*wisp);
+  const auto nodes = masterNodes(w);
+  const QPoint mid = pixelOf(nodes[nodes.size() / 2]);
+  QVERIFY2(drawEdit(Qt::Key_X, Tool::Cut, {line(mid - QPoint(40, 0), QPoint(5, 0), 17)}),
+           qPrintable(window_->lastError()));
+  const std::size_t cut = window_->lastResult()->masters->size(w);
+  QVERIFY(cut < nodes.size());
+  window_->findChild<QDockWidget*>("editsDock")->raise();
+  QTest::qWait(20);
+
+  // Unchecking the enabled box replays without the cut; checking it cuts again.
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  clickRow("edits.list", 0, 3);
+  QVERIFY(settleAll(finished));
+  QVERIFY(!window_->document().edits.front().enabled);
+  QVERIFY(!window_->editsPanel()->editEnabled(0));
+  QCOMPARE(window_->lastResult()->masters->size(w), nodes.size());
+  finished.clear();
+  clickRow("edits.list", 0, 3);
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.front().enabled);
+  QCOMPARE(window_->lastResult()->masters->size(w), cut);
+
+  // Remove drops the edit and the hair grows back; undo restores it.
+  clickRow("edits.list", 0, 1);
+  auto* remove = window_->editsPanel()->findChild<QPushButton*>("edits.remove");
+  QVERIFY(remove != nullptr && remove->isEnabled());
+  finished.clear();
+  QTest::mouseClick(remove, Qt::LeftButton);
+  QVERIFY(settleAll(finished));
+  QVERIFY(window_->document().edits.empty());
+  QCOMPARE(window_->editsPanel()->editCount(), 0);
+  QCOMPARE(window_->lastResult()->masters->size(w), nodes.size());
+  finished.clear();
+  window_->undoStack()->undo();
+  QVERIFY(settleAll(finished));
+  QCOMPARE(window_->document().edits.size(), std::size_t{1});
+  QCOMPARE(window_->lastResult()->masters->size(w), cut);
 }
 
 int main(int argc, char** argv) {

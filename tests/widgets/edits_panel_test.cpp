@@ -114,13 +114,36 @@ TEST_F(EditsPanelTest, TheEnabledBoxEmitsItsRowAndState) {
   panel_->setEdits(sampleEdits(), sampleReports());
   QTreeWidgetItem* item = tree()->topLevelItem(0);
   item->setCheckState(3, Qt::Unchecked);  // as a click on the box does
+  EXPECT_EQ(toggled.count(), 0);          // queued
+  QCoreApplication::processEvents();
   ASSERT_EQ(toggled.count(), 1);
   EXPECT_EQ(toggled[0][0].toInt(), 0);
   EXPECT_FALSE(toggled[0][1].toBool());
   tree()->topLevelItem(2)->setCheckState(3, Qt::Checked);
+  QCoreApplication::processEvents();
   ASSERT_EQ(toggled.count(), 2);
   EXPECT_EQ(toggled[1][0].toInt(), 2);
   EXPECT_TRUE(toggled[1][1].toBool());
+}
+
+// The application answers a toggle by refilling the list; a click on the box must survive it.
+TEST_F(EditsPanelTest, AReceiverMayRefillTheListWhenTheBoxIsClicked) {
+  auto edits = sampleEdits();
+  panel_->setEdits(edits, sampleReports());
+  int toggles = 0;
+  QObject::connect(panel_.get(), &EditsPanel::editEnabledToggled, [&](int index, bool enabled) {
+    ++toggles;
+    edits[static_cast<std::size_t>(index)].enabled = enabled;
+    panel_->setEdits(edits, sampleReports());
+  });
+  clickCell(0, 3);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(toggles, 1);
+  EXPECT_FALSE(panel_->editEnabled(0));
+  clickCell(0, 3);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(toggles, 2);
+  EXPECT_TRUE(panel_->editEnabled(0));
 }
 
 TEST_F(EditsPanelTest, ClickingARowSelectsItAndButtonsActOnIt) {

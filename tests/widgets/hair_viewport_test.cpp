@@ -1117,3 +1117,33 @@ TEST(HairScene, ResetCameraKeepsTheDirectionAndFramesTheHair) {
   scene.resetCamera();
   EXPECT_NEAR((toVector(camera->GetPosition()) - framedPosition).norm(), 0.0, 1e-9);
 }
+
+TEST(HairScene, FrameWispLooksAtItsMasterFromTheSameDirection) {
+  hf::widgets::HairScene scene;
+  const hf::PipelineResult result = hf::test::tinyResult();
+  scene.setResult(result);
+  ASSERT_TRUE(scene.setView("front").has_value());
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  const Eigen::Vector3d direction =
+      (toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition())).normalized();
+  const double wholeDistance = camera->GetDistance();
+  const hf::StrandSet& masters = *result.masters;
+  const std::size_t last = masters.strandCount() - 1;
+  ASSERT_TRUE(scene.frameWisp(masters.wisp[last]).has_value());
+  const Eigen::Vector3d after =
+      (toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition())).normalized();
+  EXPECT_NEAR((after - direction).norm(), 0.0, 1e-9);
+  // The focal point lies on the line of sight through the master's middle region.
+  Eigen::Vector3d lo = masters.begin(last)[0], hi = lo;
+  for (std::size_t k = 0; k < masters.size(last); ++k) {
+    lo = lo.cwiseMin(masters.begin(last)[k]);
+    hi = hi.cwiseMax(masters.begin(last)[k]);
+  }
+  const Eigen::Vector3d offset = toVector(camera->GetFocalPoint()) - 0.5 * (lo + hi);
+  EXPECT_LT((offset - offset.dot(after) * after).norm(), 0.5 * (hi - lo).norm() + 1e-9);
+  EXPECT_LE(camera->GetDistance(), wholeDistance + 1e-9);
+
+  const auto missing = scene.frameWisp(100000);
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().message, "frame: there is no wisp 100000 in the shown result");
+}

@@ -230,8 +230,12 @@ void EditsPanel::keyPressEvent(QKeyEvent* event) {
 
 void EditsPanel::onItemChanged(QTreeWidgetItem* item, int column) {
   if (filling_ || column != kColumnEnabled) return;
-  emit editEnabledToggled(tree_->indexOfTopLevelItem(item),
-                          item->checkState(kColumnEnabled) == Qt::Checked);
+  // Queued: the receiver refills the list (setEdits), which must not delete the item while the
+  // view is still handling the click on its box.
+  const int row = tree_->indexOfTopLevelItem(item);
+  const bool enabled = item->checkState(kColumnEnabled) == Qt::Checked;
+  QMetaObject::invokeMethod(
+      this, [this, row, enabled] { emit editEnabledToggled(row, enabled); }, Qt::QueuedConnection);
 }
 
 void EditsPanel::onCurrentChanged() {

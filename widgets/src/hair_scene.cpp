@@ -30,6 +30,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -53,6 +54,7 @@ constexpr double kHighlightThickening = 1.8;     // highlighted curve radius / n
 constexpr double kHighlightLift = 0.45;          // highlighted colour: this far towards white
 constexpr double kHighlightGhostOpacity = 0.9;   // highlighted curve seen through the hair
 constexpr double kSelectedGhostOpacity = 0.55;  // selected masters seen through the hair
+constexpr double kWispFrameRadius = 0.06;       // metres framed around a wisp at least
 constexpr int kParameterTableSize = 256;
 constexpr double kGoldenAngleTurns = 0.38196601125010515;  // 1 - 1/phi of a turn
 
@@ -456,6 +458,18 @@ std::optional<ViewAxes> viewAxes(const std::string& view) {
 
 Eigen::Vector3d toVector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
+/// The camera's unit view direction and its view up made perpendicular to it, as VTK itself
+/// does when rendering.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> viewAxesOf(vtkCamera* camera) {
+  Eigen::Vector3d d = toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition());
+  if (!(d.norm() > 0.0)) d = -Eigen::Vector3d::UnitZ();
+  d.normalize();
+  Eigen::Vector3d up = toVector(camera->GetViewUp());
+  up -= up.dot(d) * d;
+  if (!(up.norm() > 1e-9)) up = d.unitOrthogonal();
+  return {d, up.normalized()};
+}
+
 }  // namespace
 
 // === Palettes
@@ -723,19 +737,25 @@ struct HairScene::Impl {
 
   /// Points the camera along `d` with view up `up` and frames every frame point.
   void frame(const Eigen::Vector3d& d, const Eigen::Vector3d& up) {
+    frame(d, up, framePoints, bounds);
+  }
+
+  /// Points the camera along `d` with view up `up` and frames `points` (within `box`).
+  void frame(const Eigen::Vector3d& d, const Eigen::Vector3d& up,
+             const std::vector<Eigen::Vector3d>& points, const Box3& box) {
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->ParallelProjectionOff();
     const Eigen::Vector3d right = d.cross(up);
 
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     double distance = 1.0;
-    if (!framePoints.empty()) {
+    if (!points.empty()) {
       // Centre the view on the middle of the projected extent, then back off until every frame
       // point p satisfies |x| <= (D - z) tan(θ/2) aspect and |y| <= (D - z) tan(θ/2), where
       // (x, y, z) are p's right, up and towards-camera offsets from the target.
-      const Eigen::Vector3d c = bounds.center();
+      const Eigen::Vector3d c = box.center();
       double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
-      for (const auto& p : framePoints) {
+      for (const auto& p : points) {
         const Eigen::Vector3d rel = p - c;
         xMin = std::min(xMin, rel.dot(right));
         xMax = std::max(xMax, rel.dot(right));
@@ -751,7 +771,7 @@ struct HairScene::Impl {
       }
       const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0) / kFrameMargin;
       distance = 0.0;
-      for (const auto& p : framePoints) {
+      for (const auto& p : points) {
         const Eigen::Vector3d rel = p - target;
         const double z = -rel.dot(d);
         distance = std::max(distance, z + std::abs(rel.dot(up)) / tanHalf);
@@ -982,16 +1002,33 @@ Expected<void> HairScene::setView(const std::string& view) {
   return {};
 }
 
+Expected<void> HairScene::frameWisp(std::int32_t wisp) {
+  auto& impl = *impl_;
+  const StrandSet* masters = impl.masterSet.get();
+  std::vector<Eigen::Vector3d> points;
+  Box3 box;
+  if (masters != nullptr) {
+    for (std::size_t i = 0; i < masters->strandCount(); ++i) {
+      if (masters->wisp[i] != wisp) continue;
+      points.assign(masters->begin(i), masters->begin(i) + masters->size(i));
+    }
+  }
+  if (points.empty()) {
+    return makeError(ErrorCode::BadParameter,
+                     "frame: there is no wisp " + std::to_string(wisp) + " in the shown result");
+  }
+  for (const auto& p : points) box.extend(p);
+  const auto [d, up] = viewAxesOf(impl.renderer->GetActiveCamera());
+  // A wisp is a few millimetres wide: frame at least a hand's width around it.
+  const Eigen::Vector3d c = box.center();
+  for (const double r : {-kWispFrameRadius, kWispFrameRadius}) points.push_back(c + r * up);
+  impl.frame(d, up, points, box);
+  return {};
+}
+
 void HairScene::resetCamera() {
-  vtkCamera* camera = impl_->renderer->GetActiveCamera();
-  Eigen::Vector3d d = toVector(camera->GetFocalPoint()) - toVector(camera->GetPosition());
-  if (!(d.norm() > 0.0)) d = -Eigen::Vector3d::UnitZ();
-  d.normalize();
-  // The view up made perpendicular to the view direction, as VTK itself does when rendering.
-  Eigen::Vector3d up = toVector(camera->GetViewUp());
-  up -= up.dot(d) * d;
-  if (!(up.norm() > 1e-9)) up = d.unitOrthogonal();
-  impl_->frame(d, up.normalized());
+  const auto [d, up] = viewAxesOf(impl_->renderer->GetActiveCamera());
+  impl_->frame(d, up);
 }
 
 void HairScene::setHeadOpacity(double opacity) {

@@ -58,7 +58,8 @@ class EditsPanel : public QWidget {
  signals:
   /// \brief The Clear button was pressed.
   void selectionClearRequested();
-  /// \brief The user checked or unchecked edit `index`'s enabled box.
+  /// \brief The user checked or unchecked edit `index`'s enabled box. Queued (emitted from the
+  /// event loop), so a receiver may refill the panel.
   void editEnabledToggled(int index, bool enabled);
   /// \brief The user asked to remove edit `index` (Remove button, Delete key).
   void editRemoveRequested(int index);

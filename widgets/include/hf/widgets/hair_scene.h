@@ -134,6 +134,10 @@ class HairScene {
   /// \brief Frames the head and hair like `setView`, looking along the current view direction
   /// with the current view up.
   void resetCamera();
+  /// \brief Keeps the view direction and frames the master of `wisp` (with at least 6 cm
+  /// around it), for looking at one wisp closely.
+  /// \returns an error (ErrorCode::BadParameter) when the shown result has no such wisp.
+  Expected<void> frameWisp(std::int32_t wisp);
 
   /// \brief Colours masters and members by `coloring`; kept across `setResult`.
   void setStrandColoring(StrandColoring coloring);
