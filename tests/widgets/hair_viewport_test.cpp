@@ -1147,3 +1147,34 @@ TEST(HairScene, FrameWispLooksAtItsMasterFromTheSameDirection) {
   ASSERT_FALSE(missing.has_value());
   EXPECT_EQ(missing.error().message, "frame: there is no wisp 100000 in the shown result");
 }
+
+// Two curves of the same type: the arrows they set still differ, each in its curve's colour.
+TEST_F(HairViewport, ConstraintArrowsTakeTheColourOfTheCurveThatSetThem) {
+  const auto head = hf::test::mannequinHeadModel();
+  const hf::HairstyleDocument document = hf::test::documentWith(
+      {hf::test::fallingCurve(*head, -60), hf::test::fallingCurve(*head, 60)}, 20, 5);
+  hf::Pipeline pipeline;
+  auto run = pipeline.run(document, hf::test::dataPath("styles"));
+  ASSERT_TRUE(run.has_value()) << run.error().message;
+  const auto result = std::make_shared<const hf::PipelineResult>(std::move(*run));
+  viewport_->showResult(result, document);
+  const auto colors = viewport_->fieldLayers().constraintArrowColors();
+  const hf::VectorField& field = *result->field;
+  std::vector<std::int32_t> curveOfArrow;
+  for (std::size_t i = 0; i < field.constrained.size(); ++i) {
+    if (field.constrained[i] != 0) curveOfArrow.push_back(field.curve[i]);
+  }
+  ASSERT_EQ(colors.size(), curveOfArrow.size());
+  std::array<int, 2> seen{};
+  for (std::size_t a = 0; a < colors.size(); ++a) {
+    const std::int32_t curve = curveOfArrow[a];
+    ASSERT_TRUE(curve == 0 || curve == 1);
+    ++seen[static_cast<std::size_t>(curve)];
+    const auto expected = hf::widgets::curveIdentityColor(static_cast<std::size_t>(curve));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(colors[a][c], expected[static_cast<std::size_t>(c)], 1.0 / 255.0);
+  }
+  EXPECT_GT(seen[0], 0);
+  EXPECT_GT(seen[1], 0);
+  const auto c0 = hf::widgets::curveIdentityColor(0), c1 = hf::widgets::curveIdentityColor(1);
+  EXPECT_GT(std::abs(c0[0] - c1[0]) + std::abs(c0[1] - c1[1]) + std::abs(c0[2] - c1[2]), 0.3);
+}

@@ -26,19 +26,28 @@ QColor toColor(const std::array<double, 3>& rgb) {
 }
 
 /// A small round swatch in the colour the scene draws curves of `type` with.
-QIcon typeIcon(CurveType type) {
-  const HairSceneStyle style;
-  const auto& rgb = type == CurveType::Straight   ? style.straightCurve
-                    : type == CurveType::Ponytail ? style.ponytailCurve
-                                                  : style.curlCurve;
+/// A 12 px disc of `rgb` (round) or a square swatch of it.
+QIcon swatch(const std::array<double, 3>& rgb, bool round = false) {
   QPixmap pixmap(12, 12);
   pixmap.fill(Qt::transparent);
   QPainter painter(&pixmap);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.setPen(QPen(toColor(rgb).darker(160), 1.0));
   painter.setBrush(toColor(rgb));
-  painter.drawEllipse(QRectF(1.5, 1.5, 9.0, 9.0));
+  if (round) {
+    painter.drawEllipse(QRectF(1.5, 1.5, 9.0, 9.0));
+  } else {
+    painter.drawRect(QRectF(1.5, 1.5, 9.0, 9.0));
+  }
   return QIcon(pixmap);
+}
+
+QIcon typeIcon(CurveType type) {
+  const HairSceneStyle style;
+  const auto& rgb = type == CurveType::Straight   ? style.straightCurve
+                    : type == CurveType::Ponytail ? style.ponytailCurve
+                                                  : style.curlCurve;
+  return swatch(rgb, true);
 }
 
 QString typeLabel(CurveType type) {
@@ -183,6 +192,7 @@ void CurvesPanel::setCurves(const std::vector<HairCurve>& curves,
     item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
     item->setCheckState(kColumnShown, hidden[index] ? Qt::Unchecked : Qt::Checked);
     item->setText(kColumnIndex, QString::number(i));
+    item->setIcon(kColumnIndex, swatch(curveIdentityColor(index)));
     item->setIcon(kColumnType, typeIcon(curve.type));
     item->setText(kColumnType, typeLabel(curve.type));
     const CurveGeometry* geometry = index < fitted.size() ? fitted[index] : nullptr;

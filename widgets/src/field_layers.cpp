@@ -864,6 +864,21 @@ int FieldLayers::constraintArrowCount() const {
   return static_cast<int>(impl_->constraintInput->GetNumberOfPoints());
 }
 
+std::vector<Eigen::Vector3d> FieldLayers::constraintArrowColors() const {
+  impl_->ensureConstraints();
+  std::vector<Eigen::Vector3d> colors;
+  auto* bytes = vtkUnsignedCharArray::SafeDownCast(
+      impl_->constraintInput->GetPointData()->GetArray("curve colours"));
+  if (bytes == nullptr) return colors;
+  colors.reserve(static_cast<std::size_t>(bytes->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < bytes->GetNumberOfTuples(); ++i) {
+    unsigned char rgb[3];
+    bytes->GetTypedTuple(i, rgb);
+    colors.emplace_back(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+  }
+  return colors;
+}
+
 int FieldLayers::weakNodeCount() const {
   impl_->ensureSample();
   return static_cast<int>(impl_->weakInput->GetNumberOfPoints());

@@ -488,6 +488,22 @@ std::array<double, 3> stopReasonColor(StopReason reason) {
   return {0.5, 0.5, 0.5};
 }
 
+std::array<double, 3> curveIdentityColor(std::size_t index) {
+  // Tableau 10.
+  static constexpr std::array<std::array<int, 3>, 10> kTableau{{{31, 119, 180},
+                                                                {255, 127, 14},
+                                                                {44, 160, 44},
+                                                                {214, 39, 40},
+                                                                {148, 103, 189},
+                                                                {140, 86, 75},
+                                                                {227, 119, 194},
+                                                                {127, 127, 127},
+                                                                {188, 189, 34},
+                                                                {23, 190, 207}}};
+  const auto& rgb = kTableau[index % kTableau.size()];
+  return {rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0};
+}
+
 std::array<double, 3> categoricalColor(std::size_t index) {
   constexpr double kSaturation[3] = {0.70, 0.55, 0.85};
   constexpr double kValue[3] = {0.92, 0.72, 0.58};

@@ -119,15 +119,6 @@ std::vector<std::int32_t> combined(const std::vector<std::int32_t>& current,
   return out;
 }
 
-std::array<double, 3> curveColour(CurveType type, const HairSceneStyle& style) {
-  switch (type) {
-    case CurveType::Ponytail: return style.ponytailCurve;
-    case CurveType::Curl: return style.curlCurve;
-    case CurveType::Straight: break;
-  }
-  return style.straightCurve;
-}
-
 QString toolHint(Tool tool) {
   switch (tool) {
     case Tool::Navigate: return QStringLiteral("Navigate: drag to rotate, right-drag to zoom");
@@ -481,14 +472,13 @@ void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
     if (impl.result->field) {
       std::vector<Eigen::Vector3d> roots;
       if (impl.result->regions) roots = impl.result->regions->centres;
-      // Constraint arrows take the colour of the curve that set them.
+      // Constraint arrows take the identity colour of the curve that set them (the curves
+      // panel shows the same colour beside each curve).
       std::vector<Eigen::Vector3d> colours;
-      const HairSceneStyle style;
-      if (impl.result->curves) {
-        for (const CurveGeometry& curve : *impl.result->curves) {
-          const auto rgb = curveColour(curve.type, style);
-          colours.emplace_back(rgb[0], rgb[1], rgb[2]);
-        }
+      const std::size_t curves = impl.result->curves ? impl.result->curves->size() : 0;
+      for (std::size_t i = 0; i < curves; ++i) {
+        const auto rgb = curveIdentityColor(i);
+        colours.emplace_back(rgb[0], rgb[1], rgb[2]);
       }
       impl.fieldLayers.setField(impl.result->field, document.growth.stop, std::move(roots),
                                 std::move(colours));

@@ -127,6 +127,9 @@ class FieldLayers {
   int glyphCount() const;
   /// \brief Constraint arrows: one per constrained node.
   int constraintArrowCount() const;
+  /// \brief Each constraint arrow's colour (RGB in [0, 1], 8 bits each), in grid node order
+  /// like the arrows.
+  std::vector<Eigen::Vector3d> constraintArrowColors() const;
   /// \brief Grey weak-node points: reached nodes with |v| < stop among the same sampled nodes as
   /// the glyphs.
   int weakNodeCount() const;

@@ -76,6 +76,10 @@ std::array<double, 3> stopReasonColor(StopReason reason);
 /// \brief A categorical colour (RGB in [0, 1]) for wisps and their scalp regions: hues stepped
 /// by the golden angle with three lightness levels, so consecutive indices differ clearly.
 std::array<double, 3> categoricalColor(std::size_t index);
+/// \brief The identity colour (RGB in [0, 1]) of hairstyle curve `index`: the colour of the
+/// constraint arrows it sets and of its swatch in the curves panel. Ten well-separated hues
+/// (Tableau 10), repeating; distinct from the curves' type colours, which mark what they are.
+std::array<double, 3> curveIdentityColor(std::size_t index);
 /// \brief The colour map of `StrandColoring::Parameter` (viridis) at `t` in [0, 1].
 std::array<double, 3> parameterColor(double t);
 
