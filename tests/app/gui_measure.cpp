@@ -3,8 +3,11 @@
 //   1. Mouse release to updated frame: a straight stroke is drawn with real mouse events on the
 //      Fig. 10 document (100 wisps x 100 strands); the clock runs from the release to the first
 //      frame rendered with the new result. Repeated, each stroke undone afterwards.
-//   2. Frame time while rotating the view with every layer on (head, scalp, regions, masters,
-//      members, curves, constraints, glyphs, weak nodes, streamlines, colour bar).
+//      Reported to the first frame with the new hair (the preview, one member in four) and to
+//      the full frame that follows.
+//   2. Frame time of full frames with every layer on (head, scalp, regions, masters, members,
+//      curves, constraints, glyphs, weak nodes, streamlines, colour bar), turning the camera.
+//   3. Frame time while rotating the view with the mouse, all layers on (the preview).
 // Usage (under X or xvfb-run): hf_gui_measure [document.json] [repeats] [frames]
 #include <QApplication>
 #include <QElapsedTimer>
@@ -79,7 +82,7 @@ int main(int argc, char** argv) {
               result.masters->pointCount() + result.members->pointCount(), viewport->width(), viewport->height());
 
   // 1. Mouse release to the first frame showing the regenerated hair.
-  std::vector<double> strokeMs, computeMs;
+  std::vector<double> strokeMs, previewMs, computeMs;
   double lastFrameMs = 0.0;
   QObject::connect(viewport, &hf::widgets::HairViewport::frameRendered, [&](double ms) { lastFrameMs = ms; });
   for (int r = 0; r < repeats; ++r) {
@@ -88,16 +91,24 @@ int main(int argc, char** argv) {
     const auto before = viewport->result();
     QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, start);
     for (int i = 1; i <= 24; ++i) QTest::mouseMove(viewport, start + QPoint(-4 * i + 3 * r, 9 * i));
-    // Done at the first frame rendered once the viewport holds the new result.
+    // The first frame rendered once the viewport holds the new result is its preview (one
+    // member in four); the full frame follows once nothing moved for a moment.
     bool updated = false;
-    const auto connection = QObject::connect(viewport, &hf::widgets::HairViewport::frameRendered,
-                                             [&](double) { updated = updated || viewport->result() != before; });
+    bool full = false;
+    double previewAt = 0.0;
     QElapsedTimer clock;
+    const auto connection = QObject::connect(viewport, &hf::widgets::HairViewport::frameRendered, [&](double) {
+      if (viewport->result() == before) return;
+      if (!updated) previewAt = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+      updated = true;
+      full = !viewport->scene().preview();
+    });
     clock.start();
     QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, start + QPoint(-96 + 3 * r, 216));
-    while (!updated && clock.elapsed() < 60000) QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+    while (!full && clock.elapsed() < 60000) QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
     QObject::disconnect(connection);
     const double ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    previewMs.push_back(previewAt);
     if (viewport->result() == before) {
       std::fprintf(stderr, "hf_gui_measure: the stroke did not regenerate (%s)\n", qPrintable(window.lastError()));
       return 1;
@@ -121,9 +132,11 @@ int main(int argc, char** argv) {
     window.undoStack()->undo();
     settle(window);
   }
-  std::printf("release -> updated frame: median %.0f ms, mean %.0f ms over %d strokes "
-              "(pipeline compute median %.1f ms; frame render %.0f ms)\n",
-              median(strokeMs), mean(strokeMs), repeats, median(computeMs), lastFrameMs);
+  std::printf("release -> first updated frame (preview): median %.0f ms, mean %.0f ms over %d strokes\n",
+              median(previewMs), mean(previewMs), repeats);
+  std::printf("release -> full updated frame: median %.0f ms, mean %.0f ms "
+              "(pipeline compute median %.1f ms; full frame render %.0f ms)\n",
+              median(strokeMs), mean(strokeMs), median(computeMs), lastFrameMs);
 
   // 2. Rotating with every layer on.
   viewport->setTool(hf::widgets::Tool::Navigate);
@@ -132,17 +145,35 @@ int main(int argc, char** argv) {
   auto& layers = viewport->fieldLayers();
   layers.setSeedMode(hf::widgets::SeedMode::WispRoots);
   for (int l = 0; l < hf::widgets::kFieldLayerCount; ++l) layers.setLayerVisible(static_cast<hf::widgets::FieldLayer>(l), true);
-  viewport->renderNow();  // builds every layer once
+  viewport->renderStill();  // builds every layer once
   std::vector<double> frameMs;
   vtkCamera* camera = scene.renderer()->GetActiveCamera();
   for (int f = 0; f < frames; ++f) {
     camera->Azimuth(360.0 / frames);
     QElapsedTimer clock;
     clock.start();
-    viewport->renderNow();
+    viewport->renderStill();
     frameMs.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
   }
-  std::printf("rotating, all layers on: median %.0f ms per frame (%.1f fps), mean %.0f ms over %d frames\n",
+  std::printf("still frames, all layers on: median %.0f ms per frame (%.1f fps), mean %.0f ms over %d frames\n",
               median(frameMs), 1000.0 / std::max(1e-9, median(frameMs)), mean(frameMs), frames);
+
+  // 3. Rotating with the mouse, all layers on: the viewport draws its preview while the
+  // trackball moves; the time of each frame is what the frameRendered signal reports.
+  std::vector<double> dragMs;
+  const auto dragConnection = QObject::connect(viewport, &hf::widgets::HairViewport::frameRendered,
+                                               [&](double ms) { dragMs.push_back(ms); });
+  const QPoint centre(viewport->width() / 2, viewport->height() / 2);
+  QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, centre);
+  dragMs.clear();
+  for (int f = 1; f <= frames; ++f) {
+    QTest::mouseMove(viewport, centre + QPoint(8 * f, 0));
+    QCoreApplication::processEvents();
+  }
+  const std::vector<double> rotating = dragMs;
+  QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, centre + QPoint(8 * frames, 0));
+  QObject::disconnect(dragConnection);
+  std::printf("rotating with the mouse, all layers on (preview): median %.0f ms per frame (%.1f fps) over %zu frames\n",
+              median(rotating), 1000.0 / std::max(1e-9, median(rotating)), rotating.size());
   return 0;
 }

@@ -50,8 +50,54 @@ TEST(HairScene, BuildsActorsForEveryLayer) {
   EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Members), 1);
   // straight: 1 tube; ponytail: tail, circle, tie sphere; curl: centre and wavy tubes.
   EXPECT_EQ(scene.actorCount(hf::widgets::Layer::Curves), 6);
-  EXPECT_EQ(scene.renderer()->GetActors()->GetNumberOfItems(), 10);
+  // ... and the members' preview subset.
+  EXPECT_EQ(scene.renderer()->GetActors()->GetNumberOfItems(), 11);
   EXPECT_FALSE(scene.bounds().empty());
+}
+
+TEST(HairScene, APreviewDrawsOneMemberInFourWithoutAntiAliasing) {
+  hf::widgets::HairScene scene;
+  const hf::PipelineResult result = hf::test::tinyResult();
+  scene.setResult(result);
+  vtkActor* all = scene.membersActor();
+  vtkActor* preview = scene.membersPreviewActor();
+  ASSERT_NE(all, nullptr);
+  ASSERT_NE(preview, nullptr);
+  EXPECT_FALSE(scene.preview());
+  EXPECT_TRUE(all->GetVisibility());
+  EXPECT_FALSE(preview->GetVisibility());
+  EXPECT_TRUE(scene.renderer()->GetUseFXAA());
+
+  scene.setPreview(true);
+  EXPECT_FALSE(all->GetVisibility());
+  EXPECT_TRUE(preview->GetVisibility());
+  EXPECT_FALSE(scene.renderer()->GetUseFXAA());
+  const auto members = static_cast<vtkIdType>(result.members->strandCount());
+  auto* subset = vtkPolyData::SafeDownCast(preview->GetMapper()->GetInput());
+  ASSERT_NE(subset, nullptr);
+  EXPECT_EQ(subset->GetNumberOfCells(), (members + 3) / 4);
+  // The kept lines still name their own member.
+  auto* strand = vtkIntArray::SafeDownCast(subset->GetCellData()->GetArray("strand"));
+  ASSERT_NE(strand, nullptr);
+  auto* fullStrand = vtkIntArray::SafeDownCast(
+      vtkPolyData::SafeDownCast(all->GetMapper()->GetInput())->GetCellData()->GetArray("strand"));
+  ASSERT_NE(fullStrand, nullptr);
+  for (vtkIdType c = 0; c < subset->GetNumberOfCells(); ++c) {
+    EXPECT_EQ(strand->GetValue(c), fullStrand->GetValue(4 * c));
+  }
+
+  // A new result keeps the preview; hiding the layer hides both.
+  scene.setResult(result);
+  EXPECT_TRUE(scene.preview());
+  EXPECT_TRUE(scene.membersPreviewActor()->GetVisibility());
+  scene.setLayerVisible(hf::widgets::Layer::Members, false);
+  EXPECT_FALSE(scene.membersActor()->GetVisibility());
+  EXPECT_FALSE(scene.membersPreviewActor()->GetVisibility());
+  scene.setPreview(false);
+  EXPECT_FALSE(scene.membersActor()->GetVisibility());
+  scene.setLayerVisible(hf::widgets::Layer::Members, true);
+  EXPECT_TRUE(scene.membersActor()->GetVisibility());
+  EXPECT_FALSE(scene.membersPreviewActor()->GetVisibility());
 }
 
 TEST(HairScene, SetResultReplacesActors) {

@@ -33,6 +33,7 @@
 
 #include <QApplication>
 #include <QSurfaceFormat>
+#include <QElapsedTimer>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -135,6 +136,8 @@ class HairViewport : public ::testing::Test {
     viewport_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(viewport_.get()));
     viewport_->showResult(result_, fixture.document);
+    EXPECT_TRUE(viewport_->stillPending());  // a preview first
+    viewport_->renderStill();
     ASSERT_EQ(viewport_->width(), kWidth);
     ASSERT_EQ(viewport_->height(), kHeight);
   }
@@ -1177,4 +1180,28 @@ TEST_F(HairViewport, ConstraintArrowsTakeTheColourOfTheCurveThatSetThem) {
   EXPECT_GT(seen[1], 0);
   const auto c0 = hf::widgets::curveIdentityColor(0), c1 = hf::widgets::curveIdentityColor(1);
   EXPECT_GT(std::abs(c0[0] - c1[0]) + std::abs(c0[1] - c1[1]) + std::abs(c0[2] - c1[2]), 0.3);
+}
+
+// Level of detail: the preview while the trackball turns the camera, the full frame once it
+// has been still for a moment; a new result shows its preview first, then the full frame.
+TEST_F(HairViewport, PreviewWhileTheCameraMovesFullFrameWhenStill) {
+  viewport_->setTool(Tool::Navigate);
+  const QPoint centre(kWidth / 2, kHeight / 2);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, centre);
+  QTest::mouseMove(viewport_.get(), centre + QPoint(20, 0));
+  QTest::mouseMove(viewport_.get(), centre + QPoint(40, 0));
+  EXPECT_TRUE(viewport_->scene().preview());
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, 0));
+  EXPECT_TRUE(viewport_->stillPending());
+  QElapsedTimer clock;
+  clock.start();
+  while (viewport_->stillPending() && clock.elapsed() < 2000) QTest::qWait(10);
+  EXPECT_FALSE(viewport_->stillPending());
+  EXPECT_FALSE(viewport_->scene().preview());
+
+  viewport_->showResult(result_, pipelineFixture().document);
+  EXPECT_TRUE(viewport_->scene().preview());
+  clock.restart();
+  while (viewport_->scene().preview() && clock.elapsed() < 2000) QTest::qWait(10);
+  EXPECT_FALSE(viewport_->scene().preview());
 }

@@ -55,6 +55,7 @@ constexpr double kHighlightLift = 0.45;          // highlighted colour: this far
 constexpr double kHighlightGhostOpacity = 0.9;   // highlighted curve seen through the hair
 constexpr double kSelectedGhostOpacity = 0.55;  // selected masters seen through the hair
 constexpr double kWispFrameRadius = 0.06;       // metres framed around a wisp at least
+constexpr int kPreviewRatio = 4;                // a preview draws one member in this many
 constexpr int kParameterTableSize = 256;
 constexpr double kGoldenAngleTurns = 0.38196601125010515;  // 1 - 1/phi of a turn
 
@@ -186,6 +187,31 @@ void addWispColours(vtkPolyData* strands, const char* name) {
     colours->SetTypedTuple(i, bytes);
   }
   strands->GetCellData()->AddArray(colours);
+}
+
+/// Every `n`-th line of `lines` (the first, the n+1-th, ...) with its cell data, sharing the
+/// points and point data arrays of `lines`.
+vtkSmartPointer<vtkPolyData> everyNthLine(vtkPolyData* lines, int n) {
+  auto subset = vtkSmartPointer<vtkPolyData>::New();
+  subset->SetPoints(lines->GetPoints());
+  subset->GetPointData()->ShallowCopy(lines->GetPointData());
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  vtkCellData* in = lines->GetCellData();
+  vtkCellData* out = subset->GetCellData();
+  out->CopyAllocate(in, lines->GetNumberOfLines() / n + 1);
+  auto iterator = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+  vtkIdType kept = 0;
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
+    const vtkIdType id = iterator->GetCurrentCellId();
+    if (id % n != 0) continue;
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    iterator->GetCurrentCell(size, ids);
+    cells->InsertNextCell(size, ids);
+    out->CopyData(in, id, kept++);
+  }
+  subset->SetLines(cells);
+  return subset;
 }
 
 /// The scalp faces of `scalp` coloured (cell array `regions`, RGB) by their region: the nearest
@@ -551,6 +577,18 @@ struct HairScene::Impl {
   vtkSmartPointer<vtkActor> masters;
   vtkSmartPointer<vtkActor> members;
   vtkSmartPointer<vtkPolyData> memberData;    ///< the members' polydata, for selection tints
+  /// Every kPreviewRatio-th member, drawn instead of all of them while `preview` is on.
+  vtkSmartPointer<vtkActor> membersPreview;
+  bool preview = false;
+
+  /// Shows all members, or their preview subset, as the Members layer and `preview` say; the
+  /// anti-aliasing pass is skipped in a preview.
+  void applyPreview() {
+    const bool shown = visible[layerIndex(Layer::Members)];
+    if (members) members->SetVisibility(shown && !(preview && membersPreview) ? 1 : 0);
+    if (membersPreview) membersPreview->SetVisibility(shown && preview ? 1 : 0);
+    renderer->SetUseFXAA(!preview);
+  }
   std::shared_ptr<const StrandSet> masterSet;  ///< the result's masters, for the selection
   std::vector<std::int32_t> selected;          ///< sorted, unique
   vtkSmartPointer<vtkActor> selectedMasters;   ///< thick tubes of the selected masters
@@ -623,8 +661,9 @@ struct HairScene::Impl {
     const bool legends = style.strandLegend && strands;
     stopLegend->SetVisibility(legends && coloring == StrandColoring::StopReason ? 1 : 0);
     sBar->SetVisibility(legends && coloring == StrandColoring::Parameter ? 1 : 0);
-    if (members) {
-      vtkMapper* mapper = members->GetMapper();
+    for (vtkActor* actor : {members.Get(), membersPreview.Get()}) {
+      if (actor == nullptr) continue;
+      vtkMapper* mapper = actor->GetMapper();
       switch (coloring) {
         case StrandColoring::Wisp:
           colourBy(mapper, hasSelectionColours() ? "selectionColours" : "colours", false,
@@ -735,6 +774,10 @@ struct HairScene::Impl {
         }
         memberData->GetPointData()->AddArray(colours);
       }
+    }
+    if (membersPreview && memberData) {
+      auto* subset = vtkPolyData::SafeDownCast(membersPreview->GetMapper()->GetInput());
+      if (subset != nullptr) subset->GetPointData()->ShallowCopy(memberData->GetPointData());
     }
     applySelectionVisibility();
     applyColoring();
@@ -857,6 +900,8 @@ void HairScene::setResult(const PipelineResult& result) {
   impl.curves.clear();
   impl.masters = nullptr;
   impl.members = nullptr;
+  if (impl.membersPreview) impl.renderer->RemoveActor(impl.membersPreview);
+  impl.membersPreview = nullptr;
   impl.memberData = nullptr;
   impl.masterSet = result.masters;
   if (impl.occluder) impl.overlay->RemoveActor(impl.occluder);
@@ -945,6 +990,13 @@ void HairScene::setResult(const PipelineResult& result) {
     impl.members = actor;
     impl.memberData = members;
     impl.addFramePoints(result.members->points, stride);
+
+    // The preview keeps every kPreviewRatio-th member (members come wisp by wisp, so each wisp
+    // keeps that share) with its cell data, over the members' points and point data.
+    impl.membersPreview = actorFor(everyNthLine(members, kPreviewRatio));
+    impl.membersPreview->GetProperty()->DeepCopy(hair);
+    impl.membersPreview->PickableOff();
+    impl.renderer->AddActor(impl.membersPreview);
   }
 
   if (result.masters && result.masters->strandCount() > 0) {
@@ -1006,6 +1058,7 @@ void HairScene::setResult(const PipelineResult& result) {
   }
   impl.applyCurveState();
   impl.applyHeadOpacity();
+  impl.applyPreview();
 }
 
 Expected<void> HairScene::setView(const std::string& view) {
@@ -1065,7 +1118,17 @@ void HairScene::setLayerVisible(Layer layer, bool visible) {
   }
   if (layer == Layer::Head) impl_->applyHeadOpacity();
   if (layer == Layer::Masters) impl_->applySelectionVisibility();
+  if (layer == Layer::Members) impl_->applyPreview();
 }
+
+void HairScene::setPreview(bool preview) {
+  impl_->preview = preview;
+  impl_->applyPreview();
+}
+
+bool HairScene::preview() const { return impl_->preview; }
+
+vtkActor* HairScene::membersPreviewActor() const { return impl_->membersPreview.Get(); }
 
 bool HairScene::layerVisible(Layer layer) const { return impl_->visible[layerIndex(layer)]; }
 

@@ -3,6 +3,7 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVTKInteractor.h>
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -48,6 +49,7 @@ constexpr double kStrandPickPixels = 3.0;    // pick: how near a strand must pas
 constexpr double kNodeGrabPixels = 10.0;     // drag: how near a master node must be, pixels
 constexpr std::array<double, 3> kCutStroke{1.0, 0.25, 0.20};  // a cutting red
 constexpr std::array<double, 3> kOutline{0.08, 0.08, 0.10};
+constexpr int kStillDelayMs = 150;  // after this long without motion, the full frame
 constexpr std::array<double, 3> kPendingCircle{1.0, 0.55, 0.90};  // a paler ponytail magenta
 
 /// `rgb` halfway to white: a stroke waiting for its result.
@@ -272,6 +274,30 @@ struct HairViewport::Impl {
   std::optional<Grab> grab;
   StrokeOverlay dragOverlay;
 
+  /// Level of detail: the scene's preview while the camera moves and for a new result's first
+  /// frame; this timer draws the full frame once things are still.
+  QTimer stillTimer;
+  vtkSmartPointer<vtkCallbackCommand> interaction = vtkSmartPointer<vtkCallbackCommand>::New();
+
+  /// Draws a new result's preview frame now and its full frame as soon as the event loop has
+  /// shown the preview (and handled input that came meanwhile).
+  void renderPreviewThenStill() {
+    scene.setPreview(true);
+    render();
+    stillTimer.start(0);
+  }
+
+  static void onInteraction(vtkObject* /*caller*/, unsigned long event, void* clientData,
+                            void* /*callData*/) {
+    auto* self = static_cast<Impl*>(clientData);
+    if (event == vtkCommand::StartInteractionEvent) {
+      self->stillTimer.stop();
+      self->scene.setPreview(true);
+    } else {
+      self->stillTimer.start(kStillDelayMs);
+    }
+  }
+
   vtkSmartPointer<vtkCallbackCommand> renderTimer = vtkSmartPointer<vtkCallbackCommand>::New();
   std::chrono::steady_clock::time_point renderStart;
   unsigned long startObserver = 0;
@@ -432,6 +458,16 @@ HairViewport::HairViewport(QWidget* parent)
   impl.dragOverlay.addTo(impl.sketchLayer);
   impl.dragOverlay.setColour(HairSceneStyle{}.selection);
 
+  impl.stillTimer.setSingleShot(true);
+  QObject::connect(&impl.stillTimer, &QTimer::timeout, this, [this] {
+    impl_->scene.setPreview(false);
+    renderNow();
+  });
+  impl.interaction->SetClientData(&impl);
+  impl.interaction->SetCallback(&Impl::onInteraction);
+  impl.style->AddObserver(vtkCommand::StartInteractionEvent, impl.interaction);
+  impl.style->AddObserver(vtkCommand::EndInteractionEvent, impl.interaction);
+
   impl.renderTimer->SetClientData(&impl);
   impl.renderTimer->SetCallback(&Impl::onRenderEvent);
   impl.startObserver = impl.window->AddObserver(vtkCommand::StartEvent, impl.renderTimer);
@@ -486,7 +522,7 @@ void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
     if (!impl.framed) {
       impl.framed = impl.scene.setView("front").has_value();
     }
-    renderNow();
+    impl.renderPreviewThenStill();
   } catch (const std::exception& error) {
     emit statusMessage(failure("showing the result", error));
   }
@@ -614,6 +650,14 @@ QImage HairViewport::grabFrame() {
 }
 
 void HairViewport::renderNow() { impl_->render(); }
+
+void HairViewport::renderStill() {
+  impl_->stillTimer.stop();
+  impl_->scene.setPreview(false);
+  impl_->render();
+}
+
+bool HairViewport::stillPending() const { return impl_->stillTimer.isActive(); }
 
 // === Probe and pick
 
@@ -756,9 +800,11 @@ void HairViewport::mousePressEvent(QMouseEvent* event) {
         break;
       }
       case Tool::Probe:
+        if (stillPending()) renderStill();  // picks what the full frame shows
         emit probed(probeAt(event->pos()));
         break;
       case Tool::Pick: {
+        if (stillPending()) renderStill();
         const Combine how = combineFor(event->modifiers(), Combine::Toggle);
         if (const auto report = pickAt(event->pos())) {
           if (report->wisp >= 0) setSelection(combined(impl.selection, {report->wisp}, how));

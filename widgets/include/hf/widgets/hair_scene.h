@@ -182,6 +182,16 @@ class HairScene {
   /// member index.
   vtkActor* membersActor() const;
 
+  /// \brief A preview draws one member strand in four and skips the anti-aliasing pass: the
+  /// level of detail a viewport shows while the camera moves or a new result has just
+  /// arrived, then replaces with a full frame (as ParaView does). Off by default; it persists
+  /// across `setResult`.
+  void setPreview(bool preview);
+  /// \brief Whether the scene draws its preview.
+  bool preview() const;
+  /// \brief The preview's member lines (null without members): every fourth member.
+  vtkActor* membersPreviewActor() const;
+
   /// \brief Bounds of the head, strands and curves (empty before `setResult`), metres.
   Box3 bounds() const;
   /// \brief Actors currently in `layer` (one per curve piece for `Layer::Curves`).

@@ -62,7 +62,8 @@ class HairViewport : public QVTKOpenGLNativeWidget {
 
   // === Content
 
-  /// \brief Shows a pipeline result (kept alive by the viewport) and re-renders: the scene, and
+  /// \brief Shows a pipeline result (kept alive by the viewport) and re-renders (a preview at
+  /// once, the full frame from the event loop; see `renderStill`): the scene, and
   /// the field layers with the document's growth stop, the master roots as streamline seeds and
   /// one colour per curve. The document's field sampling is used by the probe. Frames the front
   /// view the first time; later results keep the camera.
@@ -130,8 +131,16 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   Camera camera() const;
   /// \brief The rendered frame as an image (for Save Screenshot and tests).
   QImage grabFrame();
-  /// \brief Renders now (the whole scene); emits `frameRendered`.
+  /// \brief Renders now (the whole scene, or its preview while the camera moves or a new
+  /// result's full frame is pending); emits `frameRendered`.
   void renderNow();
+  /// \brief Renders the full frame now, ending a preview (see `HairScene::setPreview`). A new
+  /// result is drawn as a preview first and in full right after, once the event loop has shown
+  /// the preview; camera motion is drawn as previews, and in full once the camera has been
+  /// still for 150 ms.
+  void renderStill();
+  /// \brief Whether a preview is on screen and its full frame is still to come.
+  bool stillPending() const;
 
   // === Probe and pick
 
