@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
@@ -339,6 +341,56 @@ TEST(Edits, ReplayFromASavedDocumentGivesIdenticalStrands) {
   const auto replayed = fresh.run(*saved, ".");
   ASSERT_TRUE(live && replayed);
   EXPECT_EQ(live->allStrands().points, replayed->allStrands().points);
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+// The Fig. 13 examples (data/styles/fig13_*.json): each edit applies, changes only the masters
+// of the wisps it names, keeps every root, and leaves none of their nodes inside the head.
+TEST(Edits, TheFig13ExamplesEditOnlyTheirWisps) {
+  for (const char* name : {"cut", "curl", "drag", "regenerate"}) {
+    SCOPED_TRACE(name);
+    auto document = readDocument(test::dataPath(std::string("styles/fig13_") + name + ".json"));
+    ASSERT_TRUE(document.has_value()) << document.error().message;
+    ASSERT_EQ(document->edits.size(), 1U);
+    Pipeline pipeline;
+    auto after = pipeline.run(*document, test::dataPath("styles"));
+    ASSERT_TRUE(after.has_value()) << after.error().message;
+    ASSERT_TRUE((*after->editReports)[0].applied) << (*after->editReports)[0].message;
+    document->edits[0].enabled = false;
+    auto before = pipeline.run(*document, test::dataPath("styles"));
+    ASSERT_TRUE(before.has_value()) << before.error().message;
+
+    const auto& named = document->edits[0].wisps;
+    const StrandSet& a = *after->masters;
+    const StrandSet& b = *before->masters;
+    ASSERT_EQ(a.strandCount(), b.strandCount());
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.strandCount(); ++i) {
+      EXPECT_EQ(a.begin(i)[0], b.begin(i)[0]) << "root of master " << i;
+      const bool same = a.size(i) == b.size(i) && std::equal(a.begin(i), a.begin(i) + a.size(i), b.begin(i));
+      const bool isNamed = std::find(named.begin(), named.end(), a.wisp[i]) != named.end();
+      if (!isNamed) {
+        EXPECT_TRUE(same) << "master " << i << " is not in the edit";
+      } else if (!same) {
+        ++changed;
+      }
+    }
+    EXPECT_EQ(changed, named.size());
+    // The edited wisps' nodes (the others are as before the edit) stay outside the head.
+    for (const StrandSet* set : {after->masters.get(), after->members.get()}) {
+      for (std::size_t s = 0; s < set->strandCount(); ++s) {
+        if (std::find(named.begin(), named.end(), set->wisp[s]) == named.end()) continue;
+        for (std::size_t k = 1; k < set->size(s); ++k) {
+          ASSERT_FALSE(after->head->inside(set->begin(s)[k])) << "strand " << s << " node " << k;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
