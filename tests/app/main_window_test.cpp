@@ -987,6 +987,7 @@ void MainWindowTest::wispsListSelectsAndFollowsTheView() {
   std::vector<std::int32_t> both{first, second};
   std::sort(both.begin(), both.end());
   QCOMPARE(window_->viewport()->selection(), both);
+  shoot("11_wisps");
   clickRow("wisps.list", 5, 0, Qt::ControlModifier);
   QCOMPARE(window_->viewport()->selection(), std::vector<std::int32_t>{first});
   // A selection made in the view shows in the list.
