@@ -86,6 +86,24 @@ TEST(HairScene, APreviewDrawsOneMemberInFourWithoutAntiAliasing) {
     EXPECT_EQ(strand->GetValue(c), fullStrand->GetValue(4 * c));
   }
 
+  // Its lines are the members' own: same points, and the selection tint follows.
+  auto* full = vtkPolyData::SafeDownCast(all->GetMapper()->GetInput());
+  ASSERT_NE(full, nullptr);
+  ASSERT_GT(subset->GetNumberOfCells(), 1);
+  EXPECT_EQ(subset->GetCell(1)->GetNumberOfPoints(), full->GetCell(4)->GetNumberOfPoints());
+  double a[3], b[3];
+  subset->GetPoint(subset->GetCell(1)->GetPointId(0), a);
+  full->GetPoint(full->GetCell(4)->GetPointId(0), b);
+  EXPECT_EQ(Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]));
+  scene.setSelectedWisps({result.members->wisp[4]});
+  auto* tint = vtkUnsignedCharArray::SafeDownCast(subset->GetPointData()->GetArray("selectionColours"));
+  auto* fullTint = vtkUnsignedCharArray::SafeDownCast(full->GetPointData()->GetArray("selectionColours"));
+  ASSERT_NE(tint, nullptr);
+  ASSERT_NE(fullTint, nullptr);
+  const vtkIdType p = subset->GetCell(1)->GetPointId(0);
+  const vtkIdType q = full->GetCell(4)->GetPointId(0);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(tint->GetComponent(p, c), fullTint->GetComponent(q, c));
+
   // A new result keeps the preview; hiding the layer hides both.
   scene.setResult(result);
   EXPECT_TRUE(scene.preview());

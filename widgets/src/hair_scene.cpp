@@ -189,28 +189,54 @@ void addWispColours(vtkPolyData* strands, const char* name) {
   strands->GetCellData()->AddArray(colours);
 }
 
-/// Every `n`-th line of `lines` (the first, the n+1-th, ...) with its cell data, sharing the
-/// points and point data arrays of `lines`.
-vtkSmartPointer<vtkPolyData> everyNthLine(vtkPolyData* lines, int n) {
+/// Copies the point data of `source` at `points` (source ids, in order) into `target`'s.
+void copyPointData(vtkPolyData* source, const std::vector<vtkIdType>& points, vtkPolyData* target) {
+  vtkPointData* in = source->GetPointData();
+  vtkPointData* out = target->GetPointData();
+  out->Initialize();
+  out->CopyAllocate(in, static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out->CopyData(in, points[i], static_cast<vtkIdType>(i));
+  }
+}
+
+/// Every `n`-th line of `lines` (the first, the n+1-th, ...) with its own copy of their points,
+/// point data and cell data; `points` receives the source id of each point kept (to copy point
+/// arrays added to `lines` later, with `copyPointData`).
+vtkSmartPointer<vtkPolyData> everyNthLine(vtkPolyData* lines, int n,
+                                          std::vector<vtkIdType>& points) {
   auto subset = vtkSmartPointer<vtkPolyData>::New();
-  subset->SetPoints(lines->GetPoints());
-  subset->GetPointData()->ShallowCopy(lines->GetPointData());
   auto cells = vtkSmartPointer<vtkCellArray>::New();
+  auto coordinates = vtkSmartPointer<vtkPoints>::New();
+  coordinates->SetDataType(lines->GetPoints()->GetDataType());
   vtkCellData* in = lines->GetCellData();
   vtkCellData* out = subset->GetCellData();
   out->CopyAllocate(in, lines->GetNumberOfLines() / n + 1);
+  points.clear();
+  std::vector<vtkIdType> ids;
   auto iterator = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
   vtkIdType kept = 0;
   for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
     const vtkIdType id = iterator->GetCurrentCellId();
     if (id % n != 0) continue;
     vtkIdType size = 0;
-    const vtkIdType* ids = nullptr;
-    iterator->GetCurrentCell(size, ids);
-    cells->InsertNextCell(size, ids);
+    const vtkIdType* source = nullptr;
+    iterator->GetCurrentCell(size, source);
+    ids.resize(static_cast<std::size_t>(size));
+    for (vtkIdType k = 0; k < size; ++k) {
+      ids[static_cast<std::size_t>(k)] = static_cast<vtkIdType>(points.size());
+      points.push_back(source[k]);
+    }
+    cells->InsertNextCell(size, ids.data());
     out->CopyData(in, id, kept++);
   }
+  coordinates->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    coordinates->SetPoint(static_cast<vtkIdType>(i), lines->GetPoint(points[i]));
+  }
+  subset->SetPoints(coordinates);
   subset->SetLines(cells);
+  copyPointData(lines, points, subset);
   return subset;
 }
 
@@ -579,6 +605,7 @@ struct HairScene::Impl {
   vtkSmartPointer<vtkPolyData> memberData;    ///< the members' polydata, for selection tints
   /// Every kPreviewRatio-th member, drawn instead of all of them while `preview` is on.
   vtkSmartPointer<vtkActor> membersPreview;
+  std::vector<vtkIdType> previewPoints;  ///< the member point of each preview point
   bool preview = false;
 
   /// Shows all members, or their preview subset, as the Members layer and `preview` say; the
@@ -777,7 +804,7 @@ struct HairScene::Impl {
     }
     if (membersPreview && memberData) {
       auto* subset = vtkPolyData::SafeDownCast(membersPreview->GetMapper()->GetInput());
-      if (subset != nullptr) subset->GetPointData()->ShallowCopy(memberData->GetPointData());
+      if (subset != nullptr) copyPointData(memberData, previewPoints, subset);
     }
     applySelectionVisibility();
     applyColoring();
@@ -993,7 +1020,7 @@ void HairScene::setResult(const PipelineResult& result) {
 
     // The preview keeps every kPreviewRatio-th member (members come wisp by wisp, so each wisp
     // keeps that share) with its cell data, over the members' points and point data.
-    impl.membersPreview = actorFor(everyNthLine(members, kPreviewRatio));
+    impl.membersPreview = actorFor(everyNthLine(members, kPreviewRatio, impl.previewPoints));
     impl.membersPreview->GetProperty()->DeepCopy(hair);
     impl.membersPreview->PickableOff();
     impl.renderer->AddActor(impl.membersPreview);
