@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/widgets/hair_scene.h"
 
+#include "hf/assert.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -438,11 +440,12 @@ vtkSmartPointer<vtkPolyData> scalpSubset(vtkPolyData* head) {
 ///    and the specular term draws a sheen band across it;
 ///  - `colours`: the hair colour with a per-wisp brightness and hue jitter, darkened towards the
 ///    root as a cheap stand-in for self-shadowing.
-void addHairShading(vtkPolyData* strands, const Eigen::Vector3d& centre,
+/// `strands` is `toPolyData(set)`: its point ids follow `set`.
+void addHairShading(vtkPolyData* strands, const StrandSet& set, const Eigen::Vector3d& centre,
                     const HairSceneStyle& style) {
+  HF_ASSERT(strands->GetNumberOfPoints() == static_cast<vtkIdType>(set.pointCount()),
+            "the polydata must be toPolyData(set)");
   const vtkIdType nPoints = strands->GetNumberOfPoints();
-  auto* sArray = vtkFloatArray::SafeDownCast(strands->GetPointData()->GetArray("s"));
-  auto* wispArray = vtkIntArray::SafeDownCast(strands->GetCellData()->GetArray("wisp"));
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);
@@ -451,44 +454,34 @@ void addHairShading(vtkPolyData* strands, const Eigen::Vector3d& centre,
   colours->SetName("colours");
   colours->SetNumberOfComponents(3);
   colours->SetNumberOfTuples(nPoints);
+  float* normal = normals->GetPointer(0);
+  unsigned char* rgb = colours->GetPointer(0);
 
-  auto point = [&](vtkIdType id) {
-    double p[3];
-    strands->GetPoint(id, p);
-    return Eigen::Vector3d(p[0], p[1], p[2]);
-  };
-  auto iterator = vtk::TakeSmartPointer(strands->GetLines()->NewIterator());
-  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    iterator->GetCurrentCell(n, ids);
-    const std::int32_t wisp =
-        wispArray != nullptr ? wispArray->GetValue(iterator->GetCurrentCellId()) : 0;
+  for (std::size_t i = 0; i < set.strandCount(); ++i) {
+    const std::int32_t wisp = set.wisp[i];
     const double brightness = 1.0 + style.hairVariation * wispNoise(wisp, 1);
     const double warmth = 0.08 * wispNoise(wisp, 2);  // shifts red against green and blue
-    const Eigen::Vector3d tint(style.hair[0] * (1.0 + warmth), style.hair[1],
-                               style.hair[2] * (1.0 - warmth));
-    for (vtkIdType k = 0; k < n; ++k) {
-      const Eigen::Vector3d p = point(ids[k]);
-      Eigen::Vector3d tangent =
-          point(ids[std::min(k + 1, n - 1)]) - point(ids[std::max(k - 1, vtkIdType{0})]);
-      Eigen::Vector3d out = p - centre;
+    const Eigen::Vector3d tint = brightness * Eigen::Vector3d(style.hair[0] * (1.0 + warmth),
+                                                              style.hair[1],
+                                                              style.hair[2] * (1.0 - warmth));
+    const Eigen::Vector3d* p = set.begin(i);
+    const std::size_t n = set.size(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      Eigen::Vector3d tangent = p[std::min(k + 1, n - 1)] - p[k > 0 ? k - 1 : 0];
+      Eigen::Vector3d out = p[k] - centre;
       if (tangent.squaredNorm() > 0.0) {
         tangent.normalize();
         out -= out.dot(tangent) * tangent;
       }
       const double length = out.norm();
-      const Eigen::Vector3f normal =
+      const Eigen::Vector3f unit =
           length > 0.0 ? Eigen::Vector3f((out / length).cast<float>()) : Eigen::Vector3f::UnitY();
-      normals->SetTypedTuple(ids[k], normal.data());
+      const std::size_t id = set.offsets[i] + k;
+      std::copy(unit.data(), unit.data() + 3, normal + 3 * id);
 
-      const double s = sArray != nullptr ? sArray->GetValue(ids[k]) : 1.0;
-      const double t = std::clamp(s / kRootShadeLength, 0.0, 1.0);
+      const double t = std::clamp(StrandSet::parameter(k, n) / kRootShadeLength, 0.0, 1.0);
       const double shade = style.rootShade + (1.0 - style.rootShade) * t * t * (3.0 - 2.0 * t);
-      const unsigned char rgb[3] = {toByte(tint.x() * brightness * shade),
-                                    toByte(tint.y() * brightness * shade),
-                                    toByte(tint.z() * brightness * shade)};
-      colours->SetTypedTuple(ids[k], rgb);
+      for (int c = 0; c < 3; ++c) rgb[3 * id + static_cast<std::size_t>(c)] = toByte(tint[c] * shade);
     }
   }
   strands->GetPointData()->SetNormals(normals);
@@ -1003,7 +996,7 @@ void HairScene::setResult(const PipelineResult& result) {
 
   if (result.members && result.members->strandCount() > 0) {
     auto members = toPolyData(*result.members);
-    addHairShading(members, hairCentre, style);
+    addHairShading(members, *result.members, hairCentre, style);
     addWispColours(members, "wispColours");
     auto actor = actorFor(members);
     auto* hair = actor->GetProperty();
