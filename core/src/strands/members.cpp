@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -13,8 +14,15 @@ namespace hf {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Segments on either side of a node whose mean direction is the frame's tangent there.
+/// Equation (3)'s plane R (through P_k and the midpoint of P_{k-1} and P_{k+1}) takes one on
+/// each side. We take two: where growth slides along the scalp a master can turn by 45 degrees
+/// at one node, and an offset of a few centimetres turned by an angle a moves its member node
+/// by about |offset| a, so the turn is spread over four nodes instead of two.
+constexpr std::size_t kFrameSpan = 2;
 
-/// Rotation-minimising frame along a polyline by double reflection (Wang et al. 2008).
+/// Rotation-minimising frame along a polyline by double reflection (Wang et al. 2008), with
+/// the tangent at each node averaged over kFrameSpan segments on either side.
 struct Frames {
   std::vector<Eigen::Vector3d> tangent, normal, binormal;
 };
@@ -28,10 +36,15 @@ Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const E
     Eigen::Vector3d t;
     if (n == 1) {
       t = hint;
-    } else if (i + 1 < n) {
-      t = p[i + 1] - p[i];
-    } else {
+    } else if (i == 0) {
+      t = p[1] - p[0];
+    } else if (i + 1 == n) {
       t = p[i] - p[i - 1];
+    } else {
+      // Mean direction of the h segments on either side of node i (fewer near the ends).
+      const std::size_t h = std::min({kFrameSpan, i, n - 1 - i});
+      t = Eigen::Vector3d::Zero();
+      for (std::size_t j = i - h; j < i + h; ++j) t += (p[j + 1] - p[j]).normalized();
     }
     const double len = t.norm();
     f.tangent[i] = len > 1e-12 ? Eigen::Vector3d(t / len) : (i > 0 ? f.tangent[i - 1] : hint.normalized());
@@ -57,6 +70,74 @@ Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const E
   }
   for (std::size_t i = 0; i < n; ++i) f.binormal[i] = f.tangent[i].cross(f.normal[i]);
   return f;
+}
+
+/// Where the straight path from a master node P to its member node P + o first gets deeper
+/// than `depth` inside the head: the fraction t of o at that point (1 when it never does).
+/// Sphere tracing on the interpolated distance, 1-Lipschitz up to the sampling error: no point
+/// within (d + depth) of a point at distance d is deeper than `depth`.
+double shallowFraction(const HeadSamples& samples, const Eigen::Vector3d& P,
+                       const Eigen::Vector3d& o, double depth) {
+  const double length = o.norm();
+  if (!(length > 1e-12)) return 1.0;
+  const double minStep = 0.25 * depth / length;
+  double t = 0.0, d = samples.distance(P);
+  if (d < -depth) return 0.0;
+  while (t < 1.0) {
+    const double next = std::min(1.0, t + std::max((d + depth) / length, minStep));
+    const double dNext = samples.distance(P + next * o);
+    if (dNext < -depth) return t + (next - t) * (d + depth) / (d - dNext);  // linear in between
+    t = next;
+    d = dNext;
+  }
+  return 1.0;
+}
+
+/// How far (metres) to pull each node P_k + o_k of one member back toward P_k before the push
+/// out of the head, or empty when no node needs it.
+///
+/// The nearest surface point is a sound exit only for a node just under the surface. From
+/// deeper, it can be on the far side of a thin feature from the master (a wisp beside the nose
+/// had members pushed under it, 2 cm from their neighbours). So a node deeper than `depth`
+/// needs the pull that keeps the straight path from its master no deeper than that
+/// (`shallowFraction`), which leaves it on the master's side. The pulls are then spread along
+/// the member so that they change by at most `rate` per node, which makes more nodes need a
+/// pull of their own; that repeats until none grows. Node 0, the root, is never pulled.
+std::vector<double> deepPulls(const HeadSamples& samples, const Eigen::Vector3d* P,
+                              const std::vector<Eigen::Vector3d>& o,
+                              const std::vector<double>& clear, double depth, double rate) {
+  const std::size_t count = o.size();
+  std::vector<double> need;  // per node, the least pull its own straight path asks for
+  std::vector<std::uint8_t> traced;
+  auto trace = [&](std::size_t k) {
+    traced[k] = 1;
+    need[k] = (1.0 - shallowFraction(samples, P[k], o[k], depth)) * o[k].norm();
+  };
+  for (std::size_t k = 1; k < count; ++k) {
+    if (clear[k] > 0.0 && o[k].squaredNorm() < clear[k] * clear[k]) continue;
+    if (samples.distance(P[k] + o[k]) >= -depth) continue;
+    if (need.empty()) {
+      need.assign(count, 0.0);
+      traced.assign(count, 0);
+    }
+    trace(k);
+  }
+  if (need.empty()) return {};
+  std::vector<double> pull;
+  for (bool grew = true; grew;) {
+    // pull_k = max_j (need_j - rate |k - j|): two sweeps of a 1-D distance transform.
+    pull = need;
+    for (std::size_t k = 2; k < count; ++k) pull[k] = std::max(pull[k], pull[k - 1] - rate);
+    for (std::size_t k = count - 1; k-- > 1;) pull[k] = std::max(pull[k], pull[k + 1] - rate);
+    grew = false;
+    for (std::size_t k = 1; k < count; ++k) {
+      if (pull[k] > 0.0 && !traced[k]) {
+        trace(k);
+        grew = grew || need[k] > pull[k];
+      }
+    }
+  }
+  return pull;
 }
 
 std::uint64_t mix(std::uint64_t seed, std::uint64_t wisp) {
@@ -90,6 +171,9 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
     throw InvalidInput("buildMembers: one master per wisp region");
   }
   if (options.lengthSpread < 0) throw InvalidInput("wisps.length_spread must not be negative");
+  if (!(options.pushDepth >= 0.0) || !(options.pullRate > 0.0)) {
+    throw InvalidInput("buildMembers: pushDepth must not be negative and pullRate must be positive");
+  }
   // Pass 1 (sequential, cheap): every member's node count, so the output is laid out once and
   // filled in parallel without changing with thread scheduling.
   StrandSet set;
@@ -131,6 +215,7 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       cosT[k] = std::cos(twist * s);
       sinT[k] = std::sin(twist * s);
     }
+    std::vector<Eigen::Vector3d> offset;  // per node of one member: t_k of equation (3), twisted
     for (std::uint32_t m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
       const Eigen::Vector3d& root = regions.memberRoots[m];
       const Eigen::Vector3d r = root - P[0];
@@ -139,13 +224,19 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       Eigen::Vector3d* out = set.points.data() + set.offsets[strand];
       const std::size_t count = set.offsets[strand + 1] - set.offsets[strand];
       out[0] = root;
+      offset.assign(count, Eigen::Vector3d::Zero());
       for (std::size_t k = 1; k < count; ++k) {
         const double ra = cosT[k] * a - sinT[k] * b, rb = sinT[k] * a + cosT[k] * b;
-        const Eigen::Vector3d q =
-            P[k] + deviation[k] * (ra * frames.normal[k] + rb * frames.binormal[k] + c * frames.tangent[k]);
-        out[k] = (q - P[k]).squaredNorm() < clear[k] * clear[k] && clear[k] > 0.0
-                     ? q
-                     : samples.pushOut(q, options.clearance);
+        offset[k] = deviation[k] * (ra * frames.normal[k] + rb * frames.binormal[k] + c * frames.tangent[k]);
+      }
+      const std::vector<double> pull =
+          deepPulls(samples, P, offset, clear, options.pushDepth, options.pullRate);
+      for (std::size_t k = 1; k < count; ++k) {
+        Eigen::Vector3d o = offset[k];
+        if (!pull.empty() && pull[k] > 0.0) o *= std::max(0.0, 1.0 - pull[k] / o.norm());
+        const Eigen::Vector3d q = P[k] + o;
+        const bool clearOfHead = clear[k] > 0.0 && o.squaredNorm() < clear[k] * clear[k];
+        out[k] = clearOfHead ? q : samples.pushOut(q, options.clearance);
       }
     }
   });

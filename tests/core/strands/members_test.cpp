@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "hf/exception.h"
+#include "hf/io/document_io.h"
+#include "hf/pipeline.h"
 #include "support/builders.h"
 
 namespace hf {
@@ -82,6 +85,51 @@ TEST(Members, TwistTurnsAboutTheMaster) {
     const Eigen::Vector2d a(r0.x(), r0.z()), b(rEnd.x(), rEnd.z());
     EXPECT_NEAR(std::abs(a.normalized().dot(b.normalized())), 0.0, 0.05);  // a quarter turn
   }
+}
+
+// Regression: fig10_straight.json (100 wisps x 100 strands combed down over the face, growth
+// step l = 5 mm) had 142 members with a segment over 2 l, the longest 4.7 l: equation (3)'s
+// offsets swung round sharp bends of the masters in one node, and members of the wisp beside
+// the nose were pushed from deep inside it to its far side and underside. Now the longest is
+// about 2.0 l.
+TEST(Members, SegmentsStayNearTheStepOverTheFace) {
+  constexpr double kLongestSegmentSteps = 2.5;
+  auto document = readDocument(test::dataPath("styles/fig10_straight.json"));
+  ASSERT_TRUE(document.has_value()) << document.error().message;
+  Pipeline pipeline;
+  const auto result = pipeline.run(*document, test::dataPath("styles"));
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  const double l = document->growth.step;
+  const StrandSet& members = *result->members;
+  ASSERT_EQ(members.strandCount(), 9900u);
+  double longest = 0.0;
+  std::size_t longestStrand = 0, inside = 0;
+  const SpatialIndex& index = result->head->headIndex();
+  for (std::size_t s = 0; s < members.strandCount(); ++s) {
+    const Eigen::Vector3d* p = members.begin(s);
+    ClosestPoint nearest = index.closestPoint(p[0]);
+    for (std::size_t k = 1; k < members.size(s); ++k) {
+      const double segment = (p[k] - p[k - 1]).norm();
+      if (segment > longest) {
+        longest = segment;
+        longestStrand = s;
+      }
+      nearest = index.closestPoint(p[k], nearest);  // as head->inside(p[k]), started nearby
+      inside += nearest.inside ? 1 : 0;
+    }
+  }
+  EXPECT_LT(longest, kLongestSegmentSteps * l) << "strand " << longestStrand;
+  EXPECT_EQ(inside, 0u);
+}
+
+TEST(Members, PullOptionsAreChecked) {
+  OneWisp w;
+  MemberOptions options;
+  options.pullRate = 0.0;
+  EXPECT_THROW(buildMembers(w.masters, w.regions, w.samples, options), InvalidInput);
+  options.pullRate = 0.0025;
+  options.pushDepth = -0.001;
+  EXPECT_THROW(buildMembers(w.masters, w.regions, w.samples, options), InvalidInput);
 }
 
 TEST(Members, DeviationFunctionIsPiecewiseLinear) {

@@ -18,6 +18,11 @@ struct MemberOptions {
   double twistDegrees = 0.0;  ///< θ at the tip
   std::uint64_t seed = 1;
   double clearance = 0.0005;  ///< metres
+  /// Deepest (metres) a member node may lie inside the head and still be pushed out to its
+  /// nearest surface point; deeper nodes are first pulled toward their master node.
+  double pushDepth = 0.0025;
+  /// Largest change (metres) of that pull from one node of a member to the next (> 0).
+  double pullRate = 0.0025;
 };
 
 /// \brief Evaluates the piecewise-linear d(s) through `knots` (clamped at the ends).
@@ -26,15 +31,23 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// \brief Builds the member strands of every wisp from its master (§1.3, equation (3)).
 ///
 /// Our reading of equation (3): a rotation-minimising frame (double reflection, Wang et al.
-/// 2008) is carried along the master. A member's root offset r = root - P_0, written in the
-/// frame at P_0, is carried to node k, scaled by d(s) with s = k / n (n the master's segment
-/// count), and turned about the tangent by θ s. The member's node count is drawn uniformly from
-/// [n_nodes - L, n_nodes] (at least 1); its root stays exactly on the scalp. Nodes are pushed out
-/// of the head by the precomputed samples. Deterministic per seed: each wisp draws from its own
-/// std::mt19937_64 seeded by (seed, wisp), so results do not depend on thread scheduling.
+/// 2008) is carried along the master, its tangent at P_k the mean direction of the two master
+/// segments on either side (the paper's plane R takes one), so a sharp bend of the master turns
+/// the offsets over four nodes. A member's root offset r = root - P_0, written in the frame at
+/// P_0, is carried to node k, scaled by d(s) with s = k / n (n the master's segment count), and
+/// turned about the tangent by θ s. The member's node count is drawn uniformly from
+/// [n_nodes - L, n_nodes] (at least 1); its root stays exactly on the scalp. Nodes inside the
+/// head are pushed out to the nearest surface point by the precomputed samples; a node deeper
+/// than `pushDepth` is first pulled toward its master node until the path to it is no deeper,
+/// with the pull changing by at most `pullRate` per node along the member, so that members go
+/// round a thin feature (the nose) on their master's side instead of jumping across it.
+/// Deterministic per seed: each wisp draws from its own std::mt19937_64 seeded by (seed, wisp),
+/// so results do not depend on thread scheduling.
 /// \param masters one master strand per wisp, in wisp order (strand w is wisp w).
 /// \param onlyWisps when given, members are built for the wisps marked true only (in wisp
 ///   order); a wisp's members do not depend on the others, so they equal a full build's.
+/// \throws InvalidInput when there is not one master per wisp region, L is negative,
+///   `pushDepth` is negative or `pullRate` is not positive; hf::Cancelled when `progress` was.
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
                        ProgressSink* progress = nullptr, const std::vector<bool>* onlyWisps = nullptr);
