@@ -67,6 +67,7 @@ TEST(HairScene, APreviewDrawsOneMemberInFourWithoutAntiAliasing) {
   EXPECT_TRUE(all->GetVisibility());
   EXPECT_FALSE(preview->GetVisibility());
   EXPECT_TRUE(scene.renderer()->GetUseFXAA());
+  EXPECT_NEAR(preview->GetProperty()->GetLineWidth(), 1.8 * all->GetProperty()->GetLineWidth(), 1e-5);
 
   scene.setPreview(true);
   EXPECT_FALSE(all->GetVisibility());

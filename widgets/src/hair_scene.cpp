@@ -58,6 +58,7 @@ constexpr double kHighlightGhostOpacity = 0.9;   // highlighted curve seen throu
 constexpr double kSelectedGhostOpacity = 0.55;  // selected masters seen through the hair
 constexpr double kWispFrameRadius = 0.06;       // metres framed around a wisp at least
 constexpr int kPreviewRatio = 4;                // a preview draws one member in this many
+constexpr double kPreviewWidening = 1.8;        // and draws them this much wider
 constexpr int kParameterTableSize = 256;
 constexpr double kGoldenAngleTurns = 0.38196601125010515;  // 1 - 1/phi of a turn
 
@@ -1015,6 +1016,8 @@ void HairScene::setResult(const PipelineResult& result) {
     // keeps that share) with its cell data, over the members' points and point data.
     impl.membersPreview = actorFor(everyNthLine(members, kPreviewRatio, impl.previewPoints));
     impl.membersPreview->GetProperty()->DeepCopy(hair);
+    // Thicker, so a quarter of the strands still covers roughly the same area.
+    impl.membersPreview->GetProperty()->SetLineWidth(static_cast<float>(kPreviewWidening * style.memberLineWidth));
     impl.membersPreview->PickableOff();
     impl.renderer->AddActor(impl.membersPreview);
   }

@@ -182,7 +182,8 @@ class HairScene {
   /// member index.
   vtkActor* membersActor() const;
 
-  /// \brief A preview draws one member strand in four and skips the anti-aliasing pass: the
+  /// \brief A preview draws one member strand in four, 1.8 times as wide (so the hair covers
+  /// about the same area), and skips the anti-aliasing pass: the
   /// level of detail a viewport shows while the camera moves or a new result has just
   /// arrived, then replaces with a full frame (as ParaView does). Off by default; it persists
   /// across `setResult`.
