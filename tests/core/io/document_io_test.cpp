@@ -2,6 +2,9 @@
 #include "hf/io/document_io.h"
 
 #include <gtest/gtest.h>
+
+#include <csignal>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -456,6 +459,28 @@ TEST_F(DocumentIoFiles, AtomicWriteKeepsTheOldFileWhenTheFolderIsNotWritable) {
   ASSERT_FALSE(result.has_value());
   EXPECT_EQ(result.error().code, ErrorCode::WriteFailed);
   EXPECT_EQ(result.error().message.rfind(path.string() + ": ", 0), 0U) << result.error().message;
+  EXPECT_EQ(readText(path), "old");
+  EXPECT_FALSE(hasTempFile(dir_));
+}
+
+// A write that fails part-way (here the file-size limit, which binds root too, so this runs in
+// CI) reports the failure, keeps the old file whole and leaves no temporary file behind.
+TEST_F(DocumentIoFiles, AtomicWriteKeepsTheOldFileWhenTheWriteFailsPartWay) {
+  const fs::path path = dir_ / "out.json";
+  std::ofstream(path) << "old";
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  rlimit small = saved;
+  small.rlim_cur = 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const auto result = writeFileAtomically(path, std::string(64 * 1024, 'x'));
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previousHandler);
+  ASSERT_FALSE(result.has_value());
+  EXPECT_EQ(result.error().code, ErrorCode::WriteFailed);
+  EXPECT_EQ(result.error().message.rfind(path.string() + ": write failed: ", 0), 0U)
+      << result.error().message;
   EXPECT_EQ(readText(path), "old");
   EXPECT_FALSE(hasTempFile(dir_));
 }
