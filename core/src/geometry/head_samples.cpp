@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <unordered_map>
 
 #include "geometry/triangle_distance.h"
 #include "hf/exception.h"
@@ -21,9 +20,8 @@ namespace {
 
 /// Nodes closer than this many cells to the surface get exact samples.
 constexpr double kBandCells = 3.0;
-/// Largest gap (metres) between the candidate faces' distance and the interpolated one that
-/// still counts as agreement (trilinear error next to a smooth sheet is far smaller).
-constexpr double kAgreement = 0.0002;
+/// Most steps of pushOut along the outward direction.
+constexpr int kPushIterations = 16;
 
 /// The outward gradient of the signed distance at p (the surface normal when p is on it).
 Eigen::Vector3d outwardDirection(const Eigen::Vector3d& p, const ClosestPoint& h) {
@@ -84,27 +82,6 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
   return out;
 }
 
-/// For each face, the faces across its three edges (-1 on a boundary or non-manifold edge).
-std::vector<std::array<std::int32_t, 3>> edgeNeighbours(const TriangleMesh& mesh) {
-  std::vector<std::array<std::int32_t, 3>> out(mesh.faces.size(), {-1, -1, -1});
-  std::unordered_map<std::uint64_t, std::pair<std::int32_t, int>> open;
-  open.reserve(mesh.faces.size() * 2);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    for (int e = 0; e < 3; ++e) {
-      const auto a = static_cast<std::uint32_t>(mesh.faces[f][static_cast<std::size_t>(e)]);
-      const auto b = static_cast<std::uint32_t>(mesh.faces[f][static_cast<std::size_t>((e + 1) % 3)]);
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::max(a, b)) << 32) | std::min(a, b);
-      const auto [it, inserted] = open.try_emplace(key, static_cast<std::int32_t>(f), e);
-      if (!inserted) {
-        out[f][static_cast<std::size_t>(e)] = it->second.first;
-        out[static_cast<std::size_t>(it->second.first)][static_cast<std::size_t>(it->second.second)] =
-            static_cast<std::int32_t>(f);
-      }
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid)
@@ -123,7 +100,18 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
   headDistance_.resize(n);
   headNormal_.resize(n);
   headFace_.resize(n);
-  faceNeighbours_ = edgeNeighbours(model.mesh());
+  faceGeometry_.resize(model.mesh().faces.size());
+  for (std::size_t f = 0; f < faceGeometry_.size(); ++f) {
+    const auto& tri = model.mesh().faces[f];
+    FaceGeometry& g = faceGeometry_[f];
+    g.a = model.mesh().vertices[static_cast<std::size_t>(tri[0])];
+    g.b = model.mesh().vertices[static_cast<std::size_t>(tri[1])];
+    g.c = model.mesh().vertices[static_cast<std::size_t>(tri[2])];
+    g.centre = (g.a + g.b + g.c) / 3.0;
+    g.radius = std::max({(g.a - g.centre).norm(), (g.b - g.centre).norm(), (g.c - g.centre).norm()}) * (1.0 + 1e-12);
+    g.valid = (g.b - g.a).cross(g.c - g.a).squaredNorm() > 1e-36;
+  }
+  buildCellFaces();
   scalpDistance_.resize(n);
   scalpNormal_.resize(n);
   scalpPoint_.resize(n);
@@ -179,6 +167,55 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
   });
 }
 
+void HeadSamples::buildCellFaces() {
+  // Every face whose bounding box meets a cell's box grown by cellPad_, per cell (indexed by its
+  // lowest corner node), in two passes: count, then fill.
+  cellPad_ = kCellPadCells * grid_.cell;
+  const double grow = cellPad_ * (1.0 + 1e-9) + 1e-12;  // rounding must only add faces
+  const auto cellRange = [&](const FaceGeometry& g, std::array<int, 3>& lo, std::array<int, 3>& hi) {
+    const Eigen::Vector3d a = ((g.a.cwiseMin(g.b).cwiseMin(g.c)).array() - grow - grid_.origin.array()) / grid_.cell;
+    const Eigen::Vector3d b = ((g.a.cwiseMax(g.b).cwiseMax(g.c)).array() + grow - grid_.origin.array()) / grid_.cell;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto u = static_cast<std::size_t>(axis);
+      const double last = grid_.dims[u] - 2;
+      lo[u] = static_cast<int>(std::clamp(std::floor(a[axis]), 0.0, last));
+      hi[u] = static_cast<int>(std::clamp(std::floor(b[axis]), 0.0, last));
+      if (b[axis] < 0.0 || a[axis] > last + 1.0) return false;
+    }
+    return true;
+  };
+  const auto nodes = static_cast<std::size_t>(grid_.nodeCount());
+  cellFaceOffsets_.assign(nodes + 1, 0);
+  std::array<int, 3> lo{}, hi{};
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::int32_t> fill;
+    if (pass == 1) {
+      for (std::size_t c = 0; c < nodes; ++c) cellFaceOffsets_[c + 1] += cellFaceOffsets_[c];
+      cellFaces_.resize(static_cast<std::size_t>(cellFaceOffsets_[nodes]));
+      fill.assign(cellFaceOffsets_.begin(), cellFaceOffsets_.end() - 1);
+    }
+    for (std::size_t f = 0; f < faceGeometry_.size(); ++f) {
+      const FaceGeometry& g = faceGeometry_[f];
+      if (!g.valid || !cellRange(g, lo, hi)) continue;
+      // Single precision halves the stream; the radius grows to cover the centre's rounding.
+      const CellFace entry{static_cast<std::int32_t>(f), g.centre.cast<float>(),
+                           static_cast<float>(g.radius + 1e-6 * (1.0 + g.centre.norm()))};
+      for (int k = lo[2]; k <= hi[2]; ++k) {
+        for (int j = lo[1]; j <= hi[1]; ++j) {
+          for (int i = lo[0]; i <= hi[0]; ++i) {
+            const auto c = static_cast<std::size_t>(grid_.index(i, j, k));
+            if (pass == 0) {
+              ++cellFaceOffsets_[c + 1];
+            } else {
+              cellFaces_[static_cast<std::size_t>(fill[c]++)] = entry;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
   const auto at = grid_.locate(p);
   if (!at) {
@@ -203,8 +240,12 @@ SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
 double HeadSamples::distance(const Eigen::Vector3d& p) const {
   const auto at = grid_.locate(p);
   if (!at) return head_->signedDistance(p);
-  const auto [i, j, k] = at->corner;
-  const double fx = at->fraction.x(), fy = at->fraction.y(), fz = at->fraction.z();
+  return interpolate(*at);
+}
+
+double HeadSamples::interpolate(const Grid::CellLocation& at) const {
+  const auto [i, j, k] = at.corner;
+  const double fx = at.fraction.x(), fy = at.fraction.y(), fz = at.fraction.z();
   const std::size_t nx = static_cast<std::size_t>(grid_.dims[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(grid_.dims[1]);
   const float* d = headDistance_.data() + grid_.index(i, j, k);
@@ -218,50 +259,61 @@ double HeadSamples::distance(const Eigen::Vector3d& p) const {
 
 SurfaceSample HeadSamples::sampleNearSurface(const Eigen::Vector3d& p) const {
   const auto at = grid_.locate(p);
-  ClosestPoint h;
-  if (!at) {
-    h = head_->closestHeadPoint(p);
-  } else {
-    const auto [i, j, k] = at->corner;
-    // The nearest face of p is, but for rare cases, the nearest face of one of its cell's
-    // corners or a face sharing an edge with one: an exact distance for a few dozen
-    // point-triangle tests instead of a tree traversal.
-    std::array<std::int32_t, 32> faces{};
-    std::size_t count = 0;
-    auto add = [&](std::int32_t f) {
-      if (f >= 0 && std::find(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count), f) ==
-                        faces.begin() + static_cast<std::ptrdiff_t>(count)) {
-        faces[count++] = f;
-      }
-    };
-    for (int c = 0; c < 8; ++c) {
-      const auto idx = static_cast<std::size_t>(grid_.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)));
-      const std::int32_t f = headFace_[idx];
-      add(f);
-      if (f >= 0) {
-        for (const std::int32_t g : faceNeighbours_[static_cast<std::size_t>(f)]) add(g);
-      }
-    }
-    h = head_->headIndex().closestPointAmong(p, faces.data(), count);
-    // The candidates bound the distance from above. Where they agree with the interpolated
-    // distance the surface is a smooth sheet and they are the answer; where they do not (a fold
-    // such as an ear, or the rim of a hole) the tree, started from that bound, decides.
-    const double candidate = h.inside ? -h.distance : h.distance;
-    if (std::abs(candidate - distance(p)) > kAgreement) h = head_->headIndex().closestPoint(p, h);
-  }
+  const ClosestPoint h = at ? nearestInCell(p, *at) : head_->closestHeadPoint(p);
   return {h.inside ? -h.distance : h.distance, outwardDirection(p, h)};
+}
+
+ClosestPoint HeadSamples::nearestInCell(const Eigen::Vector3d& p, const Grid::CellLocation& at) const {
+  // Every face within cellPad_ of p meets p's cell grown by cellPad_, so is in the cell's list:
+  // when the nearest listed face is within cellPad_, it is the nearest face of the whole head.
+  // The corners' nearest faces go first so that a bounding-sphere bound skips most of the rest.
+  const auto [i, j, k] = at.corner;
+  double best = std::numeric_limits<double>::infinity(), bestDistance = best;
+  std::int32_t bestFace = -1;
+  auto test = [&](std::int32_t f) {
+    const FaceGeometry& g = faceGeometry_[static_cast<std::size_t>(f)];
+    if (!g.valid) return;
+    const double reach = g.radius + bestDistance;
+    if ((p - g.centre).squaredNorm() >= reach * reach) return;
+    const double d2 = (detail::closestOnTriangle(p, g.a, g.b, g.c) - p).squaredNorm();
+    if (!(d2 < best)) return;
+    best = d2;
+    bestDistance = std::sqrt(d2);
+    bestFace = f;
+  };
+  for (int c = 0; c < 8; ++c) {
+    const std::int32_t f = headFace_[static_cast<std::size_t>(grid_.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)))];
+    if (f >= 0 && f != bestFace) test(f);
+  }
+  const auto cell = static_cast<std::size_t>(grid_.index(i, j, k));
+  const CellFace* faces = cellFaces_.data() + cellFaceOffsets_[cell];
+  const CellFace* end = cellFaces_.data() + cellFaceOffsets_[cell + 1];
+  for (; faces != end; ++faces) {
+    const double reach = faces->radius + bestDistance;
+    if ((p - faces->centre.cast<double>()).squaredNorm() >= reach * reach) continue;
+    test(faces->face);
+  }
+  if (bestFace < 0) return head_->closestHeadPoint(p);
+  const ClosestPoint h = head_->headIndex().closestPointAmong(p, &bestFace, 1);
+  // Farther than the pad, a face outside the list could be nearer: the tree, started from this
+  // bound, decides (and alone, should the index have dropped the face as degenerate).
+  if (!std::isfinite(h.distance)) return head_->closestHeadPoint(p);
+  return bestDistance <= cellPad_ ? h : head_->headIndex().closestPoint(p, h);
 }
 
 Eigen::Vector3d HeadSamples::pushOut(const Eigen::Vector3d& p, double clearance) const {
   // Far from the head the interpolated distance decides alone; within a band of the surface,
-  // where interpolation error could matter, the exact distance to the candidate faces does.
+  // where interpolation error could matter, the exact distance does.
   const double band = clearance + 0.15 * grid_.cell;
   if (distance(p) >= band) return p;
   Eigen::Vector3d q = p;
-  for (int iteration = 0; iteration < 4; ++iteration) {
+  for (int iteration = 0; iteration < kPushIterations; ++iteration) {
     const SurfaceSample s = sampleNearSurface(q);
     if (s.signedDistance >= clearance) return q;
-    q += (clearance - s.signedDistance + 1e-7) * s.normal;
+    // The first step is exact next to a flat sheet; later ones overshoot so that a crease,
+    // where each step along one face's normal nears the other face, is left in a few steps.
+    const double step = clearance - s.signedDistance + 1e-7;
+    q += (iteration == 0 ? step : 2.0 * step) * s.normal;
   }
   return q;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <random>
 
 #include "support/builders.h"
@@ -67,6 +69,49 @@ TEST(HeadSamples, PushOutLeavesNoPointInside) {
       EXPECT_EQ(q, p);
     }
   }
+}
+
+/// Random points within a few millimetres of `head`'s surface (offset along the normal of a
+/// random face point) and within pushOut's band, checked against the exact tree: the
+/// near-surface sample is exact and pushOut leaves every point outside with the full clearance.
+void expectExactNearSurface(const std::shared_ptr<const HeadModel>& head, double cell, std::uint64_t seed) {
+  const Grid grid = Grid::covering(head->scalpBounds(), cell, 0.05);
+  const HeadSamples samples(head, grid);
+  const TriangleMesh& mesh = head->mesh();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.faces.size() - 1);
+  constexpr double kClearance = 0.0005;
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto& tri = mesh.faces[pick(rng)];
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+    const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    if (!(normal.norm() > 1e-18)) continue;
+    double s = u(rng), t = u(rng);
+    if (s + t > 1.0) s = 1.0 - s, t = 1.0 - t;
+    const Eigen::Vector3d p = a + s * (b - a) + t * (c - a) + (u(rng) - 0.5) * 0.006 * normal.normalized();
+    // Within the band pushOut judges by sampleNearSurface; beyond it, by interpolation alone.
+    if (!grid.contains(p) || !(samples.distance(p) < kClearance + 0.15 * cell)) continue;
+    const ClosestPoint e = head->headIndex().closestPoint(p);
+    const double exact = e.inside ? -e.distance : e.distance;
+    EXPECT_NEAR(samples.sampleNearSurface(p).signedDistance, exact, 1e-9) << "point " << i;
+    const Eigen::Vector3d q = samples.pushOut(p, kClearance);
+    EXPECT_FALSE(head->inside(q)) << "point " << i;
+    EXPECT_GE(head->signedDistance(q), kClearance - 1e-7) << "point " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 800);
+}
+
+TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnMannequin) {
+  expectExactNearSurface(test::mannequinHeadModel(), 0.0075, 11);
+}
+
+TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnScannedHead) {
+  expectExactNearSurface(test::sharedHeadModel("lps_head.obj"), 0.0075, 12);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ struct SurfaceSample {
 class HeadSamples {
  public:
   /// \brief Samples `head` at every node of `grid` (TBB-parallel).
-  /// \complexity one closest-point query per node on the head and on the scalp trees.
+  /// \complexity one closest-point query per node on the head and on the scalp trees, and a
+  /// face list per cell near the surface (about 45 faces per cell next to it).
   HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid);
 
   const Grid& grid() const noexcept { return grid_; }
@@ -48,22 +49,46 @@ class HeadSamples {
   /// \brief Head signed distance alone at `p` (trilinear; exact outside the grid).
   double distance(const Eigen::Vector3d& p) const;
 
-  /// \brief Exact signed distance and outward direction at `p`, from the nearest faces of the
-  /// eight surrounding nodes (no tree traversal); exact tree query outside the grid.
+  /// \brief Exact signed distance and outward direction at `p`: the nearest of the faces listed
+  /// for p's cell (every face within half a cell of it) when that one is within half a cell, the
+  /// tree otherwise and outside the grid.
   SurfaceSample sampleNearSurface(const Eigen::Vector3d& p) const;
 
   /// \brief Moves `p` out of the head so its signed distance is at least `clearance`, along the
   /// outward direction; returns `p` unchanged when already clear. Points within a band of the
-  /// surface are judged by `sampleNearSurface`, so the result is outside the head.
+  /// surface are judged by `sampleNearSurface`, so the result is outside the head; farther ones
+  /// by the interpolated distance alone.
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
 
  private:
+  /// One face's corners and bounding sphere, for the exact search of `sampleNearSurface`.
+  struct FaceGeometry {
+    Eigen::Vector3d a, b, c, centre;
+    double radius = 0.0;
+    bool valid = false;  ///< false for a degenerate face (no surface)
+  };
+  /// One entry of a cell's face list: the face and a bounding sphere that contains it.
+  struct CellFace {
+    std::int32_t face = -1;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    float radius = 0.0f;
+  };
+  /// How far (in cells) around each cell its face list reaches.
+  static constexpr double kCellPadCells = 0.5;
+
+  void buildCellFaces();
+  double interpolate(const Grid::CellLocation& at) const;
+  ClosestPoint nearestInCell(const Eigen::Vector3d& p, const Grid::CellLocation& at) const;
+
   std::shared_ptr<const HeadModel> head_;
   Grid grid_;
   std::vector<float> headDistance_;
   std::vector<Eigen::Vector3f> headNormal_;
   std::vector<std::int32_t> headFace_;
-  std::vector<std::array<std::int32_t, 3>> faceNeighbours_;
+  std::vector<FaceGeometry> faceGeometry_;  ///< per mesh face
+  double cellPad_ = 0.0;                     ///< reach of the cell face lists, metres
+  std::vector<std::int32_t> cellFaceOffsets_;  ///< per cell (lowest corner node) into cellFaces_
+  std::vector<CellFace> cellFaces_;            ///< faces near each cell, see buildCellFaces()
   std::vector<float> scalpDistance_;
   std::vector<Eigen::Vector3f> scalpNormal_;
   std::vector<Eigen::Vector3f> scalpPoint_;
