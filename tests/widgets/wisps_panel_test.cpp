@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QSurfaceFormat>
@@ -240,23 +239,16 @@ TEST_F(WispsPanelTest, FilterMatchesIdsRangesOrText) {
   EXPECT_TRUE(log.requests.empty());
 }
 
-TEST_F(WispsPanelTest, FillsAThousandWispsQuickly) {
-  // Filling 1000 rows takes about 3 ms under Xvfb; the budget leaves room for a loaded machine.
-  constexpr qint64 kFillBudgetMs = 50;
+// A thousand wisps (K = 1000, the largest example size) fill and select whole; timing is left to
+// measurements, the machines being shared.
+TEST_F(WispsPanelTest, FillsAndSelectsAThousandWisps) {
   const hf::PipelineResult result = hf::test::tinyResult(1000, 4);
-  panel_->setWisps(result);  // warm-up: first-use costs of fonts and styles
   panel_->setSelection({1, 2, 3});
-  QElapsedTimer timer;
-  timer.start();
   panel_->setWisps(result);
-  const qint64 fill = timer.elapsed();
   EXPECT_EQ(panel_->wispCount(), 1000);
   EXPECT_EQ(panel_->wispText(999, Column::Members), "4");
-  EXPECT_LT(fill, kFillBudgetMs);
   Wisps all(1000);
   for (std::int32_t w = 0; w < 1000; ++w) all[static_cast<std::size_t>(w)] = w;
-  timer.restart();
   panel_->setSelection(all);
   EXPECT_EQ(panel_->selectedWisps().size(), 1000u);
-  EXPECT_LT(timer.elapsed(), kFillBudgetMs);
 }

@@ -195,6 +195,7 @@ Expected<XConnection> XConnection::open(std::chrono::milliseconds patience) {
   }
   XConnection connection;
   connection.library_ = xlib->library;
+  connection.closeDisplay_ = xlib->close;
   connection.display_ = openWithRetries(*xlib, *display, patience);
   if (connection.display_ == nullptr) {
     return makeError(ErrorCode::WriteFailed, "render: cannot open X display '" + *display + "'");
@@ -204,12 +205,14 @@ Expected<XConnection> XConnection::open(std::chrono::milliseconds patience) {
 
 XConnection::XConnection(XConnection&& other) noexcept
     : library_(std::exchange(other.library_, nullptr)),
+      closeDisplay_(std::exchange(other.closeDisplay_, nullptr)),
       display_(std::exchange(other.display_, nullptr)) {}
 
 XConnection& XConnection::operator=(XConnection&& other) noexcept {
   if (this != &other) {
     close();
     library_ = std::exchange(other.library_, nullptr);
+    closeDisplay_ = std::exchange(other.closeDisplay_, nullptr);
     display_ = std::exchange(other.display_, nullptr);
   }
   return *this;
@@ -219,14 +222,10 @@ XConnection::~XConnection() { close(); }
 
 void XConnection::close() noexcept {
   if (library_ == nullptr) return;
-  if (display_ != nullptr) {
-    if (auto closeDisplay =
-            reinterpret_cast<Xlib::CloseFunction>(::dlsym(library_, "XCloseDisplay"))) {
-      closeDisplay(display_);
-    }
-  }
+  if (display_ != nullptr) closeDisplay_(display_);
   ::dlclose(library_);
   library_ = nullptr;
+  closeDisplay_ = nullptr;
   display_ = nullptr;
 }
 

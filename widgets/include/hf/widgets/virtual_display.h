@@ -59,6 +59,7 @@ class XConnection {
   void close() noexcept;
 
   void* library_ = nullptr;  ///< libX11, loaded at run time
+  int (*closeDisplay_)(void*) = nullptr;  ///< its XCloseDisplay
   void* display_ = nullptr;
 };
 
