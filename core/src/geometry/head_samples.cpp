@@ -301,11 +301,52 @@ ClosestPoint HeadSamples::nearestInCell(const Eigen::Vector3d& p, const Grid::Ce
   return bestDistance <= cellPad_ ? h : head_->headIndex().closestPoint(p, h);
 }
 
+double HeadSamples::clearanceBound(const Eigen::Vector3d& p) const {
+  const auto at = grid_.locate(p);
+  if (!at) return head_->signedDistance(p);
+  const auto [i, j, k] = at->corner;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double d = headDistance_[static_cast<std::size_t>(grid_.index(i + di, j + dj, k + dk))];
+    if (!(d > 0.0)) continue;
+    const Eigen::Vector3d offset = grid_.cell * (Eigen::Vector3d(di, dj, dk) - at->fraction);
+    best = std::max(best, d - offset.norm());
+  }
+  return best;
+}
+
+bool HeadSamples::provablyClear(const Eigen::Vector3d& p, double clearance) const {
+  const auto at = grid_.locate(p);
+  return at ? cornersClear(*at, clearance) : head_->signedDistance(p) >= clearance;
+}
+
+bool HeadSamples::cornersClear(const Grid::CellLocation& at, double clearance) const {
+  // A corner c outside at distance d_c has no face in the open ball of radius d_c around it, so
+  // a point p with |p - c| <= d_c - clearance is outside (reached from c without crossing a
+  // face) and at least `clearance` from every face. Node distances are exact within the band
+  // and lower bounds beyond it, so the test stays sound. (On an open mesh "outside" is the
+  // pseudonormal's, see HeadModel: behind a hole's rim it can change away from any face.)
+  // The corner nearest p goes first.
+  const auto [i, j, k] = at.corner;
+  const int nearest = (at.fraction.x() >= 0.5 ? 1 : 0) | (at.fraction.y() >= 0.5 ? 2 : 0) | (at.fraction.z() >= 0.5 ? 4 : 0);
+  const double margin = clearance + 1e-7;  // covers the single-precision node distances
+  for (int n = 0; n < 8; ++n) {
+    const int c = n ^ nearest;
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double reach = headDistance_[static_cast<std::size_t>(grid_.index(i + di, j + dj, k + dk))] - margin;
+    if (!(reach > 0.0)) continue;
+    const Eigen::Vector3d offset = Eigen::Vector3d(di, dj, dk) - at.fraction;
+    if (grid_.cell * grid_.cell * offset.squaredNorm() <= reach * reach) return true;
+  }
+  return false;
+}
+
 Eigen::Vector3d HeadSamples::pushOut(const Eigen::Vector3d& p, double clearance) const {
-  // Far from the head the interpolated distance decides alone; within a band of the surface,
-  // where interpolation error could matter, the exact distance does.
-  const double band = clearance + 0.15 * grid_.cell;
-  if (distance(p) >= band) return p;
+  // Left alone only when the corner samples prove it clear; otherwise the exact distance
+  // decides (the interpolated one can be millimetres off next to thin features).
+  const auto at = grid_.locate(p);
+  if (at && cornersClear(*at, clearance)) return p;
   Eigen::Vector3d q = p;
   for (int iteration = 0; iteration < kPushIterations; ++iteration) {
     const SurfaceSample s = sampleNearSurface(q);

@@ -30,13 +30,13 @@ StopReason growOne(const VectorField& field, const HeadSamples& samples, const E
     }
     Eigen::Vector3d q = p + l * dir;
     if (!field.grid.contains(q)) return StopReason::LeftGrid;
-    if (samples.sample(q).signedDistance < options.clearance) {
+    const Eigen::Vector3d pushed = samples.pushOut(q, options.clearance);
+    if (pushed != q) {
       // Still too close (a concave spot): push out, then keep the segment length l.
-      const Eigen::Vector3d pushed = samples.pushOut(q, options.clearance);
       const Eigen::Vector3d d = pushed - p;
       if (!(d.norm() > 1e-9)) return StopReason::Collision;
       q = p + l * d.normalized();
-      if (samples.sample(q).signedDistance < 0.0) return StopReason::Collision;
+      if (samples.sampleNearSurface(q).signedDistance < 0.0) return StopReason::Collision;
       if (!field.grid.contains(q)) return StopReason::LeftGrid;
     }
     points.push_back(q);

@@ -206,9 +206,10 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
     const Frames frames = rotationMinimisingFrames(P, n, hint);
     const double segments = n > 1 ? static_cast<double>(n - 1) : 1.0;
     std::vector<double> deviation(n), cosT(n), sinT(n), clear(n);
-    // Distance of each master node from the head: a member node within (clear - clearance) of
-    // its master node cannot reach the head (distance is 1-Lipschitz), so it needs no lookup.
-    for (std::size_t k = 0; k < n; ++k) clear[k] = samples.sample(P[k]).signedDistance - options.clearance;
+    // A lower bound on each master node's distance from the head: a member node within
+    // (clear - clearance) of its master node cannot reach the head (distance is 1-Lipschitz),
+    // so it needs no lookup.
+    for (std::size_t k = 0; k < n; ++k) clear[k] = samples.clearanceBound(P[k]) - options.clearance;
     for (std::size_t k = 0; k < n; ++k) {
       const double s = static_cast<double>(k) / segments;
       deviation[k] = evaluateDeviation(options.deviation, s);

@@ -71,10 +71,12 @@ TEST(HeadSamples, PushOutLeavesNoPointInside) {
   }
 }
 
-/// Random points within a few millimetres of `head`'s surface (offset along the normal of a
-/// random face point) and within pushOut's band, checked against the exact tree: the
-/// near-surface sample is exact and pushOut leaves every point outside with the full clearance.
-void expectExactNearSurface(const std::shared_ptr<const HeadModel>& head, double cell, std::uint64_t seed) {
+/// Random points near `head`'s surface (offset along the normal of a random face point by -3 to
+/// +3 mm, and by up to two cells outward), checked against the exact tree: the near-surface
+/// sample is exact, the clearance bound never exceeds the truth, and pushOut leaves every point
+/// outside with the full clearance, whatever the interpolated distance says.
+void expectExactNearSurface(const std::shared_ptr<const HeadModel>& head, double cell, std::uint64_t seed,
+                            int maxPockets) {
   const Grid grid = Grid::covering(head->scalpBounds(), cell, 0.05);
   const HeadSamples samples(head, grid);
   const TriangleMesh& mesh = head->mesh();
@@ -82,8 +84,8 @@ void expectExactNearSurface(const std::shared_ptr<const HeadModel>& head, double
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::uniform_int_distribution<std::size_t> pick(0, mesh.faces.size() - 1);
   constexpr double kClearance = 0.0005;
-  int checked = 0;
-  for (int i = 0; i < 2000; ++i) {
+  int checked = 0, near = 0, leftAlone = 0, pockets = 0;
+  for (int i = 0; i < 4000; ++i) {
     const auto& tri = mesh.faces[pick(rng)];
     const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
     const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
@@ -92,26 +94,44 @@ void expectExactNearSurface(const std::shared_ptr<const HeadModel>& head, double
     if (!(normal.norm() > 1e-18)) continue;
     double s = u(rng), t = u(rng);
     if (s + t > 1.0) s = 1.0 - s, t = 1.0 - t;
-    const Eigen::Vector3d p = a + s * (b - a) + t * (c - a) + (u(rng) - 0.5) * 0.006 * normal.normalized();
-    // Within the band pushOut judges by sampleNearSurface; beyond it, by interpolation alone.
-    if (!grid.contains(p) || !(samples.distance(p) < kClearance + 0.15 * cell)) continue;
+    const double offset = i % 2 ? (u(rng) - 0.5) * 0.006 : u(rng) * 2.0 * cell;
+    const Eigen::Vector3d p = a + s * (b - a) + t * (c - a) + offset * normal.normalized();
+    if (!grid.contains(p)) continue;
     const ClosestPoint e = head->headIndex().closestPoint(p);
     const double exact = e.inside ? -e.distance : e.distance;
-    EXPECT_NEAR(samples.sampleNearSurface(p).signedDistance, exact, 1e-9) << "point " << i;
+    if (e.distance < 0.5 * cell) {
+      EXPECT_NEAR(samples.sampleNearSurface(p).signedDistance, exact, 1e-9) << "point " << i;
+      ++near;
+    }
+    // A positive bound means a ball free of faces reaches p from outside. Where the exact
+    // (pseudonormal) side still says inside, the mesh folds through itself (the scan's eyelids)
+    // and inside is not defined there: such pockets are counted, not judged.
+    const double bound = samples.clearanceBound(p);
+    if (bound > 0.0 && exact < 0.0) {
+      ++pockets;
+      continue;
+    }
+    if (bound > 0.0) {
+      EXPECT_LE(bound, exact + 1e-6) << "point " << i;
+    }
     const Eigen::Vector3d q = samples.pushOut(p, kClearance);
     EXPECT_FALSE(head->inside(q)) << "point " << i;
     EXPECT_GE(head->signedDistance(q), kClearance - 1e-7) << "point " << i;
+    if (q == p) ++leftAlone;
     ++checked;
   }
-  EXPECT_GT(checked, 800);
+  EXPECT_GT(checked, 2000);
+  EXPECT_GT(near, 1000);
+  EXPECT_GT(leftAlone, 1000);  // the corner test proves most outward points clear
+  EXPECT_LE(pockets, maxPockets);
 }
 
 TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnMannequin) {
-  expectExactNearSurface(test::mannequinHeadModel(), 0.0075, 11);
+  expectExactNearSurface(test::mannequinHeadModel(), 0.0075, 11, 0);
 }
 
 TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnScannedHead) {
-  expectExactNearSurface(test::sharedHeadModel("lps_head.obj"), 0.0075, 12);
+  expectExactNearSurface(test::sharedHeadModel("lps_head.obj"), 0.0075, 12, 6);
 }
 
 }  // namespace

@@ -54,10 +54,22 @@ class HeadSamples {
   /// tree otherwise and outside the grid.
   SurfaceSample sampleNearSurface(const Eigen::Vector3d& p) const;
 
+  /// \brief A lower bound on the distance from `p` to the head, positive only when `p` is
+  /// outside: the best of the corners of p's cell, each at least its sampled distance d_c from
+  /// every face, so p is at least d_c - |p - c| from them (distance is 1-Lipschitz) and on c's
+  /// side. Zero or less says nothing; it is never above the truth. Exact tree query outside
+  /// the grid.
+  double clearanceBound(const Eigen::Vector3d& p) const;
+
+  /// \brief Whether `p` is provably outside the head by at least `clearance` (metres), from
+  /// the cell's corner samples alone (`clearanceBound`); false when unsure.
+  bool provablyClear(const Eigen::Vector3d& p, double clearance) const;
+
   /// \brief Moves `p` out of the head so its signed distance is at least `clearance`, along the
-  /// outward direction; returns `p` unchanged when already clear. Points within a band of the
-  /// surface are judged by `sampleNearSurface`, so the result is outside the head; farther ones
-  /// by the interpolated distance alone.
+  /// outward direction; returns `p` unchanged when already clear. A point is left alone only
+  /// when `provablyClear` says so; every other point is judged by the exact
+  /// `sampleNearSurface`, so the result is outside the head by the clearance (up to 16 steps;
+  /// a point deep in a crease may end nearer, but outside).
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
 
  private:
@@ -78,6 +90,7 @@ class HeadSamples {
 
   void buildCellFaces();
   double interpolate(const Grid::CellLocation& at) const;
+  bool cornersClear(const Grid::CellLocation& at, double clearance) const;
   ClosestPoint nearestInCell(const Eigen::Vector3d& p, const Grid::CellLocation& at) const;
 
   std::shared_ptr<const HeadModel> head_;
