@@ -3,6 +3,9 @@
 // shared lps_head.obj, on a 64^3 grid. Run: build/release/bench/hf_bench (see README).
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -22,7 +25,7 @@ namespace {
 
 using namespace hf;
 
-constexpr int kGridNodes = 64;  // nodes along the grid's longest axis
+constexpr int kGridNodes = 64;  // nodes along each axis: a 64^3 grid
 
 enum HeadId { kMannequin = 0, kLps = 1 };
 
@@ -37,10 +40,20 @@ struct Fixture {
   HairstyleDocument doc;
 };
 
+/// 64 x 64 x 64 nodes over the cube that holds the scalp's box grown by `padding` (the
+/// documents' grids follow the box instead, 58 x 53 x 64 for the same cell).
 Grid grid64(const HeadModel& head, double padding) {
   const Box3 box = head.scalpBounds();
-  const double longest = box.size().maxCoeff() + 2.0 * padding;
-  return Grid::covering(box, longest / (kGridNodes - 1) * 1.0001, padding);
+  const double longest = box.size().maxCoeff();
+  Box3 cube;
+  cube.min = box.center() - Eigen::Vector3d::Constant(0.5 * longest);
+  cube.max = box.center() + Eigen::Vector3d::Constant(0.5 * longest);
+  const Grid grid = Grid::covering(cube, (longest + 2.0 * padding) / (kGridNodes - 1) * 1.0001, padding);
+  if (grid.dims != std::array<int, 3>{kGridNodes, kGridNodes, kGridNodes}) {
+    std::fprintf(stderr, "hf_bench: the grid is %dx%dx%d, not 64^3\n", grid.dims[0], grid.dims[1], grid.dims[2]);
+    std::exit(1);
+  }
+  return grid;
 }
 
 const Fixture& fixture(HeadId id) {
