@@ -13,18 +13,12 @@
 #   scripts/render-fig13.sh build/release/app/hairflow out/fig13 docs/images/fig13.png
 set -euo pipefail
 
-repo=$(cd "$(dirname "$0")/.." && pwd)
-absolute() { case "$1" in /*) printf '%s\n' "$1" ;; *) printf '%s\n' "$PWD/$1" ;; esac; }
-hairflow=$(absolute "${1:-$repo/build/release/app/hairflow}")
-out=$(absolute "${2:-$repo/out/fig13}")
-montage_png=$(absolute "${3:-$out/fig13.png}")
+source "$(dirname "$0")/render-common.sh"
+render_setup fig13 "$@"
+montage_png=$picture
 size=640   # each render is size x size
 tile=480   # each montage tile (two tiles and borders make the montage about 1000 px wide)
-
-[[ -x "$hairflow" ]] || { echo "render-fig13: no hairflow binary at $hairflow (build it first)" >&2; exit 1; }
 command -v python3 >/dev/null || { echo "render-fig13: python3 is needed" >&2; exit 1; }
-command -v montage >/dev/null || { echo "render-fig13: ImageMagick's montage is needed" >&2; exit 1; }
-mkdir -p "$out" "$(dirname "$montage_png")"
 
 # edit name and the view it reads best from
 edits=(cut curl drag regenerate)
