@@ -93,8 +93,9 @@ double shallowFraction(const HeadSamples& samples, const Eigen::Vector3d& P,
   return 1.0;
 }
 
-/// How far (metres) to pull each node P_k + o_k of one member back toward P_k before the push
-/// out of the head, or empty when no node needs it.
+/// How far (metres) to pull each node P_k + o_k of one member back toward P_k (the point of
+/// the master's path it is offset from) before the push out of the head, or empty when no node
+/// needs it.
 ///
 /// The nearest surface point is a sound exit only for a node just under the surface. From
 /// deeper, it can be on the far side of a thin feature from the master (a wisp beside the nose
@@ -139,6 +140,90 @@ std::vector<double> deepPulls(const HeadSamples& samples, const Eigen::Vector3d*
   }
   return pull;
 }
+
+/// A member root's offset from its master root, split for equation (3) (see buildMembers).
+struct RootOffset {
+  double shift = 0.0;   ///< along the scalp in the master's direction, in master segments
+  double a = 0.0, b = 0.0, t = 0.0;  ///< the rest, in the frame at the root (normal, binormal, tangent)
+  Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< the shift's part of the root offset
+  double rampNodes = 1.0;  ///< nodes over which the shift grows in, and `along` fades out
+
+  /// The fraction of the shift that node k has (0 at the root, 1 from `rampNodes` on).
+  double ramp(std::size_t k) const { return std::min(1.0, static_cast<double>(k) / rampNodes); }
+};
+
+/// A point of the master's path at a fractional node index, with the frame there.
+struct PathPoint {
+  Eigen::Vector3d point, tangent, normal, binormal;  ///< the frame is node `node`'s
+  std::size_t node = 0;
+  double fromNode = 0.0;  ///< distance from `point` to that node
+};
+
+/// The master polyline with its frames, read at fractional node indices: linear between nodes,
+/// and beyond the root along the scalp (the master's first direction projected onto the tangent
+/// plane), beyond the tip along the last tangent.
+class MasterPath {
+ public:
+  MasterPath(const Eigen::Vector3d* p, std::size_t n, const Frames& frames, const Eigen::Vector3d& scalpNormal)
+      : p_(p), n_(n), frames_(frames) {
+    double length = 0.0;
+    segment_.resize(n > 0 ? n - 1 : 0);
+    for (std::size_t i = 1; i < n; ++i) length += segment_[i - 1] = (p[i] - p[i - 1]).norm();
+    step_ = n > 1 ? length / static_cast<double>(n - 1) : 0.0;
+    const Eigen::Vector3d normal = scalpNormal.normalized();
+    const Eigen::Vector3d along = frames.tangent[0] - frames.tangent[0].dot(normal) * normal;
+    alongScalp_ = along.norm() > 1e-6 ? Eigen::Vector3d(along.normalized()) : frames.tangent[0];
+  }
+
+  /// Splits `root - P_0`: its part along the scalp in the master's first direction becomes a
+  /// shift along the path (so the member follows the master's bends instead of swinging its
+  /// offset across them); the rest is written in the frame at the root. The shift grows in
+  /// over its own length in segments while that part of the offset fades out: a member behind
+  /// its master walks to the master's root along the scalp, one ahead catches up with the
+  /// master's path, and neither jumps at its root (where a master leaves the scalp steeply,
+  /// its path a few nodes on is well above the scalp).
+  RootOffset split(const Eigen::Vector3d& root) const {
+    const Eigen::Vector3d r = root - p_[0];
+    RootOffset out;
+    if (!(step_ > 0.0)) return out;
+    const double along = r.dot(alongScalp_);
+    out.shift = along / step_;
+    out.along = along * alongScalp_;
+    out.rampNodes = std::max(1.0, std::ceil(std::abs(out.shift)));
+    const Eigen::Vector3d rest = r - out.along;
+    out.a = rest.dot(frames_.normal[0]);
+    out.b = rest.dot(frames_.binormal[0]);
+    out.t = rest.dot(frames_.tangent[0]);
+    return out;
+  }
+
+  /// The point at fractional index `u` and the frame of the node nearest it. A member reads
+  /// the path at k + shift for k = 0, 1, ..., so the fraction, and with it the choice of node,
+  /// is the same all along the member: its frames turn as smoothly as the master's.
+  PathPoint at(double u) const {
+    const double last = static_cast<double>(n_ - 1);
+    if (u <= 0.0) return frameAt(0, p_[0] + u * step_ * alongScalp_, -u * step_);
+    if (u >= last) {
+      return frameAt(n_ - 1, p_[n_ - 1] + (u - last) * step_ * frames_.tangent[n_ - 1], (u - last) * step_);
+    }
+    const auto j = static_cast<std::size_t>(u);
+    const double f = u - static_cast<double>(j);
+    const Eigen::Vector3d point = (1.0 - f) * p_[j] + f * p_[j + 1];
+    return f < 0.5 ? frameAt(j, point, f * segment_[j]) : frameAt(j + 1, point, (1.0 - f) * segment_[j]);
+  }
+
+ private:
+  PathPoint frameAt(std::size_t i, const Eigen::Vector3d& point, double fromNode) const {
+    return {point, frames_.tangent[i], frames_.normal[i], frames_.binormal[i], i, fromNode};
+  }
+
+  const Eigen::Vector3d* p_;
+  std::size_t n_;
+  const Frames& frames_;
+  std::vector<double> segment_;  ///< length of each master segment
+  double step_ = 0.0;             ///< their mean
+  Eigen::Vector3d alongScalp_;
+};
 
 std::uint64_t mix(std::uint64_t seed, std::uint64_t wisp) {
   // splitmix64 of the pair: independent, reproducible streams per wisp.
@@ -204,38 +289,47 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
     const Eigen::Vector3d* P = masters.begin(w);
     const Eigen::Vector3d hint = w < regions.centreNormals.size() ? regions.centreNormals[w] : Eigen::Vector3d::UnitY();
     const Frames frames = rotationMinimisingFrames(P, n, hint);
+    const MasterPath path(P, n, frames, hint);
     const double segments = n > 1 ? static_cast<double>(n - 1) : 1.0;
-    std::vector<double> deviation(n), cosT(n), sinT(n), clear(n);
-    // A lower bound on each master node's distance from the head: a member node within
-    // (clear - clearance) of its master node cannot reach the head (distance is 1-Lipschitz),
-    // so it needs no lookup.
-    for (std::size_t k = 0; k < n; ++k) clear[k] = samples.clearanceBound(P[k]) - options.clearance;
+    std::vector<double> deviation(n), cosT(n), sinT(n), masterClear(n);
+    // A lower bound on each master node's distance from the head (see below).
+    for (std::size_t k = 0; k < n; ++k) masterClear[k] = samples.clearanceBound(P[k]) - options.clearance;
     for (std::size_t k = 0; k < n; ++k) {
       const double s = static_cast<double>(k) / segments;
       deviation[k] = evaluateDeviation(options.deviation, s);
       cosT[k] = std::cos(twist * s);
       sinT[k] = std::sin(twist * s);
     }
-    std::vector<Eigen::Vector3d> offset;  // per node of one member: t_k of equation (3), twisted
+    // Per node of one member: the point on the master's path it is offset from, the offset
+    // (t_k of equation (3), twisted), and a lower bound on that point's clearance.
+    std::vector<Eigen::Vector3d> base, offset;
+    std::vector<double> clear;
     for (std::uint32_t m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
       const Eigen::Vector3d& root = regions.memberRoots[m];
-      const Eigen::Vector3d r = root - P[0];
-      const double a = r.dot(frames.normal[0]), b = r.dot(frames.binormal[0]), c = r.dot(frames.tangent[0]);
+      const RootOffset r = path.split(root);
       const std::size_t strand = firstMember[w] + (m - regions.memberOffsets[w]);
       Eigen::Vector3d* out = set.points.data() + set.offsets[strand];
       const std::size_t count = set.offsets[strand + 1] - set.offsets[strand];
       out[0] = root;
+      base.assign(count, root);
       offset.assign(count, Eigen::Vector3d::Zero());
+      clear.assign(count, 0.0);
       for (std::size_t k = 1; k < count; ++k) {
-        const double ra = cosT[k] * a - sinT[k] * b, rb = sinT[k] * a + cosT[k] * b;
-        offset[k] = deviation[k] * (ra * frames.normal[k] + rb * frames.binormal[k] + c * frames.tangent[k]);
+        const double ramp = r.ramp(k);
+        const PathPoint at = path.at(static_cast<double>(k) + ramp * r.shift);
+        const double ra = cosT[k] * r.a - sinT[k] * r.b, rb = sinT[k] * r.a + cosT[k] * r.b;
+        base[k] = at.point + (1.0 - ramp) * r.along;
+        offset[k] = deviation[k] * (ra * at.normal + rb * at.binormal + r.t * at.tangent);
+        // The base's distance from the head is at least its nearest node's bound less the
+        // distance to that node (at most half a segment between nodes).
+        clear[k] = masterClear[at.node] - at.fromNode - (1.0 - ramp) * r.along.norm();
       }
       const std::vector<double> pull =
-          deepPulls(samples, P, offset, clear, options.pushDepth, options.pullRate);
+          deepPulls(samples, base.data(), offset, clear, options.pushDepth, options.pullRate);
       for (std::size_t k = 1; k < count; ++k) {
         Eigen::Vector3d o = offset[k];
         if (!pull.empty() && pull[k] > 0.0) o *= std::max(0.0, 1.0 - pull[k] / o.norm());
-        const Eigen::Vector3d q = P[k] + o;
+        const Eigen::Vector3d q = base[k] + o;
         const bool clearOfHead = clear[k] > 0.0 && o.squaredNorm() < clear[k] * clear[k];
         out[k] = clearOfHead ? q : samples.pushOut(q, options.clearance);
       }

@@ -61,10 +61,13 @@ TEST(Members, DeviationScalesTheRootOffset) {
   const StrandSet members = buildMembers(w.masters, w.regions, w.samples, options);
   const Eigen::Vector3d* master = w.masters.begin(0);
   for (std::size_t s = 0; s < members.strandCount(); ++s) {
+    // The master leaves the scalp along its normal: the root offset's small part along the
+    // master is a shift along it, the rest is scaled by d(s).
     const Eigen::Vector3d r0 = members.begin(s)[0] - master[0];
+    const Eigen::Vector3d along = r0.dot(Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitY();
     for (std::size_t k = 1; k < members.size(s); ++k) {
       const double sk = static_cast<double>(k) / 29.0;
-      const Eigen::Vector3d expected = master[k] + (2.0 * sk + 1.0) * r0;
+      const Eigen::Vector3d expected = master[k] + along + (2.0 * sk + 1.0) * (r0 - along);
       EXPECT_NEAR((members.begin(s)[k] - expected).norm(), 0.0, 1e-6);
     }
   }
@@ -92,6 +95,39 @@ TEST(Members, TwistTurnsAboutTheMaster) {
 // offsets swung round sharp bends of the masters in one node, and members of the wisp beside
 // the nose were pushed from deep inside it to its far side and underside. Now the longest is
 // about 2.0 l.
+/// A member whose root lies behind its master along the scalp follows the master's path round
+/// a bend, instead of carrying its offset rigidly and swinging it out of the bend (with the
+/// master bending 90 degrees, that put the member 2 cm off its path, above the master).
+TEST(Members, FollowTheirMasterRoundABend) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples{head, Grid::covering(head->scalpBounds(), 0.01, 0.15)};
+  // Far above the sphere: forward along +x for 10 segments, then down for 20.
+  const Eigen::Vector3d root(0.0, 0.5, 0.0);
+  constexpr double kStep = 0.005;
+  std::vector<Eigen::Vector3d> m{root};
+  for (int k = 1; k <= 10; ++k) m.push_back(root + Eigen::Vector3d(kStep * k, 0, 0));
+  for (int k = 1; k <= 20; ++k) m.push_back(m[10] - Eigen::Vector3d(0, kStep * k, 0));
+  StrandSet masters;
+  masters.add(m, 0, true, StopReason::WeakField);
+  WispRegions regions;
+  regions.centres = {root};
+  regions.centreNormals = {Eigen::Vector3d::UnitY()};
+  regions.memberRoots = {root - Eigen::Vector3d(0.02, 0, 0)};  // 4 segments behind
+  regions.memberOffsets = {0, 1};
+  MemberOptions options;
+  options.lengthSpread = 0;
+  options.deviation = {{0.0, 1.0}};
+  const StrandSet members = buildMembers(masters, regions, samples, options);
+  ASSERT_EQ(members.size(0), m.size());
+  for (std::size_t k = 0; k < members.size(0); ++k) {
+    // Node k is where the master's path is 4 segments before node k (behind the root, on the
+    // line it leaves along).
+    const double u = static_cast<double>(k) - 4.0;
+    const Eigen::Vector3d expected = u <= 0.0 ? Eigen::Vector3d(root + Eigen::Vector3d(kStep * u, 0, 0)) : m[static_cast<std::size_t>(u)];
+    EXPECT_NEAR((members.begin(0)[k] - expected).norm(), 0.0, 1e-9) << "node " << k;
+  }
+}
+
 TEST(Members, SegmentsStayNearTheStepOverTheFace) {
   constexpr double kLongestSegmentSteps = 2.5;
   auto document = readDocument(test::dataPath("styles/fig10_straight.json"));

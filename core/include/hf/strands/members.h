@@ -33,9 +33,18 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// Our reading of equation (3): a rotation-minimising frame (double reflection, Wang et al.
 /// 2008) is carried along the master, its tangent at P_k the mean direction of the two master
 /// segments on either side (the paper's plane R takes one), so a sharp bend of the master turns
-/// the offsets over four nodes. A member's root offset r = root - P_0, written in the frame at
-/// P_0, is carried to node k, scaled by d(s) with s = k / n (n the master's segment count), and
-/// turned about the tangent by θ s. The member's node count is drawn uniformly from
+/// the offsets over four nodes. A member's root offset r = root - P_0 is split in two. Its part
+/// along the scalp in the master's first direction (the master's first segment projected onto
+/// the tangent plane) is a shift along the master's path, in segments: member node k is offset
+/// from the path's point at fractional index k + shift (beyond the tip, on its last tangent).
+/// The shift grows in over its own length in segments while that part of the offset fades out,
+/// so a member behind its master walks along the scalp to the master's root and one ahead
+/// catches up with the master's path, without a jump at the root. The rest of r, written in
+/// the frame at P_0, is the offset of equation (3): carried to that point, scaled by d(s) with
+/// s = k / n (n the master's segment count), and turned about the tangent by θ s. Carrying the
+/// whole of r rigidly instead swings the part along the master out of every bend: a master that
+/// leaves the crown steeply and then lies down along the scalp lifted such members 2 cm above
+/// itself. The member's node count is drawn uniformly from
 /// [n_nodes - L, n_nodes] (at least 1); its root stays exactly on the scalp. Nodes inside the
 /// head are pushed out to the nearest surface point by the precomputed samples; a node deeper
 /// than `pushDepth` is first pulled toward its master node until the path to it is no deeper,
