@@ -20,6 +20,8 @@ namespace {
 
 /// Nodes closer than this many cells to the surface get exact samples.
 constexpr double kBandCells = 3.0;
+/// Bounds the rounding of node distances stored in single precision (metres).
+constexpr double kNodeDistanceError = 1e-7;
 /// Most steps of pushOut along the outward direction.
 constexpr int kPushIterations = 16;
 
@@ -311,14 +313,9 @@ double HeadSamples::clearanceBound(const Eigen::Vector3d& p) const {
     const double d = headDistance_[static_cast<std::size_t>(grid_.index(i + di, j + dj, k + dk))];
     if (!(d > 0.0)) continue;
     const Eigen::Vector3d offset = grid_.cell * (Eigen::Vector3d(di, dj, dk) - at->fraction);
-    best = std::max(best, d - offset.norm());
+    best = std::max(best, d - kNodeDistanceError - offset.norm());
   }
   return best;
-}
-
-bool HeadSamples::provablyClear(const Eigen::Vector3d& p, double clearance) const {
-  const auto at = grid_.locate(p);
-  return at ? cornersClear(*at, clearance) : head_->signedDistance(p) >= clearance;
 }
 
 bool HeadSamples::cornersClear(const Grid::CellLocation& at, double clearance) const {
@@ -330,7 +327,7 @@ bool HeadSamples::cornersClear(const Grid::CellLocation& at, double clearance) c
   // The corner nearest p goes first.
   const auto [i, j, k] = at.corner;
   const int nearest = (at.fraction.x() >= 0.5 ? 1 : 0) | (at.fraction.y() >= 0.5 ? 2 : 0) | (at.fraction.z() >= 0.5 ? 4 : 0);
-  const double margin = clearance + 1e-7;  // covers the single-precision node distances
+  const double margin = clearance + kNodeDistanceError;
   for (int n = 0; n < 8; ++n) {
     const int c = n ^ nearest;
     const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;

@@ -61,13 +61,10 @@ class HeadSamples {
   /// the grid.
   double clearanceBound(const Eigen::Vector3d& p) const;
 
-  /// \brief Whether `p` is provably outside the head by at least `clearance` (metres), from
-  /// the cell's corner samples alone (`clearanceBound`); false when unsure.
-  bool provablyClear(const Eigen::Vector3d& p, double clearance) const;
-
   /// \brief Moves `p` out of the head so its signed distance is at least `clearance`, along the
   /// outward direction; returns `p` unchanged when already clear. A point is left alone only
-  /// when `provablyClear` says so; every other point is judged by the exact
+  /// when a corner of its cell proves it clear (as in `clearanceBound`); every other point is
+  /// judged by the exact
   /// `sampleNearSurface`, so the result is outside the head by the clearance (up to 16 steps;
   /// a point deep in a crease may end nearer, but outside).
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
