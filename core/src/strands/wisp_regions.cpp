@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/strands/wisp_regions.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <limits>
+#include <random>
 
 #include "hf/exception.h"
 
@@ -91,10 +94,17 @@ class CentreLocator {
           }
         }
       }
-      // Centres not yet seen lie outside the searched block, at least `ring` cells from p's
-      // cell, so at least (ring * cell - distance of p outside its cell) away; p is inside its
-      // (clamped) cell only when within the box, hence the conservative extra ring.
-      if (best >= 0 && std::sqrt(bestD2) <= (ring - outside(p)) * cell_) return best;
+      // Centres not yet seen lie outside the searched block of cells, so at least as far from
+      // p as the nearest face of the block that has cells beyond it.
+      if (best >= 0) {
+        double unseen = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < 3; ++a) {
+          const auto u = static_cast<std::size_t>(a);
+          if (home[u] - ring > 0) unseen = std::min(unseen, p[a] - (box_.min[a] + (home[u] - ring) * cell_));
+          if (home[u] + ring + 1 < dims_[u]) unseen = std::min(unseen, box_.min[a] + (home[u] + ring + 1) * cell_ - p[a]);
+        }
+        if (bestD2 <= unseen * unseen || unseen == std::numeric_limits<double>::infinity()) return best;
+      }
     }
     return best;
   }
@@ -107,12 +117,6 @@ class CentreLocator {
       c[static_cast<std::size_t>(a)] = std::clamp(v, 0, dims_[static_cast<std::size_t>(a)] - 1);
     }
     return c;
-  }
-  /// How many cells p lies outside the buckets' box (0 inside).
-  double outside(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3d lo = (box_.min - p).cwiseMax(0.0);
-    const Eigen::Vector3d hi = (p - (box_.min + cell_ * Eigen::Vector3d(dims_[0], dims_[1], dims_[2]))).cwiseMax(0.0);
-    return std::ceil((lo + hi).maxCoeff() / cell_);
   }
   std::size_t flat(const std::array<int, 3>& c) const {
     return static_cast<std::size_t>(c[0]) +
@@ -138,15 +142,18 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
   const std::size_t poolSize = K * static_cast<std::size_t>(std::max(4, options.samplesPerRegion));
   regions.samples.reserve(poolSize);
   for (std::size_t i = 0; i < poolSize; ++i) regions.samples.push_back(sampler(rng));
-  // Seed the centres by farthest-point sampling of the pool (well spread, deterministic), then
-  // Lloyd iterations: a centroidal Voronoi tessellation of the scalp, cells of about equal area.
+  // Seed the centres by farthest-point sampling (well spread, deterministic) of the pool's first
+  // four samples per region (the pool is in random order, so they are area-uniform too; FPS
+  // costs K times its input), then Lloyd iterations over the whole pool: a centroidal Voronoi
+  // tessellation of the scalp, cells of about equal area.
   std::vector<Eigen::Vector3d> centres{regions.samples.front()};
   {
-    std::vector<double> gap(poolSize, std::numeric_limits<double>::infinity());
+    const std::size_t seeds = std::min(poolSize, 4 * K);
+    std::vector<double> gap(seeds, std::numeric_limits<double>::infinity());
     std::size_t last = 0;
     while (centres.size() < K) {
       std::size_t far = 0;
-      for (std::size_t i = 0; i < poolSize; ++i) {
+      for (std::size_t i = 0; i < seeds; ++i) {
         gap[i] = std::min(gap[i], (regions.samples[i] - regions.samples[last]).squaredNorm());
         if (gap[i] > gap[far]) far = i;
       }
@@ -161,11 +168,13 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
     const CentreLocator locator(centres, cell);
     std::vector<Eigen::Vector3d> sum(K, Eigen::Vector3d::Zero());
     std::vector<int> count(K, 0);
-    for (std::size_t i = 0; i < poolSize; ++i) {
-      const auto c = locator.nearest(regions.samples[i]);
-      regions.sampleRegion[i] = c;
-      sum[static_cast<std::size_t>(c)] += regions.samples[i];
-      ++count[static_cast<std::size_t>(c)];
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poolSize, 1024), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) regions.sampleRegion[i] = locator.nearest(regions.samples[i]);
+    });
+    for (std::size_t i = 0; i < poolSize; ++i) {  // in order, so the sums do not depend on threads
+      const auto c = static_cast<std::size_t>(regions.sampleRegion[i]);
+      sum[c] += regions.samples[i];
+      ++count[c];
     }
     if (iteration == options.lloydIterations) break;
     for (std::size_t c = 0; c < K; ++c) {
@@ -181,15 +190,27 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
   const auto quota = static_cast<std::size_t>(options.membersPerWisp);
   std::vector<std::vector<Eigen::Vector3d>> roots(K);
   if (quota > 0) {
+    // In batches: drawn in order from the one generator, located in parallel, kept in order,
+    // so the roots do not depend on thread scheduling.
     const CentreLocator locator(centres, cell);
     std::size_t missing = K * quota;
     const std::size_t budget = 50 * K * quota + 10000;
-    for (std::size_t tries = 0; missing > 0 && tries < budget; ++tries) {
-      const Eigen::Vector3d p = sampler(rng);
-      auto& bucket = roots[static_cast<std::size_t>(locator.nearest(p))];
-      if (bucket.size() < quota) {
-        bucket.push_back(p);
-        --missing;
+    std::vector<Eigen::Vector3d> batch;
+    std::vector<std::int32_t> region;
+    for (std::size_t tries = 0; missing > 0 && tries < budget;) {
+      batch.resize(std::min(budget - tries, std::max<std::size_t>(2 * missing, 1024)));
+      for (auto& p : batch) p = sampler(rng);
+      tries += batch.size();
+      region.resize(batch.size());
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 1024), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) region[i] = locator.nearest(batch[i]);
+      });
+      for (std::size_t i = 0; i < batch.size() && missing > 0; ++i) {
+        auto& bucket = roots[static_cast<std::size_t>(region[i])];
+        if (bucket.size() < quota) {
+          bucket.push_back(batch[i]);
+          --missing;
+        }
       }
     }
   }
