@@ -314,9 +314,14 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       base.assign(count, root);
       offset.assign(count, Eigen::Vector3d::Zero());
       clear.assign(count, 0.0);
+      // A member ahead of its master would run past the master's tip: its path is compressed
+      // to end there instead (by a few percent), so no member outgrows its master.
+      const double last = static_cast<double>(n - 1);
+      const double end = static_cast<double>(count - 1) + r.ramp(count - 1) * r.shift;
+      const double squeeze = end > last ? last / end : 1.0;
       for (std::size_t k = 1; k < count; ++k) {
         const double ramp = r.ramp(k);
-        const PathPoint at = path.at(static_cast<double>(k) + ramp * r.shift);
+        const PathPoint at = path.at(squeeze * (static_cast<double>(k) + ramp * r.shift));
         const double ra = cosT[k] * r.a - sinT[k] * r.b, rb = sinT[k] * r.a + cosT[k] * r.b;
         base[k] = at.point + (1.0 - ramp) * r.along;
         offset[k] = deviation[k] * (ra * at.normal + rb * at.binormal + r.t * at.tangent);

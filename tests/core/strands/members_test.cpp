@@ -112,8 +112,9 @@ TEST(Members, FollowTheirMasterRoundABend) {
   WispRegions regions;
   regions.centres = {root};
   regions.centreNormals = {Eigen::Vector3d::UnitY()};
-  regions.memberRoots = {root - Eigen::Vector3d(0.02, 0, 0)};  // 4 segments behind
-  regions.memberOffsets = {0, 1};
+  // One member 4 segments behind its master, one 4 segments ahead.
+  regions.memberRoots = {root - Eigen::Vector3d(0.02, 0, 0), root + Eigen::Vector3d(0.02, 0, 0)};
+  regions.memberOffsets = {0, 2};
   MemberOptions options;
   options.lengthSpread = 0;
   options.deviation = {{0.0, 1.0}};
@@ -126,6 +127,16 @@ TEST(Members, FollowTheirMasterRoundABend) {
     const Eigen::Vector3d expected = u <= 0.0 ? Eigen::Vector3d(root + Eigen::Vector3d(kStep * u, 0, 0)) : m[static_cast<std::size_t>(u)];
     EXPECT_NEAR((members.begin(0)[k] - expected).norm(), 0.0, 1e-9) << "node " << k;
   }
+  // The one ahead stays on the master's path (the corner of the bend is the only place off
+  // the straight legs) and ends at its tip instead of running past it.
+  ASSERT_EQ(members.size(1), m.size());
+  for (std::size_t k = 0; k < members.size(1); ++k) {
+    const Eigen::Vector3d& p = members.begin(1)[k];
+    const double offPath = std::min(std::abs(p.y() - root.y()) + std::max(0.0, p.x() - m[10].x()),
+                                    std::abs(p.x() - m[10].x()) + std::max(0.0, p.y() - root.y()));
+    EXPECT_NEAR(offPath, 0.0, 1e-9) << "node " << k;
+  }
+  EXPECT_NEAR((members.begin(1)[members.size(1) - 1] - m.back()).norm(), 0.0, 1e-9);
 }
 
 TEST(Members, SegmentsStayNearTheStepOverTheFace) {

@@ -36,10 +36,11 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// the offsets over four nodes. A member's root offset r = root - P_0 is split in two. Its part
 /// along the scalp in the master's first direction (the master's first segment projected onto
 /// the tangent plane) is a shift along the master's path, in segments: member node k is offset
-/// from the path's point at fractional index k + shift (beyond the tip, on its last tangent).
-/// The shift grows in over its own length in segments while that part of the offset fades out,
-/// so a member behind its master walks along the scalp to the master's root and one ahead
-/// catches up with the master's path, without a jump at the root. The rest of r, written in
+/// from the path's point at fractional index k + shift. The shift grows in over its own length
+/// in segments while that part of the offset fades out, so a member behind its master walks
+/// along the scalp to the master's root and one ahead catches up with the master's path,
+/// without a jump at the root; a member that would then run past the master's tip has its
+/// indices compressed to end there (no member outgrows its master). The rest of r, written in
 /// the frame at P_0, is the offset of equation (3): carried to that point, scaled by d(s) with
 /// s = k / n (n the master's segment count), and turned about the tangent by θ s. Carrying the
 /// whole of r rigidly instead swings the part along the master out of every bend: a master that
