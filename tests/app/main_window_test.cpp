@@ -13,6 +13,8 @@
 #include "hf/widgets/wisps_panel.h"
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QApplication>
@@ -605,8 +607,10 @@ void MainWindowTest::saveThenOpenRoundTrips() {
 // === Probe and pick
 
 void MainWindowTest::probeReportsTheFieldAtAGridNode() {
-  // With every scene layer hidden, the probe reads the plane through the focal point; use the
-  // constrained node nearest that plane whose pixel is in the view.
+  // With every scene layer hidden, the probe reads the plane through the focal point: take the
+  // constrained node nearest that plane whose pixel is in the view, and move the focal point
+  // along the line of sight to the node's depth (the view itself does not change), so the
+  // probe's plane passes through it whatever the framing of the hair.
   for (const char* name :
        {"layer.head", "layer.scalp", "layer.masters", "layer.members", "layer.curves"}) {
     auto* box = window_->layersPanel()->findChild<QCheckBox*>(name);
@@ -637,7 +641,15 @@ void MainWindowTest::probeReportsTheFieldAtAGridNode() {
     }
   }
   QVERIFY(node);
-  QVERIFY2(bestDepth < 0.3 * field.grid.cell, "no constrained node near the focal plane");
+  if (bestDepth > 0.0) {
+    const Eigen::Vector3d focal =
+        camera.position + (field.grid.position(*node) - camera.position).dot(forward) * forward;
+    vtkCamera* vtk = window_->viewport()->scene().renderer()->GetActiveCamera();
+    vtk->SetFocalPoint(focal.x(), focal.y(), focal.z());
+    window_->viewport()->renderStill();
+    const hf::Camera moved = window_->viewport()->camera();
+    QVERIFY(std::abs((field.grid.position(*node) - moved.focalPoint).dot(forward)) < 1e-9);
+  }
 
   QTest::keyClick(window_->viewport(), Qt::Key_P);
   QCOMPARE(window_->viewport()->tool(), Tool::Probe);
