@@ -124,9 +124,9 @@ int visibleProps(vtkRenderer* renderer) {
   return count;
 }
 
-bool insideGrid(const hf::Grid& grid, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d lo = grid.origin.array() - kPointTolerance;
-  const Eigen::Vector3d hi = grid.extent().array() + kPointTolerance;
+bool insideGrid(const hf::Grid& grid, const Eigen::Vector3d& p, double slack = kPointTolerance) {
+  const Eigen::Vector3d lo = grid.origin.array() - slack;
+  const Eigen::Vector3d hi = grid.extent().array() + slack;
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
@@ -282,7 +282,11 @@ TEST(FieldLayers, RootStreamlinesStartAtEachRootAndFollowTheField) {
     EXPECT_LT((line.front() - c.roots[r]).norm(), kPointTolerance) << "root " << r;
     EXPECT_LE(polylineLength(line), maxLength + grid.cell) << "root " << r;
     for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-      EXPECT_TRUE(insideGrid(grid, line[k + 1]));
+      // VTK's tracer ends a line that leaves the grid with the step that left it, a fraction
+      // of a step outside; every earlier point is inside.
+      const double slack = k + 2 == line.size() ? 0.1 * grid.cell : kPointTolerance;
+      EXPECT_TRUE(insideGrid(grid, line[k + 1], slack))
+          << "root " << r << " point " << k + 1 << " of " << line.size() << " at " << line[k + 1].transpose();
       const Eigen::Vector3d mid = 0.5 * (line[k] + line[k + 1]);
       const Eigen::Vector3d v = c.field->sample(mid, hf::Sampling::Trilinear);
       aligned += (line[k + 1] - line[k]).dot(v) > 0.0 ? 1 : 0;
