@@ -24,6 +24,30 @@ double since(Clock::time_point start) {
 }
 
 /// Roots of the curves, for deciding which curl curve governs a wisp.
+/// The masters' paths before curling, as frame guides for their members (see buildMembers):
+/// the grown master of every wisp that a curl curve or a curl edit curls, unless a drag or a
+/// regenerate edit also moved it (its path is then no longer the grown one); a lone root, which
+/// guides nothing, for every other wisp. A cut only shortens a master, so it keeps its guide.
+StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner,
+                     const std::vector<WispEdit>& edits) {
+  std::vector<std::uint8_t> curled(grown.strandCount(), 0), moved(grown.strandCount(), 0);
+  for (std::size_t w = 0; w < curled.size() && w < curlOwner.size(); ++w) curled[w] = curlOwner[w] >= 0;
+  for (const WispEdit& edit : edits) {
+    if (!edit.enabled) continue;
+    for (const std::int32_t w : edit.wisps) {
+      if (w < 0 || static_cast<std::size_t>(w) >= curled.size()) continue;
+      if (edit.type == EditType::Curl) curled[static_cast<std::size_t>(w)] = 1;
+      if (edit.type == EditType::Drag || edit.type == EditType::Regenerate) moved[static_cast<std::size_t>(w)] = 1;
+    }
+  }
+  StrandSet guides;
+  for (std::size_t w = 0; w < grown.strandCount(); ++w) {
+    const std::size_t n = curled[w] && !moved[w] ? grown.size(w) : 1;
+    guides.add(std::vector<Eigen::Vector3d>(grown.begin(w), grown.begin(w) + n), grown.wisp[w], true, grown.stop[w]);
+  }
+  return guides;
+}
+
 Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
   return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
 }
@@ -257,8 +281,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   memberOptions.seed = doc.seed;
   if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
     timed(Stage::Members, [&] {
+      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, {});
       c.baseMembers = std::make_shared<const StrandSet>(
-          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress));
+          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides));
     });
     c.wisps = doc.wisps;
     c.seed = doc.seed;
@@ -288,7 +313,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       context.upTarget = c.head->scalpCentroid();
       EditResult edited = applyEdits(*c.masters, doc.edits, context);
       auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
-      const StrandSet rebuilt = buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched);
+      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, doc.edits);
+      const StrandSet rebuilt =
+          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &guides);
       c.members = std::make_shared<const StrandSet>(
           spliceMembers(*c.baseMembers, rebuilt, edited.touched, masters->strandCount()));
       c.editedMasters = std::move(masters);

@@ -164,11 +164,17 @@ struct PathPoint {
 /// plane), beyond the tip along the last tangent.
 class MasterPath {
  public:
-  MasterPath(const Eigen::Vector3d* p, std::size_t n, const Frames& frames, const Eigen::Vector3d& scalpNormal)
+  /// `frames` are those of `guide` (the master itself, or its path before curling), whose
+  /// mean segment is the path's step along the scalp.
+  MasterPath(const Eigen::Vector3d* p, const Eigen::Vector3d* guide, std::size_t n, const Frames& frames,
+             const Eigen::Vector3d& scalpNormal)
       : p_(p), n_(n), frames_(frames) {
-    double length = 0.0;
     segment_.resize(n > 0 ? n - 1 : 0);
-    for (std::size_t i = 1; i < n; ++i) length += segment_[i - 1] = (p[i] - p[i - 1]).norm();
+    double length = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      segment_[i - 1] = (p[i] - p[i - 1]).norm();
+      length += (guide[i] - guide[i - 1]).norm();
+    }
     step_ = n > 1 ? length / static_cast<double>(n - 1) : 0.0;
     const Eigen::Vector3d normal = scalpNormal.normalized();
     const Eigen::Vector3d along = frames.tangent[0] - frames.tangent[0].dot(normal) * normal;
@@ -250,7 +256,8 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s) {
 
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
-                       ProgressSink* progress, const std::vector<bool>* onlyWisps) {
+                       ProgressSink* progress, const std::vector<bool>* onlyWisps,
+                       const StrandSet* frameGuides) {
   const std::size_t wisps = masters.strandCount();
   if (regions.memberOffsets.size() != wisps + 1) {
     throw InvalidInput("buildMembers: one master per wisp region");
@@ -288,8 +295,11 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
     const std::size_t n = masters.size(w);
     const Eigen::Vector3d* P = masters.begin(w);
     const Eigen::Vector3d hint = w < regions.centreNormals.size() ? regions.centreNormals[w] : Eigen::Vector3d::UnitY();
-    const Frames frames = rotationMinimisingFrames(P, n, hint);
-    const MasterPath path(P, n, frames, hint);
+    // A guide with at least the master's nodes gives the frames (see the header).
+    const bool guided = frameGuides != nullptr && w < frameGuides->strandCount() && frameGuides->size(w) >= n;
+    const Eigen::Vector3d* G = guided ? frameGuides->begin(w) : P;
+    const Frames frames = rotationMinimisingFrames(G, n, hint);
+    const MasterPath path(P, G, n, frames, hint);
     const double segments = n > 1 ? static_cast<double>(n - 1) : 1.0;
     std::vector<double> deviation(n), cosT(n), sinT(n), masterClear(n);
     // A lower bound on each master node's distance from the head (see below).

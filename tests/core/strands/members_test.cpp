@@ -139,6 +139,47 @@ TEST(Members, FollowTheirMasterRoundABend) {
   EXPECT_NEAR((members.begin(1)[members.size(1) - 1] - m.back()).norm(), 0.0, 1e-9);
 }
 
+/// With its path before curling as the frame guide, a curled master's members are curled as it
+/// is: each is the master moved by its offset, which keeps its direction round the curls (the
+/// master's own frames turn with the helix and swing the offset round it).
+TEST(Members, CurledMastersGuidedByTheirPathBeforeCurlingHaveParallelMembers) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples{head, Grid::covering(head->scalpBounds(), 0.01, 0.15)};
+  const Eigen::Vector3d root(0.0, 0.6, 0.0);  // far above the sphere
+  constexpr double kStep = 0.005, kRadius = 0.006;
+  constexpr int kNodes = 40, kNodesPerTurn = 8;
+  std::vector<Eigen::Vector3d> straight, helix;
+  for (int k = 0; k < kNodes; ++k) {
+    const double a = 2.0 * M_PI * k / kNodesPerTurn;
+    straight.push_back(root - Eigen::Vector3d(0, kStep * k, 0));
+    helix.push_back(straight.back() + kRadius * Eigen::Vector3d(std::cos(a) - 1.0, 0, std::sin(a)));
+  }
+  StrandSet masters, guides;
+  masters.add(helix, 0, true, StopReason::WeakField);
+  guides.add(straight, 0, true, StopReason::WeakField);
+  WispRegions regions;
+  regions.centres = {root};
+  regions.centreNormals = {Eigen::Vector3d::UnitY()};
+  const Eigen::Vector3d offset(0.0, 0.0, 0.01);
+  regions.memberRoots = {root + offset};
+  regions.memberOffsets = {0, 1};
+  MemberOptions options;
+  options.lengthSpread = 0;
+  options.deviation = {{0.0, 1.0}};
+  const StrandSet guided = buildMembers(masters, regions, samples, options, nullptr, nullptr, &guides);
+  ASSERT_EQ(guided.size(0), helix.size());
+  for (std::size_t k = 0; k < helix.size(); ++k) {
+    EXPECT_NEAR((guided.begin(0)[k] - (helix[k] + offset)).norm(), 0.0, 1e-9) << "node " << k;
+  }
+  // Unguided, the helix's own frames turn the offset: the member leaves the parallel copy.
+  const StrandSet unguided = buildMembers(masters, regions, samples, options);
+  double farthest = 0.0;
+  for (std::size_t k = 0; k < helix.size(); ++k) {
+    farthest = std::max(farthest, (unguided.begin(0)[k] - (helix[k] + offset)).norm());
+  }
+  EXPECT_GT(farthest, 0.002);
+}
+
 TEST(Members, SegmentsStayNearTheStepOverTheFace) {
   constexpr double kLongestSegmentSteps = 2.5;
   auto document = readDocument(test::dataPath("styles/fig10_straight.json"));

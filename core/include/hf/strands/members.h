@@ -56,11 +56,17 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// \param masters one master strand per wisp, in wisp order (strand w is wisp w).
 /// \param onlyWisps when given, members are built for the wisps marked true only (in wisp
 ///   order); a wisp's members do not depend on the others, so they equal a full build's.
+/// \param frameGuides when given, strand w (if it has at least as many nodes as master w) is
+///   master w's path before curling: the frames and the step along the scalp come from it,
+///   the positions from the master. The offsets then keep their direction round each curl, so
+///   every member is curled as its master is (§2.1.3 curls the strands of a wisp) instead of
+///   swinging round it with the helix's frames.
 /// \throws InvalidInput when there is not one master per wisp region, L is negative,
 ///   `pushDepth` is negative or `pullRate` is not positive; hf::Cancelled when `progress` was.
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
-                       ProgressSink* progress = nullptr, const std::vector<bool>* onlyWisps = nullptr);
+                       ProgressSink* progress = nullptr, const std::vector<bool>* onlyWisps = nullptr,
+                       const StrandSet* frameGuides = nullptr);
 
 /// \brief `base` (members of every wisp, in wisp order) with the members of the wisps marked in
 /// `replaced` taken from `rebuilt` (members of those wisps only, in wisp order).
