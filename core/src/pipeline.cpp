@@ -25,25 +25,40 @@ double since(Clock::time_point start) {
 
 /// Roots of the curves, for deciding which curl curve governs a wisp.
 /// The masters' paths before curling, as frame guides for their members (see buildMembers):
-/// the grown master of every wisp that a curl curve or a curl edit curls, unless a drag or a
-/// regenerate edit also moved it (its path is then no longer the grown one); a lone root, which
-/// guides nothing, for every other wisp. A cut only shortens a master, so it keeps its guide.
+/// for every wisp that a curl curve or a curl edit curls, its grown master with the wisp's drags
+/// applied in turn (a drag moves nodes by index, so it moves the path before curling as it
+/// moves the curled one); a cut only shortens a master, so it keeps its guide. A lone root,
+/// which guides nothing, for every other wisp, and for a wisp regenerated (a new path) or
+/// dragged after a cut (the drag's weights then follow the shorter master).
 StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner,
                      const std::vector<WispEdit>& edits) {
-  std::vector<std::uint8_t> curled(grown.strandCount(), 0), moved(grown.strandCount(), 0);
-  for (std::size_t w = 0; w < curled.size() && w < curlOwner.size(); ++w) curled[w] = curlOwner[w] >= 0;
+  const std::size_t wisps = grown.strandCount();
+  std::vector<std::vector<Eigen::Vector3d>> path(wisps);
+  std::vector<std::uint8_t> curled(wisps, 0), cut(wisps, 0), lost(wisps, 0);
+  for (std::size_t w = 0; w < wisps; ++w) {
+    path[w].assign(grown.begin(w), grown.begin(w) + grown.size(w));
+    curled[w] = w < curlOwner.size() && curlOwner[w] >= 0;
+  }
   for (const WispEdit& edit : edits) {
     if (!edit.enabled) continue;
-    for (const std::int32_t w : edit.wisps) {
-      if (w < 0 || static_cast<std::size_t>(w) >= curled.size()) continue;
-      if (edit.type == EditType::Curl) curled[static_cast<std::size_t>(w)] = 1;
-      if (edit.type == EditType::Drag || edit.type == EditType::Regenerate) moved[static_cast<std::size_t>(w)] = 1;
+    for (const std::int32_t id : edit.wisps) {
+      if (id < 0 || static_cast<std::size_t>(id) >= wisps) continue;
+      const auto w = static_cast<std::size_t>(id);
+      switch (edit.type) {
+        case EditType::Curl: curled[w] = 1; break;
+        case EditType::Cut: cut[w] = 1; break;
+        case EditType::Regenerate: lost[w] = 1; break;
+        case EditType::Drag:
+          if (cut[w]) lost[w] = 1;
+          else path[w] = dragStrand(path[w], static_cast<std::size_t>(std::max(0, edit.node)), edit.translation);
+          break;
+      }
     }
   }
   StrandSet guides;
-  for (std::size_t w = 0; w < grown.strandCount(); ++w) {
-    const std::size_t n = curled[w] && !moved[w] ? grown.size(w) : 1;
-    guides.add(std::vector<Eigen::Vector3d>(grown.begin(w), grown.begin(w) + n), grown.wisp[w], true, grown.stop[w]);
+  for (std::size_t w = 0; w < wisps; ++w) {
+    if (!curled[w] || lost[w]) path[w].resize(1);
+    guides.add(path[w], grown.wisp[w], true, grown.stop[w]);
   }
   return guides;
 }
