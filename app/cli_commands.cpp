@@ -2,6 +2,7 @@
 #include "cli_commands.h"
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -113,7 +114,10 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    // --help prints the help and succeeds; every other parse error is a user error: one line,
+    // status 1, as for a bad document.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return cli.exit(e);
+    return fail(std::string(e.what()) + " (see hairflow --help)");
   }
 
   try {
@@ -152,6 +156,11 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
       return 0;
     }
     if (*renderCmd) {
+      std::string extension = std::filesystem::path(png).extension().string();
+      for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (extension != ".png") {
+        return fail(png + ": unknown image format '" + extension + "' (expected .png)");
+      }
       if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
       auto result = runDocument(renderDoc, {});
       if (!result) return fail(renderDoc + ": " + result.error().message);

@@ -46,9 +46,22 @@ add_test(NAME cli.generate_writes_every_format
           ${hf_cli_out}/s.usda ${hf_cli_out}/f.vti --report ${hf_cli_out}/r.json)
 set_tests_properties(cli.generate_writes_every_format PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "20 wisps, 100 strands.*wrote.*f.vti")
-add_test(NAME cli.missing_document_is_a_user_error
-  COMMAND hairflow generate ${hf_cli_out}/no_such.json --out ${hf_cli_out}/x.vtp)
-set_tests_properties(cli.missing_document_is_a_user_error PROPERTIES LABELS cli WILL_FAIL ON)
+# User errors: status 1 and one line on stderr naming the problem (cli_expect_error.cmake).
+function(hf_cli_error name expect)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:hairflow>;${ARGN}" "-DEXPECT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect_error.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+hf_cli_error(missing_document_is_a_user_error "no_such.json"
+  generate ${hf_cli_out}/no_such.json --out ${hf_cli_out}/x.vtp)
+hf_cli_error(bad_view_is_a_user_error "--view: diagonal not in"
+  render ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out ${hf_cli_out}/x.png --view diagonal)
+hf_cli_error(render_needs_a_png "unknown image format '.jpg'"
+  render ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out ${hf_cli_out}/x.jpg)
+hf_cli_error(out_of_range_option_is_a_user_error "--wisps"
+  generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --wisps 0)
+hf_cli_error(missing_subcommand_is_a_user_error "subcommand")
 add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
