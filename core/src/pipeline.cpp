@@ -23,7 +23,6 @@ double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Roots of the curves, for deciding which curl curve governs a wisp.
 /// The masters' paths before curling, as frame guides for their members (see buildMembers):
 /// for every wisp that a curl curve or a curl edit curls, its grown master with the wisp's drags
 /// applied in turn (a drag moves nodes by index, so it moves the path before curling as it
@@ -63,6 +62,7 @@ StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& cu
   return guides;
 }
 
+/// Roots of the curves, for deciding which curl curve governs a wisp.
 Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
   return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
 }

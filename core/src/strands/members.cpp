@@ -146,6 +146,7 @@ struct RootOffset {
   double shift = 0.0;   ///< along the scalp in the master's direction, in master segments
   double a = 0.0, b = 0.0, t = 0.0;  ///< the rest, in the frame at the root (normal, binormal, tangent)
   Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< the shift's part of the root offset
+  double alongLength = 0.0;                         ///< its length
   double rampNodes = 1.0;  ///< nodes over which the shift grows in, and `along` fades out
 
   /// The fraction of the shift that node k has (0 at the root, 1 from `rampNodes` on).
@@ -160,8 +161,7 @@ struct PathPoint {
 };
 
 /// The master polyline with its frames, read at fractional node indices: linear between nodes,
-/// and beyond the root along the scalp (the master's first direction projected onto the tangent
-/// plane), beyond the tip along the last tangent.
+/// clamped to its ends (the ramp and the squeeze in buildMembers keep members' indices inside).
 class MasterPath {
  public:
   /// `frames` are those of `guide` (the master itself, or its path before curling), whose
@@ -195,6 +195,7 @@ class MasterPath {
     const double along = r.dot(alongScalp_);
     out.shift = along / step_;
     out.along = along * alongScalp_;
+    out.alongLength = std::abs(along);
     out.rampNodes = std::max(1.0, std::ceil(std::abs(out.shift)));
     const Eigen::Vector3d rest = r - out.along;
     out.a = rest.dot(frames_.normal[0]);
@@ -208,10 +209,8 @@ class MasterPath {
   /// is the same all along the member: its frames turn as smoothly as the master's.
   PathPoint at(double u) const {
     const double last = static_cast<double>(n_ - 1);
-    if (u <= 0.0) return frameAt(0, p_[0] + u * step_ * alongScalp_, -u * step_);
-    if (u >= last) {
-      return frameAt(n_ - 1, p_[n_ - 1] + (u - last) * step_ * frames_.tangent[n_ - 1], (u - last) * step_);
-    }
+    if (u <= 0.0) return frameAt(0, p_[0], 0.0);
+    if (u >= last) return frameAt(n_ - 1, p_[n_ - 1], 0.0);
     const auto j = static_cast<std::size_t>(u);
     const double f = u - static_cast<double>(j);
     const Eigen::Vector3d point = (1.0 - f) * p_[j] + f * p_[j + 1];
@@ -227,7 +226,7 @@ class MasterPath {
   std::size_t n_;
   const Frames& frames_;
   std::vector<double> segment_;  ///< length of each master segment
-  double step_ = 0.0;             ///< their mean
+  double step_ = 0.0;             ///< the guide's mean segment: the path's step along the scalp
   Eigen::Vector3d alongScalp_;
 };
 
@@ -337,7 +336,7 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
         offset[k] = deviation[k] * (ra * at.normal + rb * at.binormal + r.t * at.tangent);
         // The base's distance from the head is at least its nearest node's bound less the
         // distance to that node (at most half a segment between nodes).
-        clear[k] = masterClear[at.node] - at.fromNode - (1.0 - ramp) * r.along.norm();
+        clear[k] = masterClear[at.node] - at.fromNode - (1.0 - ramp) * r.alongLength;
       }
       const std::vector<double> pull =
           deepPulls(samples, base.data(), offset, clear, options.pushDepth, options.pullRate);
