@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "hf/constraints/constraint_set.h"
 #include "hf/field/vector_field.h"
@@ -274,10 +276,24 @@ void strokeUpdate(benchmark::State& state) {
   }
 }
 
-void headArgs(benchmark::internal::Benchmark* b) { b->ArgNames({"head"})->Arg(kMannequin)->Arg(kLps); }
+/// The heads to measure: the built-in one always, lps_head.obj when the shared heads are there
+/// (said once on stderr otherwise).
+std::vector<int> heads() {
+  static const std::vector<int> ids = [] {
+    const std::string missing = test::sharedHeadsMissing();
+    if (missing.empty()) return std::vector<int>{kMannequin, kLps};
+    std::fprintf(stderr, "hf_bench: skipping the lps_head benchmarks: %s\n", missing.c_str());
+    return std::vector<int>{kMannequin};
+  }();
+  return ids;
+}
+void headArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"head"});
+  for (const int head : heads()) b->Arg(head);
+}
 void sizeArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"head", "wisps"});
-  for (const int head : {kMannequin, kLps}) {
+  for (const int head : heads()) {
     for (const int wisps : {100, 1000}) b->Args({head, wisps});
   }
 }

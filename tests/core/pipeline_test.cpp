@@ -136,6 +136,7 @@ TEST(Pipeline, BadInputsNameTheirKey) {
 }
 
 TEST(Pipeline, RealHeadsGrowHairOutsideTheHead) {
+  HF_REQUIRE_SHARED_HEADS();
   for (const char* name : {"lps_head.obj", "ponytail_head.obj"}) {
     SCOPED_TRACE(name);
     const auto head = test::sharedHeadModel(name);

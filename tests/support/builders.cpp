@@ -71,9 +71,20 @@ std::shared_ptr<const HeadModel> mannequinHeadModel() {
   return head;
 }
 
-std::filesystem::path sharedHead(const std::string& name) {
-  return std::filesystem::path(HF_SHARED_HEADS_DIR) / name;
+std::filesystem::path sharedHeadsDir() { return std::filesystem::path(HF_SHARED_HEADS_DIR); }
+
+std::string sharedHeadsMissing() {
+  for (const char* name : {"lps_head.obj", "ponytail_head.obj"}) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(sharedHead(name), ec)) {
+      return "shared real heads not found (" + sharedHead(name).string() +
+             "): they live beside the repository, not in it; set HF_SHARED_HEADS_DIR to their folder";
+    }
+  }
+  return {};
 }
+
+std::filesystem::path sharedHead(const std::string& name) { return sharedHeadsDir() / name; }
 
 std::shared_ptr<const HeadModel> sharedHeadModel(const std::string& name) {
   static std::mutex mutex;

@@ -19,6 +19,11 @@ TriangleMesh sphereMesh(double radius, const Eigen::Vector3d& centre = Eigen::Ve
 std::shared_ptr<const HeadModel> sphereHead(int level = 4);
 /// \brief The built-in mannequin head, built once and shared.
 std::shared_ptr<const HeadModel> mannequinHeadModel();
+/// \brief The folder of the shared real heads (the CMake cache variable `HF_SHARED_HEADS_DIR`).
+std::filesystem::path sharedHeadsDir();
+/// \brief Empty when both shared real heads are there; otherwise the one-line reason a test that
+/// needs them is skipped.
+std::string sharedHeadsMissing();
 /// \brief Path to a shared real head (`lps_head.obj` or `ponytail_head.obj`).
 std::filesystem::path sharedHead(const std::string& name);
 /// \brief A shared real head, loaded once and cached.
@@ -27,6 +32,13 @@ std::shared_ptr<const HeadModel> sharedHeadModel(const std::string& name);
 std::filesystem::path dataPath(const std::string& relative);
 
 }  // namespace hf::test
+
+/// Skips the current test, with the one-line reason, when the shared real heads are missing.
+/// Tests that use it are named `RealHead...`: ctest labels them `real-heads` (tests/CMakeLists.txt).
+#define HF_REQUIRE_SHARED_HEADS()                                         \
+  if (const std::string hfMissing = ::hf::test::sharedHeadsMissing(); \
+      !hfMissing.empty())                                                 \
+  GTEST_SKIP() << hfMissing
 
 namespace hf::test {
 

@@ -61,22 +61,30 @@ TEST(HeadModel, HairlineRuleSelectsTheCrownOnly) {
   }
 }
 
+/// Just above the scalp is outside, just below is inside, and the middle of the skull is inside.
+void expectScalpAndWorkingInsideTest(const HeadModel& head) {
+  EXPECT_GT(head.scalpFaces().size(), 100u);
+  for (std::size_t i = 0; i < head.scalpFaces().size(); i += 17) {
+    const auto f = static_cast<std::size_t>(head.scalpFaces()[i]);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto v : head.mesh().faces[f]) c += head.mesh().vertices[static_cast<std::size_t>(v)] / 3.0;
+    const Eigen::Vector3d n = head.mesh().faceNormal(f);
+    EXPECT_FALSE(head.inside(c + 0.003 * n));
+    EXPECT_TRUE(head.inside(c - 0.003 * n));
+  }
+  EXPECT_TRUE(head.inside(head.scalpCentroid() - 0.06 * Eigen::Vector3d::UnitY()));
+}
+
+TEST(HeadModel, MannequinHasScalpAndWorkingInsideTest) {
+  expectScalpAndWorkingInsideTest(*test::mannequinHeadModel());
+}
+
 TEST(HeadModel, RealHeadsHaveScalpAndWorkingInsideTest) {
+  HF_REQUIRE_SHARED_HEADS();
+  // The closed scan and the open mesh.
   for (const char* name : {"lps_head.obj", "ponytail_head.obj"}) {
     SCOPED_TRACE(name);
-    const auto head = test::sharedHeadModel(name);
-    EXPECT_GT(head->scalpFaces().size(), 100u);
-    // Just above the scalp is outside, just below is inside, on both the closed and open mesh.
-    for (std::size_t i = 0; i < head->scalpFaces().size(); i += 17) {
-      const auto f = static_cast<std::size_t>(head->scalpFaces()[i]);
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (const auto v : head->mesh().faces[f]) c += head->mesh().vertices[static_cast<std::size_t>(v)] / 3.0;
-      const Eigen::Vector3d n = head->mesh().faceNormal(f);
-      EXPECT_FALSE(head->inside(c + 0.003 * n));
-      EXPECT_TRUE(head->inside(c - 0.003 * n));
-    }
-    // The middle of the skull is inside.
-    EXPECT_TRUE(head->inside(head->scalpCentroid() - 0.06 * Eigen::Vector3d::UnitY()));
+    expectScalpAndWorkingInsideTest(*test::sharedHeadModel(name));
   }
 }
 

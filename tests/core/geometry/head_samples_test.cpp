@@ -130,7 +130,8 @@ TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnMannequin) {
   expectExactNearSurface(test::mannequinHeadModel(), 0.0075, 11, 0);
 }
 
-TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnScannedHead) {
+TEST(HeadSamples, RealHeadNearSurfaceSamplesMatchTree) {
+  HF_REQUIRE_SHARED_HEADS();
   expectExactNearSurface(test::sharedHeadModel("lps_head.obj"), 0.0075, 12, 6);
 }
 

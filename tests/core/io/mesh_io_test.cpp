@@ -18,6 +18,7 @@
 #include "hf/geometry/mannequin.h"
 #include "hf/io/head_io.h"
 #include "support/builders.h"
+#include "support/temp_dir.h"
 
 namespace hf {
 namespace {
@@ -26,35 +27,7 @@ namespace fs = std::filesystem;
 
 constexpr double kTolerance = 1e-12;
 
-/// A fresh, empty folder under the system temp folder, removed when the test ends.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    // A random suffix keeps concurrent runs of the suite (other build folders) apart.
-    path_ = fs::temp_directory_path() /
-            (std::string("hf_mesh_io_") + info->test_suite_name() + "_" + info->name() + "_" +
-             std::to_string(std::random_device{}()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  fs::path file(const std::string& name, const std::string& bytes) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::size_t groupSize(const TriangleMesh& mesh, const std::string& name) {
   const int g = mesh.groupIndex(name);
@@ -394,9 +367,9 @@ TEST(MeshIo, WriteObjRejectsBrokenMeshes) {
 
 // === The shared real heads
 
-TEST(MeshIo, ReadsTheClosedLpsHeadWithItsScalpGroup) {
+TEST(MeshIo, RealHeadClosedLpsHeadReadsWithItsScalpGroup) {
+  HF_REQUIRE_SHARED_HEADS();
   const fs::path path = test::sharedHead("lps_head.obj");
-  if (!fs::exists(path)) GTEST_SKIP() << "shared head not found: " << path;
   const auto mesh = readMesh(path);
   ASSERT_TRUE(mesh.has_value()) << mesh.error().message;
   EXPECT_EQ(mesh->faceCount(), 17684u);
@@ -406,9 +379,9 @@ TEST(MeshIo, ReadsTheClosedLpsHeadWithItsScalpGroup) {
   EXPECT_GT(mesh->signedVolume(), 0.0);
 }
 
-TEST(MeshIo, ReadsTheOpenPonytailHeadWithItsScalpGroup) {
+TEST(MeshIo, RealHeadOpenPonytailHeadReadsWithItsScalpGroup) {
+  HF_REQUIRE_SHARED_HEADS();
   const fs::path path = test::sharedHead("ponytail_head.obj");
-  if (!fs::exists(path)) GTEST_SKIP() << "shared head not found: " << path;
   const auto mesh = readMesh(path);
   ASSERT_TRUE(mesh.has_value()) << mesh.error().message;
   EXPECT_EQ(mesh->faceCount(), 8320u);

@@ -31,13 +31,13 @@ TEST(WispRegions, RootsOnTheScalpWithExactCounts) {
   }
 }
 
-TEST(WispRegions, RegionsHaveRoughlyEqualArea) {
-  const auto head = test::sharedHeadModel("lps_head.obj");
+/// K = 100 regions of `head`'s scalp each hold between half and 1.6 times the mean sample count.
+void expectRoughlyEqualArea(const HeadModel& head) {
   RegionOptions options;
   options.count = 100;
   options.membersPerWisp = 0;
   options.samplesPerRegion = 200;  // enough samples per region to measure its area
-  const WispRegions regions = partitionScalp(*head, options);
+  const WispRegions regions = partitionScalp(head, options);
   std::vector<int> count(100, 0);
   for (const auto r : regions.sampleRegion) ++count[static_cast<std::size_t>(r)];
   const double mean = static_cast<double>(regions.samples.size()) / 100.0;
@@ -45,6 +45,15 @@ TEST(WispRegions, RegionsHaveRoughlyEqualArea) {
     EXPECT_GT(c, 0.5 * mean);
     EXPECT_LT(c, 1.6 * mean);
   }
+}
+
+TEST(WispRegions, RegionsHaveRoughlyEqualAreaOnMannequin) {
+  expectRoughlyEqualArea(*test::mannequinHeadModel());
+}
+
+TEST(WispRegions, RealHeadRegionsHaveRoughlyEqualArea) {
+  HF_REQUIRE_SHARED_HEADS();
+  expectRoughlyEqualArea(*test::sharedHeadModel("lps_head.obj"));
 }
 
 TEST(WispRegions, SameSeedSameRegions) {
