@@ -15,7 +15,7 @@ endif()
 
 # The GUI: a library of the window, its commands and the pipeline runner (so QtTest can drive
 # the real window), and a thin executable.
-if(HF_BUILD_APP)
+if(HF_BUILD_WIDGETS)
   add_library(hf_app_lib STATIC
     main_window.cpp main_window.h
     commands.cpp commands.h
@@ -33,3 +33,5 @@ if(HF_BUILD_APP)
   target_link_libraries(hairflow-gui PRIVATE hf_app_lib hf_warnings)
   vtk_module_autoinit(TARGETS hairflow-gui hf_app_lib MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
 endif()
+
+install(TARGETS hairflow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

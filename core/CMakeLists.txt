@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+include(GNUInstallDirs)
 add_library(hf_core STATIC
   src/geometry/mesh.cpp
   src/geometry/grid.cpp
@@ -21,17 +22,37 @@ add_library(hf_core STATIC
   src/io/document_io.cpp
   src/io/strand_export.cpp
   src/io/head_io.cpp
+  src/io/samples_cache.cpp
   src/pipeline.cpp
 )
 add_library(hf::core ALIAS hf_core)
 target_include_directories(hf_core
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(hf_core PUBLIC cxx_std_20)
+# nlohmann_json is header-only and our warnings are our own: neither reaches an installed consumer.
 target_link_libraries(hf_core
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb Threads::Threads hf_warnings)
+  PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TBB::tbb Threads::Threads
+          $<BUILD_INTERFACE:hf_warnings>)
 set_target_properties(hf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(HF_ENABLE_ASSERTS)
   target_compile_definitions(hf_core PUBLIC HF_ENABLE_ASSERTS)
 endif()
+
+# === Installed package: `find_package(HairFlow CONFIG)` gives HairFlow::core.
+include(CMakePackageConfigHelpers)
+set_target_properties(hf_core PROPERTIES EXPORT_NAME core)
+install(TARGETS hf_core EXPORT HairFlowTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/hf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(hf_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/HairFlow)
+install(EXPORT HairFlowTargets NAMESPACE HairFlow:: DESTINATION ${hf_package_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/HairFlowConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/HairFlowConfig.cmake INSTALL_DESTINATION ${hf_package_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/HairFlowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/HairFlowConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/HairFlowConfigVersion.cmake
+        DESTINATION ${hf_package_dir})
