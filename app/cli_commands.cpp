@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cctype>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -25,15 +26,24 @@ int fail(const std::string& message) {
 
 }  // namespace
 
+std::filesystem::path defaultCacheDir() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg && *xdg) return std::filesystem::path(xdg) / "hairflow";
+  const char* home = std::getenv("HOME");
+  if (home && *home) return std::filesystem::path(home) / ".cache" / "hairflow";
+  return {};
+}
+
 Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
-                                     const GenerateOverrides& overrides, HairstyleDocument* used) {
+                                     const GenerateOverrides& overrides, HairstyleDocument* used,
+                                     const std::filesystem::path& cacheDir) {
   auto doc = readDocument(documentPath);
   if (!doc) return Unexpected{doc.error()};
   if (overrides.wisps) doc->wisps.count = *overrides.wisps;
   if (overrides.strands) doc->wisps.strands = *overrides.strands;
   if (overrides.seed) doc->seed = *overrides.seed;
   if (used) *used = *doc;
-  Pipeline pipeline;
+  Pipeline pipeline(PipelineOptions{cacheDir});
   return pipeline.run(*doc, documentPath.parent_path());
 }
 
@@ -96,6 +106,11 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   generate->add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
   generate->add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
   generate->add_option("--seed", overrides.seed, "Override the random seed");
+  std::string cacheDir = defaultCacheDir().string();
+  bool noCache = false;
+  generate->add_option("--cache-dir", cacheDir,
+                       "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
+  generate->add_flag("--no-cache", noCache, "Build the head samples without reading or writing the cache");
 
   std::string renderDoc, png, view = "front";
   int width = 1200, height = 900;
@@ -129,7 +144,7 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
         targets.emplace_back(o, *format);
       }
       HairstyleDocument used;
-      auto result = runDocument(document, overrides, &used);
+      auto result = runDocument(document, overrides, &used, noCache ? std::filesystem::path() : std::filesystem::path(cacheDir));
       if (!result) return fail(document + ": " + result.error().message);
       for (const auto& edit : *result->editReports) {
         if (!edit.applied) std::cerr << "hairflow: warning: " << edit.message << " (edit skipped)\n";
@@ -162,7 +177,7 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
         return fail(png + ": unknown image format '" + extension + "' (expected .png)");
       }
       if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
-      auto result = runDocument(renderDoc, {});
+      auto result = runDocument(renderDoc, {}, nullptr, defaultCacheDir());
       if (!result) return fail(renderDoc + ": " + result.error().message);
       if (auto ok = render(*result, view, width, height, png); !ok) return fail(ok.error().message);
       std::cout << "hairflow: rendered " << view << " view to " << png << '\n';

@@ -20,10 +20,15 @@ struct GenerateOverrides {
   std::optional<std::uint64_t> seed;
 };
 
+/// \brief The head-samples cache folder the command line uses by default:
+/// `$XDG_CACHE_HOME/hairflow`, else `$HOME/.cache/hairflow`, else none (empty).
+std::filesystem::path defaultCacheDir();
+
 /// \brief Reads `documentPath` (or the built-in default document when empty), applies the
-/// overrides, and runs the pipeline.
+/// overrides, and runs the pipeline with the head-samples cache in `cacheDir` (empty: off).
 Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
-                                     const GenerateOverrides& overrides, HairstyleDocument* used = nullptr);
+                                     const GenerateOverrides& overrides, HairstyleDocument* used = nullptr,
+                                     const std::filesystem::path& cacheDir = {});
 
 /// \brief The JSON report: counts, stop-reason histogram and per-stage seconds.
 std::string formatReport(const PipelineResult& result, const HairstyleDocument& document);

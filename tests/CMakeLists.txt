@@ -11,6 +11,7 @@ add_executable(hf_core_tests
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
+  core/io/samples_cache_test.cpp
   core/constraints/curve_geometry_test.cpp
   core/constraints/constraint_set_test.cpp
   core/field/vector_field_test.cpp
@@ -27,13 +28,25 @@ target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   HF_SHARED_HEADS_DIR="${HF_SHARED_HEADS_DIR}")
-gtest_discover_tests(hf_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
+# Tests named `RealHead...` need the shared real heads (HF_SHARED_HEADS_DIR): labelled `real-heads`,
+# they skip with a one-line reason when the folder is missing (scripts/test.sh fails when any of
+# them skipped while it is there). Each such property is also tested on the built-in head.
+set(hf_real_heads_filter "*.RealHead*")
+gtest_discover_tests(hf_core_tests DISCOVERY_MODE PRE_TEST TEST_FILTER "-${hf_real_heads_filter}"
+  PROPERTIES LABELS core)
+# (gtest_discover_tests marks a GTEST_SKIP as skipped in ctest, and takes one label per list.)
+gtest_discover_tests(hf_core_tests DISCOVERY_MODE PRE_TEST TEST_FILTER "${hf_real_heads_filter}"
+  PROPERTIES LABELS real-heads)
 
 if(HF_BUILD_WIDGETS)
   add_subdirectory(widgets)
 endif()
-if(HF_BUILD_APP)
+if(HF_BUILD_APP AND HF_BUILD_WIDGETS)
   add_subdirectory(app)
+endif()
+# === The command line (everything below needs HF_BUILD_APP)
+if(NOT HF_BUILD_APP)
+  return()
 endif()
 
 # The command line, as a user runs it: exit status 0 and files on success, 1 and one line on
@@ -66,3 +79,11 @@ add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "unknown output format '.xyz'")
+
+# === Many hairstyles (README): the GNU parallel recipe on three documents.
+find_program(HF_GNU_PARALLEL parallel)
+if(HF_GNU_PARALLEL)
+  add_test(NAME cli.generate_many_with_gnu_parallel
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_many_test.sh $<TARGET_FILE:hairflow> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.generate_many_with_gnu_parallel PROPERTIES LABELS cli)
+endif()

@@ -170,7 +170,11 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     } catch (const InvalidInput& e) {
       return makeError(ErrorCode::BadParameter, std::string("grid.cell: ") + e.what());
     }
-    timed(Stage::Samples, [&] { c.samples = std::make_shared<const HeadSamples>(c.head, grid); });
+    timed(Stage::Samples, [&] {
+      CachedSamples cached = cachedHeadSamples(c.head, grid, options_.samplesCacheDir);
+      c.samples = std::move(cached.samples);
+      r.samplesCache = cached.outcome;
+    });
     c.gridSpec = doc.grid;
     c.constraints.reset();
     c.curves.reset();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hf/constraints/constraint_set.h"
@@ -13,6 +14,7 @@
 #include "hf/expected.h"
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
+#include "hf/io/samples_cache.h"
 #include "hf/progress.h"
 #include "hf/strands/edits.h"
 #include "hf/strands/strand_set.h"
@@ -53,12 +55,22 @@ struct PipelineResult {
   std::array<double, kStageCount> seconds{};
   /// Whether each stage was recomputed by this run.
   std::array<bool, kStageCount> recomputed{};
+  /// How the samples stage was served when this run recomputed it (Off when it came from the
+  /// pipeline's own cache or no cache folder was set).
+  SamplesCacheOutcome samplesCache = SamplesCacheOutcome::Off;
 
   /// \brief Masters followed by members, as the exports write them.
   StrandSet allStrands() const;
 };
 
 // === Pipeline
+
+/// \brief Options of a pipeline that outlive one run.
+struct PipelineOptions {
+  /// Folder of the on-disk head-samples cache (hf/io/samples_cache.h); empty turns it off. The
+  /// command line uses `$XDG_CACHE_HOME/hairflow` (or `~/.cache/hairflow`).
+  std::filesystem::path samplesCacheDir;
+};
 
 /// \brief Runs document -> constraints -> field -> masters -> members -> edits, caching every stage by
 /// its inputs: a stage is recomputed only when an input it reads changed since the last run.
@@ -69,6 +81,9 @@ struct PipelineResult {
 /// touches are rebuilt, the others come from the cached unedited members.
 class Pipeline {
  public:
+  Pipeline() = default;
+  explicit Pipeline(PipelineOptions options) : options_(std::move(options)) {}
+
   /// \brief Runs the pipeline for `document`, whose relative paths are resolved in `baseDir`.
   /// \returns the first user error (file, stroke or parameter), naming the key at fault; the
   ///   cache keeps its last good stages.
@@ -82,6 +97,7 @@ class Pipeline {
 
  private:
   struct Cache;
+  PipelineOptions options_;
   std::shared_ptr<Cache> cache_;
 };
 

@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
+#include <type_traits>
 
 #include "geometry/triangle_distance.h"
 #include "hf/exception.h"
@@ -87,8 +89,13 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
 }  // namespace
 
 HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid)
+    : HeadSamples(std::move(head), grid, true) {}
+
+HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid, bool build)
     : head_(std::move(head)), grid_(grid) {
   if (!head_) throw InvalidInput("HeadSamples needs a head");
+  buildFaceGeometry();
+  if (!build) return;
   const auto n = static_cast<std::size_t>(grid_.nodeCount());
   const HeadModel& model = *head_;
   const double band = kBandCells * grid_.cell;
@@ -102,17 +109,6 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
   headDistance_.resize(n);
   headNormal_.resize(n);
   headFace_.resize(n);
-  faceGeometry_.resize(model.mesh().faces.size());
-  for (std::size_t f = 0; f < faceGeometry_.size(); ++f) {
-    const auto& tri = model.mesh().faces[f];
-    FaceGeometry& g = faceGeometry_[f];
-    g.a = model.mesh().vertices[static_cast<std::size_t>(tri[0])];
-    g.b = model.mesh().vertices[static_cast<std::size_t>(tri[1])];
-    g.c = model.mesh().vertices[static_cast<std::size_t>(tri[2])];
-    g.centre = (g.a + g.b + g.c) / 3.0;
-    g.radius = std::max({(g.a - g.centre).norm(), (g.b - g.centre).norm(), (g.c - g.centre).norm()}) * (1.0 + 1e-12);
-    g.valid = (g.b - g.a).cross(g.c - g.a).squaredNorm() > 1e-36;
-  }
   buildCellFaces();
   scalpDistance_.resize(n);
   scalpNormal_.resize(n);
@@ -169,10 +165,98 @@ HeadSamples::HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid
   });
 }
 
+void HeadSamples::buildFaceGeometry() {
+  const TriangleMesh& mesh = head_->mesh();
+  faceGeometry_.resize(mesh.faces.size());
+  for (std::size_t f = 0; f < faceGeometry_.size(); ++f) {
+    const auto& tri = mesh.faces[f];
+    FaceGeometry& g = faceGeometry_[f];
+    g.a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+    g.b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+    g.c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+    g.centre = (g.a + g.b + g.c) / 3.0;
+    g.radius = std::max({(g.a - g.centre).norm(), (g.b - g.centre).norm(), (g.c - g.centre).norm()}) * (1.0 + 1e-12);
+    g.valid = (g.b - g.a).cross(g.c - g.a).squaredNorm() > 1e-36;
+  }
+  cellPad_ = kCellPadCells * grid_.cell;
+}
+
+namespace {
+
+// Eigen's fixed-size vectors are plain arrays of scalars (standard layout, no padding here) but
+// declare their own copy operations, so they are copied as bytes through void pointers.
+
+/// Appends the raw bytes of `values`.
+template <typename T>
+void putArray(std::string& out, const std::vector<T>& values) {
+  static_assert(std::is_standard_layout_v<T>);
+  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+/// Reads `count` values from the front of `bytes` into `values`; false when too few bytes.
+template <typename T>
+bool takeArray(std::string_view& bytes, std::size_t count, std::vector<T>& values) {
+  static_assert(std::is_standard_layout_v<T>);
+  if (bytes.size() / sizeof(T) < count) return false;
+  values.resize(count);
+  std::memcpy(static_cast<void*>(values.data()), bytes.data(), count * sizeof(T));
+  bytes.remove_prefix(count * sizeof(T));
+  return true;
+}
+
+}  // namespace
+
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+
+std::string HeadSamples::toBytes() const {
+  std::string out;
+  const std::uint64_t cellFaceCount = cellFaces_.size();
+  out.append(reinterpret_cast<const char*>(&cellFaceCount), sizeof cellFaceCount);
+  putArray(out, headDistance_);
+  putArray(out, headNormal_);
+  putArray(out, headFace_);
+  putArray(out, cellFaceOffsets_);
+  putArray(out, cellFaces_);
+  putArray(out, scalpDistance_);
+  putArray(out, scalpNormal_);
+  putArray(out, scalpPoint_);
+  return out;
+}
+
+std::optional<HeadSamples> HeadSamples::fromBytes(std::shared_ptr<const HeadModel> head, const Grid& grid,
+                                                  std::string_view bytes) {
+  HeadSamples s(std::move(head), grid, false);
+  const auto n = static_cast<std::size_t>(grid.nodeCount());
+  std::uint64_t cellFaceCount = 0;
+  if (bytes.size() < sizeof cellFaceCount) return std::nullopt;
+  std::memcpy(&cellFaceCount, bytes.data(), sizeof cellFaceCount);
+  bytes.remove_prefix(sizeof cellFaceCount);
+  if (cellFaceCount > bytes.size() / sizeof(CellFace)) return std::nullopt;
+  const bool read = takeArray(bytes, n, s.headDistance_) && takeArray(bytes, n, s.headNormal_) &&
+                    takeArray(bytes, n, s.headFace_) && takeArray(bytes, n + 1, s.cellFaceOffsets_) &&
+                    takeArray(bytes, static_cast<std::size_t>(cellFaceCount), s.cellFaces_) &&
+                    takeArray(bytes, n, s.scalpDistance_) && takeArray(bytes, n, s.scalpNormal_) &&
+                    takeArray(bytes, n, s.scalpPoint_);
+  if (!read || !bytes.empty()) return std::nullopt;
+  // Indices must stay in range whatever the file held: offsets rise from 0 to the list's end,
+  // and every face index names a face of this head.
+  const auto faces = static_cast<std::int64_t>(s.faceGeometry_.size());
+  if (s.cellFaceOffsets_.front() != 0 || s.cellFaceOffsets_.back() != static_cast<std::int64_t>(cellFaceCount) ||
+      !std::is_sorted(s.cellFaceOffsets_.begin(), s.cellFaceOffsets_.end())) {
+    return std::nullopt;
+  }
+  for (const auto f : s.headFace_) {
+    if (f < -1 || f >= faces) return std::nullopt;
+  }
+  for (const auto& e : s.cellFaces_) {
+    if (e.face < 0 || e.face >= faces) return std::nullopt;
+  }
+  return s;
+}
+
 void HeadSamples::buildCellFaces() {
   // Every face whose bounding box meets a cell's box grown by cellPad_, per cell (indexed by its
   // lowest corner node), in two passes: count, then fill.
-  cellPad_ = kCellPadCells * grid_.cell;
   const double grow = cellPad_ * (1.0 + 1e-9) + 1e-12;  // rounding must only add faces
   const auto cellRange = [&](const FaceGeometry& g, std::array<int, 3>& lo, std::array<int, 3>& hi) {
     const Eigen::Vector3d a = ((g.a.cwiseMin(g.b).cwiseMin(g.c)).array() - grow - grid_.origin.array()) / grid_.cell;

@@ -3,6 +3,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "hf/geometry/grid.h"
@@ -69,6 +72,16 @@ class HeadSamples {
   /// a point deep in a crease may end nearer, but outside).
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
 
+  // === Serialisation (for the on-disk cache of hf/io/samples_cache.h)
+
+  /// \brief Every per-node and per-cell array, as raw little-endian bytes, for `fromBytes` on the
+  /// same head and grid. Holds no integrity check of its own: the cache adds one.
+  std::string toBytes() const;
+  /// \brief The samples of `head` on `grid` from the bytes `toBytes` wrote for them, or nullopt
+  /// when `bytes` does not hold arrays of the sizes and index ranges this head and grid need.
+  static std::optional<HeadSamples> fromBytes(std::shared_ptr<const HeadModel> head, const Grid& grid,
+                                              std::string_view bytes);
+
  private:
   /// One face's corners and bounding sphere, for the exact search of `sampleNearSurface`.
   struct FaceGeometry {
@@ -85,6 +98,8 @@ class HeadSamples {
   /// How far (in cells) around each cell its face list reaches.
   static constexpr double kCellPadCells = 0.5;
 
+  HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid, bool build);
+  void buildFaceGeometry();
   void buildCellFaces();
   double interpolate(const Grid::CellLocation& at) const;
   bool cornersClear(const Grid::CellLocation& at, double clearance) const;
