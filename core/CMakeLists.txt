@@ -19,6 +19,7 @@ add_library(hf_core STATIC
   src/strands/edits.cpp
   src/io/mesh_io.cpp
   src/io/document_io.cpp
+  src/io/atomic_file.cpp
   src/io/strand_export.cpp
   src/io/head_io.cpp
   src/pipeline.cpp

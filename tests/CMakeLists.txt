@@ -11,6 +11,7 @@ add_executable(hf_core_tests
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
+  core/io/atomic_file_test.cpp
   core/constraints/curve_geometry_test.cpp
   core/constraints/constraint_set_test.cpp
   core/field/vector_field_test.cpp

@@ -790,83 +790,6 @@ void prettyPrint(const Json& value, int indent, std::string& out, bool compactEl
   }
 }
 
-// === Atomic writes
-
-std::string systemMessage(int code) {
-  return std::error_code(code, std::generic_category()).message();
-}
-
-Unexpected writeError(const std::filesystem::path& path, const std::string& reason) {
-  return makeError(ErrorCode::WriteFailed, path.string() + ": " + reason);
-}
-
-/// Distinguishes the temp files of concurrent writes in one process; the pid separates processes.
-std::atomic<unsigned> gTempCounter{0};
-
-std::filesystem::path tempPathFor(const std::filesystem::path& path) {
-#ifdef HF_DOCUMENT_IO_POSIX
-  const long pid = static_cast<long>(::getpid());
-#else
-  const long pid = 0;
-#endif
-  std::filesystem::path temp = path;
-  temp += ".tmp-" + std::to_string(pid) + "-" + std::to_string(gTempCounter.fetch_add(1));
-  return temp;
-}
-
-#ifdef HF_DOCUMENT_IO_POSIX
-/// Writes `bytes` to a new file `temp` (which must not exist) and fsyncs it.
-/// Returns an empty string on success, else the reason.
-std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path& target,
-                          const std::string& bytes, bool& created) {
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) return "cannot create a temporary file beside it: " + systemMessage(errno);
-  created = true;
-  std::string reason;
-  // An existing file keeps its permissions across the replacement.
-  struct stat info {};
-  if (::stat(target.c_str(), &info) == 0) {
-    (void)::fchmod(fd, info.st_mode & 07777);
-  }
-  std::size_t written = 0;
-  while (reason.empty() && written < bytes.size()) {
-    const ::ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno != EINTR) reason = "write failed: " + systemMessage(errno);
-    } else {
-      written += static_cast<std::size_t>(n);
-    }
-  }
-  if (reason.empty() && ::fsync(fd) != 0) reason = "fsync failed: " + systemMessage(errno);
-  if (::close(fd) != 0 && reason.empty()) reason = "close failed: " + systemMessage(errno);
-  return reason;
-}
-
-/// Makes the rename itself durable; failure here loses nothing, so it is not reported.
-void syncDirectory(const std::filesystem::path& directory) {
-  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  (void)::fsync(fd);
-  (void)::close(fd);
-}
-#else
-std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path&,
-                          const std::string& bytes, bool& created) {
-  if (std::filesystem::exists(temp)) return "temporary file already exists";
-  std::ofstream stream(temp, std::ios::binary | std::ios::trunc);
-  if (!stream) return "cannot create a temporary file beside it";
-  created = true;
-  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  stream.flush();
-  if (!stream) return "write failed";
-  stream.close();
-  if (!stream) return "close failed";
-  return {};
-}
-
-void syncDirectory(const std::filesystem::path&) {}
-#endif
-
 }  // namespace
 
 Expected<HairstyleDocument> parseDocument(const std::string& json) {
@@ -929,31 +852,6 @@ std::string formatDocument(const HairstyleDocument& document) {
 Expected<void> writeDocument(const HairstyleDocument& document,
                              const std::filesystem::path& path) {
   return writeFileAtomically(path, formatDocument(document));
-}
-
-Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
-  if (path.empty() || !path.has_filename()) return writeError(path, "not a file name");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return writeError(path, "is a directory");
-  const std::filesystem::path directory =
-      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(directory, ec)) {
-    return writeError(path, "folder " + directory.string() + " does not exist");
-  }
-
-  const std::filesystem::path temp = tempPathFor(path);
-  bool created = false;
-  std::string reason = writeTempFile(temp, path, bytes, created);
-  if (reason.empty()) {
-    std::filesystem::rename(temp, path, ec);
-    if (ec) reason = "cannot replace the file: " + ec.message();
-  }
-  if (!reason.empty()) {
-    if (created) std::filesystem::remove(temp, ec);
-    return writeError(path, reason);
-  }
-  syncDirectory(directory);
-  return {};
 }
 
 }  // namespace hf

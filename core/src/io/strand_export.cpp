@@ -9,12 +9,15 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <initializer_list>
 #include <optional>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "hf/assert.h"
 #include "hf/exception.h"
-#include "hf/io/document_io.h"
+#include "hf/io/atomic_file.h"
 
 namespace hf {
 
@@ -106,6 +109,37 @@ constexpr const char* kVtkHeader =
     "<?xml version=\"1.0\"?>\n"
     "<!-- Written by HairFlow -->\n";
 
+/// Text that means the same in every format that can say it.
+constexpr const char* kUnits = "metres";
+constexpr const char* kAxes = "right-handed, +Y up";
+constexpr const char* kSource = "HairFlow (Wang, Sun and Zhang 2009)";
+/// The .hair info string (88 bytes with its NUL padding): the writer and this layout's version.
+constexpr const char* kHairInfo =
+    "HairFlow .hair v1; units: metres; axes: right-handed, +Y up; root first";
+
+/// A `<FieldData>` block of one-tuple String arrays: VTK's binary layout of a string array is
+/// its strings, each ended by a NUL byte.
+void appendFieldData(std::string& out,
+                     std::initializer_list<std::pair<const char*, std::string>> strings,
+                     const char* indent) {
+  out += indent;
+  out += "<FieldData>\n";
+  const std::string inner = std::string(indent) + "  ";
+  for (const auto& [name, value] : strings) {
+    std::string block;
+    std::string raw = value;
+    raw += '\0';
+    appendLittleEndian(block, static_cast<std::uint64_t>(raw.size()));
+    block += raw;
+    out += inner + "<DataArray type=\"String\" Name=\"" + name +
+           "\" NumberOfTuples=\"1\" format=\"binary\">\n";
+    out += inner + "  " + base64(block) + '\n';
+    out += inner + "</DataArray>\n";
+  }
+  out += indent;
+  out += "</FieldData>\n";
+}
+
 /// The StrandSet invariants every format relies on (a bug, not user input, if broken).
 void assertWellFormed(const StrandSet& strands) {
   HF_ASSERT(!strands.offsets.empty() && strands.offsets.front() == 0 &&
@@ -120,6 +154,19 @@ void assertWellFormed(const StrandSet& strands) {
   }
 }
 
+/// Whether the strand formats write strand i (ExportCounts' rule: two nodes or more).
+bool written(const StrandSet& strands, std::size_t i) { return strands.size(i) >= 2; }
+
+/// The strands the formats write, in order.
+std::vector<std::size_t> writtenStrands(const StrandSet& strands) {
+  std::vector<std::size_t> out;
+  out.reserve(strands.strandCount());
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    if (written(strands, i)) out.push_back(i);
+  }
+  return out;
+}
+
 // === .hair limits
 
 constexpr std::size_t kHairMaxNodes = 65536;  // segment counts are unsigned short
@@ -128,7 +175,6 @@ constexpr std::size_t kHairMaxNodes = 65536;  // segment counts are unsigned sho
 std::optional<std::string> hairProblem(const StrandSet& strands) {
   for (std::size_t i = 0; i < strands.strandCount(); ++i) {
     const std::size_t n = strands.size(i);
-    if (n == 0) return "strand " + std::to_string(i) + " has no nodes";
     if (n > kHairMaxNodes) {
       return "strand " + std::to_string(i) + " has " + std::to_string(n) +
              " nodes; the .hair format allows at most 65,536";
@@ -150,6 +196,19 @@ std::string lowerExtension(const std::filesystem::path& path) {
 
 }  // namespace
 
+ExportCounts exportedCounts(const StrandSet& strands) {
+  ExportCounts counts;
+  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+    if (written(strands, i)) {
+      ++counts.strands;
+      counts.points += strands.size(i);
+    } else {
+      ++counts.rootOnly;
+    }
+  }
+  return counts;
+}
+
 Expected<ExportFormat> exportFormatFor(const std::filesystem::path& path) {
   const std::string extension = lowerExtension(path);
   if (extension == ".vtp") return ExportFormat::Vtp;
@@ -170,36 +229,31 @@ Expected<ExportFormat> exportFormatFor(const std::filesystem::path& path) {
 
 std::string formatVtp(const StrandSet& strands) {
   assertWellFormed(strands);
-  const std::size_t strandCount = strands.strandCount();
-  const std::size_t pointCount = strands.pointCount();
+  const std::vector<std::size_t> kept = writtenStrands(strands);
+  const ExportCounts counts = exportedCounts(strands);
 
   std::string points;
-  points.reserve(pointCount * 3 * sizeof(float));
-  for (const Eigen::Vector3d& p : strands.points) {
-    for (int a = 0; a < 3; ++a) appendLittleEndian(points, static_cast<float>(p[a]));
-  }
   std::string parameter;
   std::string connectivity;
   std::string offsets;
-  parameter.reserve(pointCount * sizeof(float));
-  connectivity.reserve(pointCount * sizeof(std::int64_t));
-  offsets.reserve(strandCount * sizeof(std::int64_t));
+  points.reserve(counts.points * 3 * sizeof(float));
+  parameter.reserve(counts.points * sizeof(float));
+  connectivity.reserve(counts.points * sizeof(std::int64_t));
+  offsets.reserve(counts.strands * sizeof(std::int64_t));
   std::string wisp;
   std::string master;
   std::string stop;
-  std::int64_t cellEnd = 0;
-  for (std::size_t i = 0; i < strandCount; ++i) {
+  std::int64_t pointEnd = 0;
+  for (const std::size_t i : kept) {
     const std::size_t n = strands.size(i);
     for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d& p = strands.points[strands.offsets[i] + k];
+      for (int a = 0; a < 3; ++a) appendLittleEndian(points, static_cast<float>(p[a]));
       appendLittleEndian(parameter, static_cast<float>(StrandSet::parameter(k, n)));
-      appendLittleEndian(connectivity, static_cast<std::int64_t>(strands.offsets[i] + k));
+      appendLittleEndian(connectivity, pointEnd++);
     }
-    // vtkPolyData rejects one-point lines ("Invalid cell size for lines"), so a strand that is
-    // only its root becomes the degenerate line (root, root): cell i stays strand i.
-    if (n == 1) appendLittleEndian(connectivity, static_cast<std::int64_t>(strands.offsets[i]));
-    cellEnd += static_cast<std::int64_t>(std::max<std::size_t>(n, 2));
     // VTK XML offsets are the end of each cell in the connectivity array.
-    appendLittleEndian(offsets, cellEnd);
+    appendLittleEndian(offsets, pointEnd);
     appendLittleEndian(wisp, strands.wisp[i]);
     appendLittleEndian(master, strands.master[i]);
     appendLittleEndian(stop, static_cast<std::uint8_t>(strands.stop[i]));
@@ -210,8 +264,14 @@ std::string formatVtp(const StrandSet& strands) {
       "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n"
       "  <PolyData>\n";
-  out += "    <Piece NumberOfPoints=\"" + std::to_string(pointCount) +
-         "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(strandCount) +
+  appendFieldData(out,
+                  {{"units", kUnits},
+                   {"axes", kAxes},
+                   {"source", kSource},
+                   {"s_legend", "point s = k/(n-1) along each strand: 0 at the root, 1 at the tip"}},
+                  "    ");
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(counts.points) +
+         "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(counts.strands) +
          "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   const char* indent = "        ";
   out += "      <PointData Scalars=\"s\">\n";
@@ -233,33 +293,52 @@ std::string formatVtp(const StrandSet& strands) {
   return out;
 }
 
-std::string formatObj(const StrandSet& strands) {
+std::string formatObj(const StrandSet& strands, const ObjOptions& options) {
   assertWellFormed(strands);
-  std::string out = "# HairFlow strands: " + std::to_string(strands.strandCount()) +
-                    " polylines, " + std::to_string(strands.pointCount()) + " vertices\n";
-  out.reserve(out.size() + strands.pointCount() * 40);
-  // Single precision, as every other export: 9 significant digits at most.
-  for (const Eigen::Vector3d& p : strands.points) {
-    out += 'v';
-    for (int a = 0; a < 3; ++a) {
-      out += ' ';
-      appendNumber(out, static_cast<float>(p[a]));
-    }
-    out += '\n';
+  const std::vector<std::size_t> kept = writtenStrands(strands);
+  const ExportCounts counts = exportedCounts(strands);
+  const std::size_t segments = counts.points - counts.strands;
+  std::string out = "# HairFlow strands: " + std::to_string(counts.strands) + " strands, " +
+                    std::to_string(counts.points) + " vertices, " +
+                    (options.segments ? std::to_string(segments) + " 2-vertex lines (one per segment)"
+                                      : std::to_string(counts.strands) + " polylines") +
+                    "\n# units: " + kUnits + "; axes: " + kAxes + "; each strand root first\n";
+  if (counts.rootOnly > 0) {
+    out += "# " + std::to_string(counts.rootOnly) +
+           " strands that stopped at their root are left out\n";
   }
-  // A line needs two vertices (VTK's reader rejects "l 4"), so a strand that is only its root
-  // is written as the degenerate line "l 4 4": record i stays strand i.
-  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
-    out += 'l';
+  out.reserve(out.size() + counts.points * 40);
+  // Single precision, as every other export: 9 significant digits at most.
+  for (const std::size_t i : kept) {
     for (std::uint32_t k = strands.offsets[i]; k < strands.offsets[i + 1]; ++k) {
-      out += ' ';
-      appendNumber(out, static_cast<std::uint64_t>(k) + 1);
+      out += 'v';
+      for (int a = 0; a < 3; ++a) {
+        out += ' ';
+        appendNumber(out, static_cast<float>(strands.points[k][a]));
+      }
+      out += '\n';
     }
-    if (strands.size(i) == 1) {
-      out += ' ';
-      appendNumber(out, static_cast<std::uint64_t>(strands.offsets[i]) + 1);
+  }
+  std::uint64_t first = 1;  // OBJ indices count from 1
+  for (const std::size_t i : kept) {
+    const std::uint64_t n = strands.size(i);
+    if (options.segments) {
+      for (std::uint64_t k = 0; k + 1 < n; ++k) {
+        out += "l ";
+        appendNumber(out, first + k);
+        out += ' ';
+        appendNumber(out, first + k + 1);
+        out += '\n';
+      }
+    } else {
+      out += 'l';
+      for (std::uint64_t k = 0; k < n; ++k) {
+        out += ' ';
+        appendNumber(out, first + k);
+      }
+      out += '\n';
     }
-    out += '\n';
+    first += n;
   }
   return out;
 }
@@ -267,44 +346,58 @@ std::string formatObj(const StrandSet& strands) {
 std::string formatHair(const StrandSet& strands) {
   assertWellFormed(strands);
   if (const auto problem = hairProblem(strands)) throw InvalidInput(*problem);
+  const std::vector<std::size_t> kept = writtenStrands(strands);
+  const ExportCounts counts = exportedCounts(strands);
   // Yuksel's layout: a 128-byte header, then the arrays its bit field announces.
   constexpr std::uint32_t kHasSegments = 1U << 0;
   constexpr std::uint32_t kHasPoints = 1U << 1;
   constexpr float kDefaultThickness = 0.0001F;  // metres, like the .usda widths
   constexpr std::size_t kInfoSize = 88;
   std::string out;
-  out.reserve(128 + strands.strandCount() * 2 + strands.pointCount() * 12);
+  out.reserve(128 + counts.strands * 2 + counts.points * 12);
   out += "HAIR";
-  appendLittleEndian(out, static_cast<std::uint32_t>(strands.strandCount()));
-  appendLittleEndian(out, static_cast<std::uint32_t>(strands.pointCount()));
+  appendLittleEndian(out, static_cast<std::uint32_t>(counts.strands));
+  appendLittleEndian(out, static_cast<std::uint32_t>(counts.points));
   appendLittleEndian(out, kHasSegments | kHasPoints);
   appendLittleEndian(out, std::uint32_t{0});  // default segments: unused, every count is given
   appendLittleEndian(out, kDefaultThickness);
   appendLittleEndian(out, 0.0F);  // default transparency
   for (const float c : {0.30F, 0.20F, 0.12F}) appendLittleEndian(out, c);  // default colour
-  std::string info = "HairFlow";
+  std::string info = std::string(kHairInfo);
+  HF_ASSERT(info.size() < kInfoSize, ".hair info string fits with its NUL");
   info.resize(kInfoSize, '\0');
   out += info;
   HF_ASSERT(out.size() == 128, ".hair header is 128 bytes");
-  for (std::size_t i = 0; i < strands.strandCount(); ++i) {
+  for (const std::size_t i : kept) {
     appendLittleEndian(out, static_cast<std::uint16_t>(strands.size(i) - 1));
   }
-  for (const Eigen::Vector3d& p : strands.points) {
-    for (int a = 0; a < 3; ++a) appendLittleEndian(out, static_cast<float>(p[a]));
+  for (const std::size_t i : kept) {
+    for (std::uint32_t k = strands.offsets[i]; k < strands.offsets[i + 1]; ++k) {
+      for (int a = 0; a < 3; ++a) appendLittleEndian(out, static_cast<float>(strands.points[k][a]));
+    }
   }
   return out;
 }
 
 std::string formatUsda(const StrandSet& strands) {
   assertWellFormed(strands);
+  const std::vector<std::size_t> kept = writtenStrands(strands);
   constexpr float kWidth = 0.0001F;  // metres
-  const std::size_t strandCount = strands.strandCount();
+  // The extent bounds the curves as drawn, so it reaches half a width past every point.
   Eigen::Vector3f lo = Eigen::Vector3f::Zero();
   Eigen::Vector3f hi = Eigen::Vector3f::Zero();
-  for (std::size_t i = 0; i < strands.pointCount(); ++i) {
-    const Eigen::Vector3f p = strands.points[i].cast<float>();
-    lo = i == 0 ? p : Eigen::Vector3f(lo.cwiseMin(p));
-    hi = i == 0 ? p : Eigen::Vector3f(hi.cwiseMax(p));
+  bool first = true;
+  for (const std::size_t i : kept) {
+    for (std::uint32_t k = strands.offsets[i]; k < strands.offsets[i + 1]; ++k) {
+      const Eigen::Vector3f p = strands.points[k].cast<float>();
+      lo = first ? p : Eigen::Vector3f(lo.cwiseMin(p));
+      hi = first ? p : Eigen::Vector3f(hi.cwiseMax(p));
+      first = false;
+    }
+  }
+  if (!first) {
+    lo.array() -= kWidth / 2.0F;
+    hi.array() += kWidth / 2.0F;
   }
   auto appendVector = [](std::string& text, const Eigen::Vector3f& v) {
     text += '(';
@@ -315,20 +408,27 @@ std::string formatUsda(const StrandSet& strands) {
     appendNumber(text, v.z());
     text += ')';
   };
-  auto appendIntArray = [strandCount](std::string& text, auto valueOf) {
+  auto appendIntArray = [&kept](std::string& text, auto valueOf) {
     text += '[';
-    for (std::size_t i = 0; i < strandCount; ++i) {
-      if (i > 0) text += ", ";
-      appendNumber(text, static_cast<long long>(valueOf(i)));
+    for (std::size_t j = 0; j < kept.size(); ++j) {
+      if (j > 0) text += ", ";
+      appendNumber(text, static_cast<long long>(valueOf(kept[j])));
     }
     text += ']';
+  };
+  auto appendUniform = [&](std::string& text, const char* name, auto valueOf) {
+    text += "    int[] primvars:";
+    text += name;
+    text += " = ";
+    appendIntArray(text, valueOf);
+    text += " (\n        interpolation = \"uniform\"\n    )\n";
   };
 
   std::string out =
       "#usda 1.0\n"
       "(\n"
       "    defaultPrim = \"Hair\"\n"
-      "    doc = \"HairFlow strands\"\n"
+      "    doc = \"HairFlow strands: metres, right-handed, +Y up; each curve root first\"\n"
       "    metersPerUnit = 1\n"
       "    upAxis = \"Y\"\n"
       ")\n"
@@ -343,14 +443,14 @@ std::string formatUsda(const StrandSet& strands) {
   appendVector(out, hi);
   out += "]\n";
   out += "    int[] curveVertexCounts = ";
-  // Linear curves need two vertices, so a strand that is only its root repeats it.
-  appendIntArray(out, [&](std::size_t i) { return std::max<std::size_t>(strands.size(i), 2); });
+  appendIntArray(out, [&](std::size_t i) { return strands.size(i); });
   out += "\n    point3f[] points = [";
-  for (std::size_t i = 0; i < strandCount; ++i) {
-    const std::size_t n = strands.size(i);
-    for (std::size_t k = 0; k < std::max<std::size_t>(n, 2); ++k) {
-      if (i > 0 || k > 0) out += ", ";
-      appendVector(out, strands.points[strands.offsets[i] + std::min(k, n - 1)].cast<float>());
+  bool firstPoint = true;
+  for (const std::size_t i : kept) {
+    for (std::uint32_t k = strands.offsets[i]; k < strands.offsets[i + 1]; ++k) {
+      if (!firstPoint) out += ", ";
+      firstPoint = false;
+      appendVector(out, strands.points[k].cast<float>());
     }
   }
   out += "]\n    float[] widths = [";
@@ -359,15 +459,20 @@ std::string formatUsda(const StrandSet& strands) {
       "] (\n"
       "        interpolation = \"constant\"\n"
       "    )\n";
-  out += "    int[] primvars:wisp = ";
-  appendIntArray(out, [&](std::size_t i) { return strands.wisp[i]; });
-  out += " (\n        interpolation = \"uniform\"\n    )\n";
-  out += "    int[] primvars:master = ";
-  appendIntArray(out, [&](std::size_t i) { return strands.master[i]; });
-  out += " (\n        interpolation = \"uniform\"\n    )\n";
-  out += "    int[] primvars:stop = ";
-  appendIntArray(out, [&](std::size_t i) { return static_cast<int>(strands.stop[i]); });
-  out += " (\n        interpolation = \"uniform\"\n    )\n";
+  appendUniform(out, "wisp", [&](std::size_t i) { return strands.wisp[i]; });
+  appendUniform(out, "master", [&](std::size_t i) { return strands.master[i]; });
+  appendUniform(out, "stop", [&](std::size_t i) { return static_cast<int>(strands.stop[i]); });
+  out += "    float[] primvars:s = [";
+  firstPoint = true;
+  for (const std::size_t i : kept) {
+    const std::size_t n = strands.size(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!firstPoint) out += ", ";
+      firstPoint = false;
+      appendNumber(out, static_cast<float>(StrandSet::parameter(k, n)));
+    }
+  }
+  out += "] (\n        interpolation = \"vertex\"\n    )\n";
   out += "}\n";
   return out;
 }
@@ -405,6 +510,16 @@ std::string formatVti(const VectorField& field) {
   out += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + numberText(grid.origin.x()) +
          " " + numberText(grid.origin.y()) + " " + numberText(grid.origin.z()) +
          "\" Spacing=\"" + spacing + " " + spacing + " " + spacing + "\">\n";
+  appendFieldData(
+      out,
+      {{"units", kUnits},
+       {"axes", kAxes},
+       {"source", kSource},
+       {"hops_legend", "graph distance (6-neighbour hops) from the nearest constrained node; 0 "
+                "constrained, -1 unreached, -2 inside the head"},
+       {"curve_legend", "index of the document curve that constrains the node; -1 for every other "
+                 "node"}},
+      "    ");
   out += "    <Piece Extent=\"" + extent + "\">\n";
   const char* indent = "        ";
   out += "      <PointData Scalars=\"magnitude\" Vectors=\"vectors\">\n";
@@ -419,24 +534,34 @@ std::string formatVti(const VectorField& field) {
   return out;
 }
 
-Expected<void> writeStrands(const StrandSet& strands, const std::filesystem::path& path) {
-  const auto format = exportFormatFor(path);
-  if (!format) return Unexpected{format.error()};
-  switch (*format) {
-    case ExportFormat::Vtp: return writeFileAtomically(path, formatVtp(strands));
-    case ExportFormat::Obj: return writeFileAtomically(path, formatObj(strands));
+Expected<std::string> formatStrands(const StrandSet& strands, ExportFormat format,
+                                    const std::filesystem::path& path,
+                                    const ExportOptions& options) {
+  switch (format) {
+    case ExportFormat::Vtp: return formatVtp(strands);
+    case ExportFormat::Obj: return formatObj(strands, options.obj);
     case ExportFormat::Hair:
       if (const auto problem = hairProblem(strands)) {
         return makeError(ErrorCode::BadParameter, path.string() + ": " + *problem);
       }
-      return writeFileAtomically(path, formatHair(strands));
-    case ExportFormat::Usda: return writeFileAtomically(path, formatUsda(strands));
+      return formatHair(strands);
+    case ExportFormat::Usda: return formatUsda(strands);
     case ExportFormat::Vti: break;
   }
   return makeError(ErrorCode::BadParameter,
                    path.string() +
                        ": .vti holds the vector field, not strands (expected .vtp, .obj, .hair "
                        "or .usda)");
+}
+
+Expected<void> writeStrands(const StrandSet& strands, const std::filesystem::path& path,
+                            const ExportOptions& options) {
+  const auto format = exportFormatFor(path);
+  if (!format) return Unexpected{format.error()};
+  if (auto ok = checkWritableTarget(path); !ok) return ok;
+  const auto bytes = formatStrands(strands, *format, path, options);
+  if (!bytes) return Unexpected{bytes.error()};
+  return writeFileAtomically(path, *bytes);
 }
 
 Expected<void> writeField(const VectorField& field, const std::filesystem::path& path) {
@@ -447,6 +572,7 @@ Expected<void> writeField(const VectorField& field, const std::filesystem::path&
                      path.string() + ": the vector field is written as .vti, not '" +
                          lowerExtension(path) + "'");
   }
+  if (auto ok = checkWritableTarget(path); !ok) return ok;
   return writeFileAtomically(path, formatVti(field));
 }
 

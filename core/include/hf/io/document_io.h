@@ -6,6 +6,7 @@
 
 #include "hf/document/hairstyle_document.h"
 #include "hf/expected.h"
+#include "hf/io/atomic_file.h"  // writeFileAtomically, for callers that found it here
 
 namespace hf {
 
@@ -22,8 +23,5 @@ std::string formatDocument(const HairstyleDocument& document);
 
 /// \brief Writes the document atomically (temp file in the same folder, then rename).
 Expected<void> writeDocument(const HairstyleDocument& document, const std::filesystem::path& path);
-
-/// \brief Writes `text` to `path` atomically: a temp file beside it, flushed, then renamed.
-Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 
 }  // namespace hf
