@@ -2,14 +2,20 @@
 #include "cli_commands.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string_view>
+#include <system_error>
 
 #include "hf/exception.h"
 #include "hf/geometry/mannequin.h"
+#include "hf/io/atomic_file.h"
 #include "hf/io/document_io.h"
 #include "hf/io/mesh_io.h"
 #include "hf/io/strand_export.h"
@@ -17,10 +23,63 @@
 namespace hf::app {
 namespace {
 
+/// `text` with every control character escaped (\n, \r, \t, \xHH), so whatever it names (a
+/// key, a file name, another library's message) prints as one line.
+std::string oneLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xfU];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 /// Prints the one-line message of a user error and gives exit status 1.
 int fail(const std::string& message) {
-  std::cerr << "hairflow: " << message << '\n';
+  std::cerr << "hairflow: " << oneLine(message) << '\n';
   return 1;
+}
+
+/// `message` about `path`, naming the path once: readers that already name it are left alone.
+std::string prefixedOnce(const std::string& path, const std::string& message) {
+  const std::string prefix = path + ": ";
+  if (message.compare(0, prefix.size(), prefix) == 0) return message;
+  return prefix + message;
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+/// `--seed`: the document's range, [0, 2^64 - 1], digits only (CLI11 would wrap "-1").
+CLI::Validator unsignedSeed() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto parsed = std::from_chars(text.data(), end, value);
+        if (text.empty() || parsed.ec != std::errc{} || parsed.ptr != end) {
+          return "expected an integer from 0 to 18446744073709551615, got '" + text + "'";
+        }
+        return {};
+      },
+      "UINT64");
 }
 
 }  // namespace
@@ -82,20 +141,26 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
 }
 
 int runCli(int argc, char** argv, const RenderFunction& render) {
+  // A run stopped with Ctrl-C or kill leaves no temporary beside its outputs.
+  removeTemporariesOnSignals();
+
   CLI::App cli{"HairFlow: sketch-based vector-field hairstyling (Wang, Sun and Zhang 2009)", "hairflow"};
   cli.require_subcommand(1);
 
   std::string document;
   std::vector<std::string> outputs;
   std::string report;
+  bool objSegments = false;
   GenerateOverrides overrides;
   auto* generate = cli.add_subcommand("generate", "Grow the hairstyle of a document and write strands and field");
   generate->add_option("document", document, "Hairstyle document (.json)")->required();
   generate->add_option("--out,-o", outputs, "Output files: .vtp .obj .hair .usda (strands), .vti (field)");
-  generate->add_option("--report", report, "Write a JSON report: counts, stop reasons, stage times");
+  generate->add_option("--report", report, "Write a JSON report (.json, or - for standard output): counts, stop reasons, stage times");
+  generate->add_flag("--obj-segments", objSegments,
+                     "Write .obj strands as one 2-vertex line per segment (for Blender 3.4's importer)");
   generate->add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
   generate->add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
-  generate->add_option("--seed", overrides.seed, "Override the random seed");
+  generate->add_option("--seed", overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
 
   std::string renderDoc, png, view = "front";
   int width = 1200, height = 900;
@@ -111,6 +176,17 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   auto* headCmd = cli.add_subcommand("head", "Write the built-in mannequin head as OBJ (groups scalp, skin)");
   headCmd->add_option("--out,-o", headOut, "OBJ file to write")->required();
 
+  // CLI11 answers an unknown first word with "A subcommand is required": name it instead.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    const auto known = {generate, renderCmd, headCmd};
+    if (std::none_of(known.begin(), known.end(), [&word](CLI::App* sub) { return sub->check_name(word); })) {
+      return fail("unknown command '" + word + "' (expected generate, render or head; see hairflow --help)");
+    }
+    break;
+  }
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -122,31 +198,72 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
 
   try {
     if (*generate) {
+      // Every output is checked before any work: a typo costs no pipeline run.
       std::vector<std::pair<std::filesystem::path, ExportFormat>> targets;
       for (const auto& o : outputs) {
         auto format = exportFormatFor(o);
         if (!format) return fail(format.error().message);
+        if (auto ok = checkWritableTarget(o); !ok) return fail(ok.error().message);
+        for (const auto& [earlier, unused] : targets) {
+          if (earlier.lexically_normal() == std::filesystem::path(o).lexically_normal()) {
+            return fail(o + ": given twice to --out");
+          }
+        }
         targets.emplace_back(o, *format);
       }
+      const bool reportToStdout = report == "-";
+      if (!report.empty() && !reportToStdout) {
+        if (lowerExtension(report) != ".json") {
+          return fail(report + ": the report is JSON: give a .json file name, or - for standard output");
+        }
+        if (auto ok = checkWritableTarget(report); !ok) return fail(ok.error().message);
+      }
+
       HairstyleDocument used;
       auto result = runDocument(document, overrides, &used);
-      if (!result) return fail(document + ": " + result.error().message);
+      if (!result) return fail(prefixedOnce(document, result.error().message));
       for (const auto& edit : *result->editReports) {
-        if (!edit.applied) std::cerr << "hairflow: warning: " << edit.message << " (edit skipped)\n";
+        if (!edit.applied) std::cerr << "hairflow: warning: " << oneLine(edit.message) << " (edit skipped)\n";
       }
       const StrandSet all = result->allStrands();
+      const ExportOptions exportOptions{.obj = {.segments = objSegments}};
+
+      // Every output goes to its temporary first; the targets are replaced only once all are
+      // written, so a failure (or a signal) leaves every previous file as it was.
+      std::vector<StagedFile> staged;
       for (const auto& [path, format] : targets) {
-        const auto written = format == ExportFormat::Vti ? writeField(*result->field, path) : writeStrands(all, path);
-        if (!written) return fail(written.error().message);
+        auto bytes = format == ExportFormat::Vti ? Expected<std::string>(formatVti(*result->field))
+                                                 : formatStrands(all, format, path, exportOptions);
+        if (!bytes) return fail(bytes.error().message);
+        auto file = StagedFile::create(path, *bytes);
+        if (!file) return fail(file.error().message);
+        staged.push_back(std::move(*file));
       }
       const std::string text = formatReport(*result, used);
-      if (!report.empty()) {
-        if (auto ok = writeFileAtomically(report, text); !ok) return fail(ok.error().message);
+      if (!report.empty() && !reportToStdout) {
+        auto file = StagedFile::create(report, text);
+        if (!file) return fail(file.error().message);
+        staged.push_back(std::move(*file));
       }
-      std::cout << "hairflow: " << result->masters->strandCount() << " wisps, " << all.strandCount()
-                << " strands, " << all.pointCount() << " nodes";
-      for (const auto& [path, format] : targets) std::cout << "; wrote " << path.string();
-      std::cout << '\n';
+      for (auto& file : staged) {
+        if (auto ok = file.commit(); !ok) return fail(ok.error().message);
+      }
+      if (reportToStdout) std::cout << text << std::flush;
+
+      // With the report on standard output, the summary goes to stderr so the JSON stays clean.
+      std::ostream& summary = reportToStdout ? std::cerr : std::cout;
+      summary << "hairflow: " << result->masters->strandCount() << " wisps, " << all.strandCount()
+              << " strands, " << all.pointCount() << " nodes";
+      for (const auto& [path, format] : targets) summary << "; wrote " << oneLine(path.string());
+      summary << '\n';
+      const ExportCounts exported = exportedCounts(all);
+      const bool writesStrands = std::any_of(targets.begin(), targets.end(),
+                                             [](const auto& t) { return t.second != ExportFormat::Vti; });
+      if (writesStrands && exported.rootOnly > 0 && exported.strands > 0) {
+        std::cerr << "hairflow: note: " << exported.rootOnly
+                  << " strands stopped at their root and are left out of the strand files ("
+                  << exported.strands << " strands, " << exported.points << " points written)\n";
+      }
       if (result->masters->pointCount() == result->masters->strandCount()) {
         std::cerr << "hairflow: note: every master stopped at its root"
                   << (used.curves.empty() ? " because the document has no curves (the field is empty)"
@@ -156,21 +273,25 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
       return 0;
     }
     if (*renderCmd) {
-      std::string extension = std::filesystem::path(png).extension().string();
-      for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      const std::string extension = lowerExtension(png);
       if (extension != ".png") {
         return fail(png + ": unknown image format '" + extension + "' (expected .png)");
       }
+      if (auto ok = checkWritableTarget(png); !ok) return fail(ok.error().message);
       if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
       auto result = runDocument(renderDoc, {});
-      if (!result) return fail(renderDoc + ": " + result.error().message);
+      if (!result) return fail(prefixedOnce(renderDoc, result.error().message));
       if (auto ok = render(*result, view, width, height, png); !ok) return fail(ok.error().message);
-      std::cout << "hairflow: rendered " << view << " view to " << png << '\n';
+      std::cout << "hairflow: rendered " << view << " view to " << oneLine(png) << '\n';
       return 0;
     }
     if (*headCmd) {
+      const std::string extension = lowerExtension(headOut);
+      if (extension != ".obj") {
+        return fail(headOut + ": unknown mesh format '" + extension + "' (expected .obj)");
+      }
       if (auto ok = writeObjMesh(mannequinHead(), headOut); !ok) return fail(ok.error().message);
-      std::cout << "hairflow: wrote the mannequin head to " << headOut << '\n';
+      std::cout << "hairflow: wrote the mannequin head to " << oneLine(headOut) << '\n';
       return 0;
     }
   } catch (const hf::Exception& e) {

@@ -67,3 +67,70 @@ add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "unknown output format '.xyz'")
+
+# === Outputs and exports (issue 8 §4, §7)
+# One-line messages: the unknown command is named, the document path printed once, control
+# characters in names escaped, --seed in the document's range, head and --report by extension.
+set(hf_fig14 ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json)
+hf_cli_error(unknown_command_is_named
+  "^hairflow: unknown command 'trace' \\(expected generate, render or head; see hairflow --help\\)$"
+  trace ${hf_fig14})
+hf_cli_error(document_path_is_named_once "^hairflow: no_such_dir/x\\.json: cannot open \\(no such file\\)$"
+  generate no_such_dir/x.json)
+hf_cli_error(control_characters_in_names_are_escaped "^hairflow: bad\\\\nname\\.json: cannot open"
+  generate "bad\nname.json")
+hf_cli_error(negative_seed_is_refused
+  "^hairflow: --seed: expected an integer from 0 to 18446744073709551615, got '-1'"
+  generate ${hf_fig14} --seed -1)
+hf_cli_error(head_writes_obj_only "^hairflow: h\\.ply: unknown mesh format '\\.ply' \\(expected \\.obj\\)$"
+  head --out h.ply)
+hf_cli_error(report_must_be_json
+  "^hairflow: /dev/null: the report is JSON: give a \\.json file name, or - for standard output$"
+  generate ${hf_fig14} --report /dev/null)
+hf_cli_error(out_folder_is_checked_before_the_document
+  "^hairflow: no_such_dir/x\\.vtp: folder no_such_dir does not exist$"
+  generate no_such_dir/doc.json --out no_such_dir/x.vtp)
+
+find_program(HF_PYTHON3 NAMES python3)
+# The export checks read the files with usd-core and VTK: a venv made with
+#   /usr/bin/python3 -m venv --system-site-packages build/venv-usd && build/venv-usd/bin/pip install usd-core
+# has both (VTK from Debian's python3-vtk9); without them those checks are skipped.
+set(HF_EXPORTS_PYTHON "" CACHE FILEPATH
+  "Python for the export checks (usd-core, python3-vtk9); default build/venv-usd, else python3")
+set(hf_exports_python ${HF_EXPORTS_PYTHON})
+if(NOT hf_exports_python AND EXISTS ${PROJECT_SOURCE_DIR}/build/venv-usd/bin/python3)
+  set(hf_exports_python ${PROJECT_SOURCE_DIR}/build/venv-usd/bin/python3)
+elseif(NOT hf_exports_python)
+  set(hf_exports_python ${HF_PYTHON3})
+endif()
+if(hf_exports_python)
+  # fig13_cut.json cuts 8 strands to their root: every format must carry the same counts.
+  set(hf_exports_out ${CMAKE_CURRENT_BINARY_DIR}/exports)
+  file(MAKE_DIRECTORY ${hf_exports_out})
+  add_test(NAME exports.generate_fig13_cut
+    COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig13_cut.json
+            --out ${hf_exports_out}/e.vtp ${hf_exports_out}/e.obj ${hf_exports_out}/e.hair
+            ${hf_exports_out}/e.usda ${hf_exports_out}/e.vti --report ${hf_exports_out}/e.json)
+  add_test(NAME exports.generate_fig13_cut_obj_segments
+    COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig13_cut.json --obj-segments
+            --out ${hf_exports_out}/e_segments.obj)
+  set_tests_properties(exports.generate_fig13_cut exports.generate_fig13_cut_obj_segments
+    PROPERTIES LABELS exports FIXTURES_SETUP hf_exports)
+  foreach(mode obj usda vtk)
+    add_test(NAME exports.read_back_${mode}
+      COMMAND ${hf_exports_python} ${CMAKE_CURRENT_SOURCE_DIR}/exports/check_exports.py ${mode}
+              ${hf_exports_out})
+    set_tests_properties(exports.read_back_${mode} PROPERTIES LABELS exports
+      FIXTURES_REQUIRED hf_exports SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+if(HF_PYTHON3)
+  # Symlinks, FIFOs, read-only files, --report, checks before work, all-or-nothing outputs and
+  # SIGTERM mid-write (tests/cli/outputs_check.py).
+  foreach(case refused_targets report before_work all_or_nothing kill)
+    add_test(NAME cli.outputs.${case}
+      COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_check.py $<TARGET_FILE:hairflow>
+              ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_outputs ${case})
+    set_tests_properties(cli.outputs.${case} PROPERTIES LABELS cli)
+  endforeach()
+endif()
