@@ -217,6 +217,10 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
           return fail(report + ": the report is JSON: give a .json file name, or - for standard output");
         }
         if (auto ok = checkWritableTarget(report); !ok) return fail(ok.error().message);
+        std::error_code ec;
+        if (std::filesystem::equivalent(report, document, ec)) {
+          return fail(report + ": is the document itself (not replaced by the report)");
+        }
       }
 
       HairstyleDocument used;

@@ -98,6 +98,12 @@ class Case:
         expect_error(self.generate(self.small, "--report", self.path("null.json")),
                      f"hairflow: {self.path('null.json')}: is a symbolic link (not replaced)")
         check(stat.S_ISCHR(os.stat("/dev/null").st_mode), "/dev/null is no longer a device")
+        shutil.copy(self.small[0], self.path("doc.json"))
+        expect_error(self.generate([self.path("doc.json"), *self.small[1:]], "--report",
+                                   self.path("./doc.json")),
+                     f"hairflow: {self.path('./doc.json')}: is the document itself (not replaced "
+                     "by the report)")
+        check(read(self.path("doc.json")) == read(self.small[0]), "the document was replaced")
         result = self.generate(self.small, "--report", "-", "--out", self.path("s.vtp"))
         check(result.returncode == 0, f"--report -: status {result.returncode}: {result.stderr}")
         report = json.loads(result.stdout)  # nothing but the report on stdout
