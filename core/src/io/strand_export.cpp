@@ -268,7 +268,8 @@ std::string formatVtp(const StrandSet& strands) {
                   {{"units", kUnits},
                    {"axes", kAxes},
                    {"source", kSource},
-                   {"s_legend", "point s = k/(n-1) along each strand: 0 at the root, 1 at the tip"}},
+                   {"s_legend",
+                    "point s = k/(n-1) along each strand: 0 at the root, 1 at the tip"}},
                   "    ");
   out += "    <Piece NumberOfPoints=\"" + std::to_string(counts.points) +
          "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(counts.strands) +
@@ -298,11 +299,12 @@ std::string formatObj(const StrandSet& strands, const ObjOptions& options) {
   const std::vector<std::size_t> kept = writtenStrands(strands);
   const ExportCounts counts = exportedCounts(strands);
   const std::size_t segments = counts.points - counts.strands;
+  const std::string records = options.segments
+                                  ? std::to_string(segments) + " 2-vertex lines (one per segment)"
+                                  : std::to_string(counts.strands) + " polylines";
   std::string out = "# HairFlow strands: " + std::to_string(counts.strands) + " strands, " +
-                    std::to_string(counts.points) + " vertices, " +
-                    (options.segments ? std::to_string(segments) + " 2-vertex lines (one per segment)"
-                                      : std::to_string(counts.strands) + " polylines") +
-                    "\n# units: " + kUnits + "; axes: " + kAxes + "; each strand root first\n";
+                    std::to_string(counts.points) + " vertices, " + records + "\n# units: " +
+                    kUnits + "; axes: " + kAxes + "; each strand root first\n";
   if (counts.rootOnly > 0) {
     out += "# " + std::to_string(counts.rootOnly) +
            " strands that stopped at their root are left out\n";

@@ -184,7 +184,8 @@ TEST_F(AtomicFile, RemovesStaleTemporariesOfTheSameTargetOnly) {
   const std::string alive = std::to_string(::getppid());
   for (const std::string& name :
        {"big.vtp.tmp-" + dead + "-0", "big.vtp.tmp-" + dead + "-17", "big.vtp.tmp-" + alive + "-0",
-        "big.vtp.tmp-" + dead + "-x", "big.vtpx.tmp-" + dead + "-0", "other.vtp.tmp-" + dead + "-0"}) {
+        "big.vtp.tmp-" + dead + "-x", "big.vtpx.tmp-" + dead + "-0",
+        "other.vtp.tmp-" + dead + "-0"}) {
     std::ofstream(dir_ / name) << "stale";
   }
   ASSERT_TRUE(writeFileAtomically(path, "new").has_value());

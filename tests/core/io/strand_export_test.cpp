@@ -430,8 +430,11 @@ TEST(StrandExport, UsdaHoldsOneLinearBasisCurvesPrim) {
   std::vector<double> extent(6);
   for (double& value : extent) extentFields >> value;
   constexpr double kFloatTolerance = 1e-7;
-  const std::vector<double> expectedExtent{-0.00005, 0.09995, -0.13005, 0.10005, 0.30005, 0.02005};
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(extent[i], expectedExtent[i], kFloatTolerance) << i;
+  const std::vector<double> expectedExtent{-0.00005, 0.09995, -0.13005,
+                                           0.10005,  0.30005, 0.02005};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(extent[i], expectedExtent[i], kFloatTolerance) << i;
+  }
   EXPECT_EQ(countOf(text, "interpolation = \"uniform\""), 3U);
   const auto pointsLine = text.substr(text.find("point3f[] points"));
   EXPECT_EQ(countOf(pointsLine.substr(0, pointsLine.find('\n')), "("), 7U);
