@@ -96,10 +96,14 @@ find_program(HF_PYTHON3 NAMES python3)
 #   /usr/bin/python3 -m venv --system-site-packages build/venv-usd && build/venv-usd/bin/pip install usd-core
 # has both (VTK from Debian's python3-vtk9); without them those checks are skipped.
 set(HF_EXPORTS_PYTHON "" CACHE FILEPATH
-  "Python for the export checks (usd-core, python3-vtk9); default build/venv-usd, else python3")
+  "Python for the export checks (usd-core, python3-vtk9); default build/venv-usd, /usr/bin/python3, python3")
+# Debian's python3-vtk9 is importable only by Debian's own interpreter, so that comes next.
+find_program(HF_DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(hf_exports_python ${HF_EXPORTS_PYTHON})
 if(NOT hf_exports_python AND EXISTS ${PROJECT_SOURCE_DIR}/build/venv-usd/bin/python3)
   set(hf_exports_python ${PROJECT_SOURCE_DIR}/build/venv-usd/bin/python3)
+elseif(NOT hf_exports_python AND HF_DEBIAN_PYTHON3)
+  set(hf_exports_python ${HF_DEBIAN_PYTHON3})
 elseif(NOT hf_exports_python)
   set(hf_exports_python ${HF_PYTHON3})
 endif()

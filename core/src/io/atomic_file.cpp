@@ -59,26 +59,6 @@ std::filesystem::path tempPathFor(const std::filesystem::path& path) {
   return temp;
 }
 
-/// The pid in `name` when it is exactly `<targetName>.tmp-<pid>-<counter>`.
-std::optional<long> tempOwner(std::string_view name, std::string_view targetName) {
-  if (name.size() <= targetName.size() + kTempMarker.size() ||
-      name.substr(0, targetName.size()) != targetName ||
-      name.substr(targetName.size(), kTempMarker.size()) != kTempMarker) {
-    return std::nullopt;
-  }
-  const std::string_view rest = name.substr(targetName.size() + kTempMarker.size());
-  const auto dash = rest.find('-');
-  if (dash == std::string_view::npos || dash == 0 || dash + 1 == rest.size()) return std::nullopt;
-  auto allDigits = [](std::string_view text) {
-    return text.find_first_not_of("0123456789") == std::string_view::npos;
-  };
-  if (!allDigits(rest.substr(0, dash)) || !allDigits(rest.substr(dash + 1))) return std::nullopt;
-  long pid = 0;
-  const auto parsed = std::from_chars(rest.data(), rest.data() + dash, pid);
-  if (parsed.ec != std::errc{} || pid <= 0) return std::nullopt;
-  return pid;
-}
-
 // === Signal-cleanup registry
 //
 // Fixed slots, so the handler touches no heap and no lock: a slot is claimed (Claimed) while
@@ -142,6 +122,26 @@ void removeTemporariesAndReraise(int signalNumber) {
 // === Checks and writes
 
 #ifdef HF_ATOMIC_FILE_POSIX
+/// The pid in `name` when it is exactly `<targetName>.tmp-<pid>-<counter>`.
+std::optional<long> tempOwner(std::string_view name, std::string_view targetName) {
+  if (name.size() <= targetName.size() + kTempMarker.size() ||
+      name.substr(0, targetName.size()) != targetName ||
+      name.substr(targetName.size(), kTempMarker.size()) != kTempMarker) {
+    return std::nullopt;
+  }
+  const std::string_view rest = name.substr(targetName.size() + kTempMarker.size());
+  const auto dash = rest.find('-');
+  if (dash == std::string_view::npos || dash == 0 || dash + 1 == rest.size()) return std::nullopt;
+  auto allDigits = [](std::string_view text) {
+    return text.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  if (!allDigits(rest.substr(0, dash)) || !allDigits(rest.substr(dash + 1))) return std::nullopt;
+  long pid = 0;
+  const auto parsed = std::from_chars(rest.data(), rest.data() + dash, pid);
+  if (parsed.ec != std::errc{} || pid <= 0) return std::nullopt;
+  return pid;
+}
+
 /// Why `path` (already lstat'ed into `info`) must not be replaced, or an empty string.
 std::string targetProblem(const std::filesystem::path& path, const struct stat& info) {
   const mode_t type = info.st_mode & S_IFMT;

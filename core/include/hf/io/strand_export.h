@@ -20,7 +20,7 @@ enum class ExportFormat { Vtp, Obj, Hair, Usda, Vti };
 struct ObjOptions {
   /// One 2-index `l a b` record per segment instead of one `l` record per strand: for
   /// importers that keep only the first segment of a longer `l` (Blender 3.4's default
-  /// Wavefront importer) or read no polylines at all.
+  /// Wavefront importer). VTK reads both forms; trimesh reads neither (a point cloud).
   bool segments = false;
 };
 
