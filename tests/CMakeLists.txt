@@ -79,6 +79,9 @@ hf_cli_error(document_path_is_named_once "^hairflow: no_such_dir/x\\.json: canno
   generate no_such_dir/x.json)
 hf_cli_error(control_characters_in_names_are_escaped "^hairflow: bad\\\\nname\\.json: cannot open"
   generate "bad\nname.json")
+hf_cli_error(tabs_and_carriage_returns_are_escaped
+  "^hairflow: a\\\\tb\\\\rc\\.xyz: unknown output format '\\.xyz'"
+  generate ${hf_fig14} --out "a\tb\rc.xyz")
 hf_cli_error(negative_seed_is_refused
   "^hairflow: --seed: expected an integer from 0 to 18446744073709551615, got '-1'"
   generate ${hf_fig14} --seed -1)

@@ -120,6 +120,9 @@ class Case:
         result = self.generate([self.path("no_such_document.json")], "--out", self.path("ok.vtp"),
                                "--out", self.path("x.ply"))
         check("unknown output format '.ply'" in result.stderr, result.stderr)
+        result = self.generate(self.small, "--out", "a\x01b\x7f.xyz")
+        expect_error(result, "hairflow: a\\x01b\\x7f.xyz: unknown output format '.xyz' (expected "
+                     ".vtp, .obj, .hair, .usda or .vti)")
         result = self.generate(self.small, "--out", self.path("a.vtp"), self.path("./a.vtp"))
         expect_error(result, f"hairflow: {self.path('./a.vtp')}: given twice to --out")
         check(not os.path.exists(self.path("ok.vtp")) and not os.path.exists(self.path("a.vtp")),
