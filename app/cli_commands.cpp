@@ -5,13 +5,12 @@
 #include <cctype>
 #include <cstdio>
 #include <iostream>
-#include <map>
-#include <sstream>
 
 #include "hf/exception.h"
 #include "hf/geometry/mannequin.h"
 #include "hf/io/document_io.h"
 #include "hf/io/mesh_io.h"
+#include "hf/io/report.h"
 #include "hf/io/strand_export.h"
 
 namespace hf::app {
@@ -35,50 +34,6 @@ Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
   if (used) *used = *doc;
   Pipeline pipeline;
   return pipeline.run(*doc, documentPath.parent_path());
-}
-
-std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
-  std::ostringstream out;
-  const std::size_t masters = result.masters ? result.masters->strandCount() : 0;
-  const std::size_t members = result.members ? result.members->strandCount() : 0;
-  const std::size_t nodes = (result.masters ? result.masters->pointCount() : 0) +
-                            (result.members ? result.members->pointCount() : 0);
-  std::array<std::size_t, kStopReasonCount> masterStops{}, memberStops{};
-  if (result.masters) for (const auto s : result.masters->stop) ++masterStops[static_cast<std::size_t>(s)];
-  if (result.members) for (const auto s : result.members->stop) ++memberStops[static_cast<std::size_t>(s)];
-  const auto& g = result.field->grid;
-  std::size_t constrained = 0, reached = 0, blocked = 0;
-  for (std::size_t i = 0; i < result.field->hops.size(); ++i) {
-    constrained += result.field->constrained[i];
-    reached += result.field->hops[i] >= 0 ? 1 : 0;
-    blocked += result.field->hops[i] == VectorField::kBlocked ? 1 : 0;
-  }
-  out << "{\n  \"hairflow_report\": 1,\n";
-  out << "  \"wisps\": " << masters << ",\n  \"masters\": " << masters << ",\n  \"members\": " << members
-      << ",\n  \"strands\": " << masters + members << ",\n  \"nodes\": " << nodes << ",\n";
-  out << "  \"curves\": " << document.curves.size() << ",\n";
-  out << "  \"grid\": {\"dims\": [" << g.dims[0] << ", " << g.dims[1] << ", " << g.dims[2]
-      << "], \"cell\": " << g.cell << ", \"constrained\": " << constrained << ", \"reached\": " << reached
-      << ", \"blocked\": " << blocked << "},\n";
-  auto histogram = [&](const std::array<std::size_t, kStopReasonCount>& h) {
-    std::ostringstream o;
-    o << "{";
-    for (int i = 0; i < kStopReasonCount; ++i) {
-      o << (i ? ", " : "") << '"' << stopReasonName(static_cast<StopReason>(i)) << "\": " << h[static_cast<std::size_t>(i)];
-    }
-    o << "}";
-    return o.str();
-  };
-  out << "  \"stop\": {\"masters\": " << histogram(masterStops) << ",\n           \"members\": "
-      << histogram(memberStops) << "},\n";
-  out << "  \"seconds\": {";
-  double total = 0.0;
-  for (int s = 0; s < kStageCount; ++s) {
-    out << (s ? ", " : "") << '"' << stageName(static_cast<Stage>(s)) << "\": " << result.seconds[static_cast<std::size_t>(s)];
-    total += result.seconds[static_cast<std::size_t>(s)];
-  }
-  out << ", \"total\": " << total << "}\n}\n";
-  return out.str();
 }
 
 int runCli(int argc, char** argv, const RenderFunction& render) {
@@ -136,8 +91,7 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
       }
       const StrandSet all = result->allStrands();
       for (const auto& [path, format] : targets) {
-        const auto written = format == ExportFormat::Vti ? writeField(*result->field, path) : writeStrands(all, path);
-        if (!written) return fail(written.error().message);
+        if (auto written = writeOutput(*result, path); !written) return fail(written.error().message);
       }
       const std::string text = formatReport(*result, used);
       if (!report.empty()) {

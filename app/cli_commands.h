@@ -25,9 +25,6 @@ struct GenerateOverrides {
 Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
                                      const GenerateOverrides& overrides, HairstyleDocument* used = nullptr);
 
-/// \brief The JSON report: counts, stop-reason histogram and per-stage seconds.
-std::string formatReport(const PipelineResult& result, const HairstyleDocument& document);
-
 /// \brief Renders a result offscreen to PNG (set by the widgets layer when it is built).
 using RenderFunction = std::function<Expected<void>(const PipelineResult&, const std::string& view,
                                                     int width, int height, const std::filesystem::path&)>;

@@ -21,6 +21,7 @@ add_library(hf_core STATIC
   src/io/document_io.cpp
   src/io/strand_export.cpp
   src/io/head_io.cpp
+  src/io/report.cpp
   src/pipeline.cpp
 )
 add_library(hf::core ALIAS hf_core)

@@ -11,6 +11,7 @@ add_executable(hf_core_tests
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
+  core/io/report_test.cpp
   core/constraints/curve_geometry_test.cpp
   core/constraints/constraint_set_test.cpp
   core/field/vector_field_test.cpp
@@ -22,7 +23,8 @@ add_executable(hf_core_tests
   core/pipeline_test.cpp
 )
 target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main hf_warnings)
+target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  hf_warnings)
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

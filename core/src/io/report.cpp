@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "hf/io/report.h"
+
+#include <array>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+
+#include "hf/io/strand_export.h"
+
+namespace hf {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Stop-reason histogram of `strands`, keyed by name in code order.
+Json stopHistogram(const StrandSet* strands) {
+  std::array<std::size_t, kStopReasonCount> counts{};
+  if (strands) {
+    for (const auto s : strands->stop) ++counts[static_cast<std::size_t>(s)];
+  }
+  Json out = Json::object();
+  for (int i = 0; i < kStopReasonCount; ++i) {
+    out[stopReasonName(static_cast<StopReason>(i))] = counts[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
+  const std::size_t masters = result.masters ? result.masters->strandCount() : 0;
+  const std::size_t members = result.members ? result.members->strandCount() : 0;
+  const std::size_t nodes = (result.masters ? result.masters->pointCount() : 0) +
+                            (result.members ? result.members->pointCount() : 0);
+  Json report;
+  report["hairflow_report"] = 1;
+  report["wisps"] = masters;
+  report["masters"] = masters;
+  report["members"] = members;
+  report["strands"] = masters + members;
+  report["nodes"] = nodes;
+  report["curves"] = document.curves.size();
+
+  Json grid = Json::object();
+  std::size_t constrained = 0, reached = 0, blocked = 0;
+  if (result.field) {
+    const VectorField& field = *result.field;
+    for (std::size_t i = 0; i < field.hops.size(); ++i) {
+      constrained += field.constrained[i];
+      reached += field.hops[i] >= 0 ? 1 : 0;
+      blocked += field.hops[i] == VectorField::kBlocked ? 1 : 0;
+    }
+    const Grid& g = field.grid;
+    grid["dims"] = {g.dims[0], g.dims[1], g.dims[2]};
+    grid["cell"] = g.cell;
+    grid["origin"] = {g.origin.x(), g.origin.y(), g.origin.z()};
+  } else {
+    grid["dims"] = {0, 0, 0};
+    grid["cell"] = 0.0;
+    grid["origin"] = {0.0, 0.0, 0.0};
+  }
+  grid["constrained"] = constrained;
+  grid["reached"] = reached;
+  grid["blocked"] = blocked;
+  report["grid"] = grid;
+
+  report["stop"] = {{"masters", stopHistogram(result.masters.get())},
+                    {"members", stopHistogram(result.members.get())}};
+  Json seconds = Json::object();
+  double total = 0.0;
+  for (int s = 0; s < kStageCount; ++s) {
+    const double t = result.seconds[static_cast<std::size_t>(s)];
+    seconds[stageName(static_cast<Stage>(s))] = t;
+    total += t;
+  }
+  seconds["total"] = total;
+  report["seconds"] = seconds;
+  return report.dump(2) + "\n";
+}
+
+Expected<void> writeOutput(const PipelineResult& result, const std::filesystem::path& path) {
+  const auto format = exportFormatFor(path);
+  if (!format) return Unexpected{format.error()};
+  if (*format == ExportFormat::Vti) {
+    if (!result.field) return makeError(ErrorCode::WriteFailed, path.string() + ": the run has no field");
+    return writeField(*result.field, path);
+  }
+  if (!result.masters || !result.members) {
+    return makeError(ErrorCode::WriteFailed, path.string() + ": the run has no strands");
+  }
+  return writeStrands(result.allStrands(), path);
+}
+
+}  // namespace hf
