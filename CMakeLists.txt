@@ -29,6 +29,18 @@ if(HF_BUILD_WIDGETS)
     FiltersFlowPaths FiltersModeling IOImage RenderingCore RenderingOpenGL2
     RenderingAnnotation RenderingFreeType InteractionStyle InteractionWidgets GUISupportQt)
 endif()
+# The hairflow Python module (python/), built when pybind11 and Python 3's headers are found.
+# Debian's pybind11 and numpy belong to Debian's python3, so that interpreter is the default: a
+# pyenv or venv python3 earlier on PATH does not see python3-numpy (set Python3_EXECUTABLE to
+# build for another).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the hairflow module is built for")
+endif()
+find_package(Python3 3.9 QUIET COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+option(HF_BUILD_PYTHON "Build the hairflow Python module (pybind11)" ${pybind11_FOUND})
 if(HF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -44,6 +56,9 @@ if(HF_BUILD_WIDGETS)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+if(HF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(HF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -5,7 +5,8 @@
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libcgal-dev nlohmann-json3-dev
-          libcli11-dev libtbb-dev libgtest-dev libbenchmark-dev)
+          libcli11-dev libtbb-dev libgtest-dev libbenchmark-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 if [[ "${1:-}" != "--core-only" ]]; then
   packages+=(libvtk9-qt-dev qtbase5-dev xvfb xauth)
 fi
