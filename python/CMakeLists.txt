@@ -39,14 +39,23 @@ if(HF_BUILD_TESTS)
   set(hf_python_env
     "PYTHONPATH=$<TARGET_FILE_DIR:hf_python>"
     "PYTHONDONTWRITEBYTECODE=1"
-    "MPLBACKEND=Agg"
-    "HF_CLI=$<TARGET_FILE:hairflow>")
+    "MPLBACKEND=Agg")
+  if(TARGET hairflow)
+    # The tests compare messages and files with the CLI's when they know where it is.
+    list(APPEND hf_python_env "HF_CLI=$<TARGET_FILE:hairflow>")
+  endif()
   foreach(name generate arrays errors export)
     add_test(NAME python.${name}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)
     set_tests_properties(python.${name} PROPERTIES LABELS python ENVIRONMENT "${hf_python_env}")
   endforeach()
+  add_test(NAME python.install_imports
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test
+            -DSITE=${HF_PYTHON_INSTALL_DIR} -DPYTHON=${Python3_EXECUTABLE}
+            -DDOCUMENT=${PROJECT_SOURCE_DIR}/data/styles/fig10_straight.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+  set_tests_properties(python.install_imports PROPERTIES LABELS python)
   add_test(NAME python.example_field_slice
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/field_slice.py
             ${CMAKE_CURRENT_BINARY_DIR}/field_slice.png)

@@ -128,3 +128,39 @@ def test_result_repr_and_docstrings(small_run):
         for name, member in vars(cls).items():
             if not name.startswith("_"):
                 assert member.__doc__, f"{cls.__name__}.{name} has no docstring"
+
+
+def test_runs_release_the_gil_and_may_run_in_threads(fig10_doc):
+    import threading
+    expected = hairflow.generate(fig10_doc, wisps=40, strands=20)
+    results = [None, None]
+
+    def work(slot):
+        results[slot] = hairflow.generate(fig10_doc, wisps=40, strands=20)
+
+    threads = [threading.Thread(target=work, args=(slot,)) for slot in range(2)]
+    for t in threads:
+        t.start()
+    # While the pipelines run in C++ this thread keeps running Python (the GIL is released).
+    ticks = 0
+    while any(t.is_alive() for t in threads):
+        ticks += 1
+    for t in threads:
+        t.join()
+    assert ticks > 100
+    for r in results:
+        assert np.array_equal(r.strands.points, expected.strands.points), "concurrent runs are independent"
+
+
+def test_ctrl_c_stops_a_run_and_the_module_still_works(fig10_doc):
+    import _thread
+    import threading
+    # The head and its samples alone take longer than the timer, so the interrupt comes mid-run.
+    timer = threading.Timer(0.05, _thread.interrupt_main)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            hairflow.generate(fig10_doc, wisps=2000, strands=50)
+    finally:
+        timer.cancel()
+    assert len(hairflow.generate(fig10_doc, wisps=3, strands=2).strands) == 6
