@@ -373,9 +373,7 @@ right-handed, +Y up.
 Errors in the document, its files or the overrides raise :class:`hairflow.Error` (a
 ``ValueError``) with the one-line message ``hairflow generate`` prints.)doc";
 
-constexpr const char* kGenerateDoc = R"doc(generate(doc, *, wisps=None, strands=None, seed=None) -> Result
-
-Grows the hairstyle of ``doc``: head, constraints, field, masters, members and edits, as
+constexpr const char* kGenerateDoc = R"doc(Grows the hairstyle of ``doc``: head, constraints, field, masters, members and edits, as
 ``hairflow generate`` does. The GIL is released while the pipeline runs; Ctrl-C stops it
 (``KeyboardInterrupt``).
 
@@ -395,8 +393,7 @@ Raises
 ------
 hairflow.Error
     A user error: a missing or bad file, a key out of range, a curve that misses the head...
-    The message names the key or file (e.g. ``grid.cell: must be a positive length in metres,
-    got -1``).
+    The message names the key or file (e.g. ``grid.cell: must be > 0, got -1``).
 TypeError
     ``doc`` or an override has the wrong Python type.)doc";
 
@@ -419,9 +416,7 @@ constexpr const char* kConstraintsDoc = R"doc(The vector constraints the curves 
 constexpr const char* kResultDoc = R"doc(One run of the pipeline: strands, field, constraints and
 the report. Array attributes are built on first access and kept.)doc";
 
-constexpr const char* kExportDoc = R"doc(export(path)
-
-Writes the result in the format the extension of ``path`` names, atomically, as ``hairflow
+constexpr const char* kExportDoc = R"doc(Writes the result in the format the extension of ``path`` names, atomically, as ``hairflow
 generate --out`` does: ``.vtp``, ``.obj``, ``.hair`` and ``.usda`` write every strand (masters,
 then members), ``.vti`` writes the field.
 
@@ -460,7 +455,7 @@ PYBIND11_MODULE(hairflow, m) {
             const auto* o = static_cast<const std::uint32_t*>(s.offsets.data());
             return s.points[py::slice(o[i], o[i + 1], 1)];
           },
-          py::arg("i"), "strand(i) -> (n, 3) float64 view of strand i's points, root first.")
+          py::arg("i"), "The (n, 3) float64 view of strand i's points, root first.")
       .def("__repr__", [](const Strands& s) {
         return "<hairflow.Strands: " + std::to_string(s.count) + " strands, " +
                std::to_string(s.points.shape(0)) + " nodes>";
