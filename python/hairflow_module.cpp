@@ -53,9 +53,11 @@ py::array readOnly(py::array array) {
 
 /// A read-only numpy view of `data` (C order, `shape`), whose base keeps `owner` alive: no copy.
 template <class T>
-py::array view(const void* data, std::vector<py::ssize_t> shape, std::shared_ptr<const void> owner) {
+py::array view(const void* data, std::vector<py::ssize_t> shape,
+               std::shared_ptr<const void> owner) {
   auto* keep = new std::shared_ptr<const void>(std::move(owner));
-  const py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+  const py::capsule base(keep,
+                         [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
   return readOnly(py::array(py::dtype::of<T>(), std::move(shape), data, base));
 }
 
@@ -125,7 +127,8 @@ struct Constraints {
 
 Constraints constraintsOf(const std::shared_ptr<const ConstraintSet>& set) {
   const auto n = ssize(set->nodes.size());
-  return {view<std::int64_t>(set->nodes.data(), {n}, set), view<float>(set->vectors.data(), {n, 3}, set),
+  return {view<std::int64_t>(set->nodes.data(), {n}, set),
+          view<float>(set->vectors.data(), {n, 3}, set),
           view<std::int32_t>(set->curves.data(), {n}, set)};
 }
 
@@ -272,7 +275,8 @@ std::optional<std::uint64_t> seedOverride(const py::handle& value) {
   const unsigned long long v = PyLong_AsUnsignedLongLong(value.ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
-    throw UserError("seed: must be an integer in [0, 2^64 - 1], got " + std::string(py::str(value)));
+    throw UserError("seed: must be an integer in [0, 2^64 - 1], got " +
+                    std::string(py::str(value)));
   }
   return static_cast<std::uint64_t>(v);
 }
@@ -282,8 +286,8 @@ std::optional<std::uint64_t> seedOverride(const py::handle& value) {
 void rejectNonFinite(const py::handle& value, const std::string& key) {
   if (PyFloat_Check(value.ptr())) {
     if (!std::isfinite(PyFloat_AsDouble(value.ptr()))) {
-      throw UserError((key.empty() ? std::string("document") : key) + ": must be a finite number, got " +
-                      std::string(py::repr(value)));
+      throw UserError((key.empty() ? std::string("document") : key) +
+                      ": must be a finite number, got " + std::string(py::repr(value)));
     }
   } else if (PyDict_Check(value.ptr())) {
     for (const auto& item : py::reinterpret_borrow<py::dict>(value)) {
@@ -306,7 +310,8 @@ std::string documentText(const py::handle& doc) {
   const py::cpp_function toList([](const py::handle& o) -> py::object {
     if (py::hasattr(o, "tolist")) return o.attr("tolist")();
     throw py::type_error("generate: the document holds a value of type " +
-                         std::string(py::str(py::type::handle_of(o).attr("__name__"))) + ", which JSON cannot hold");
+                         std::string(py::str(py::type::handle_of(o).attr("__name__"))) +
+                         ", which JSON cannot hold");
   });
   const py::object plain = json.attr("loads")(json.attr("dumps")(doc, py::arg("default") = toList));
   rejectNonFinite(plain, "");
@@ -325,7 +330,8 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
     if (!parsed) throw UserError(parsed.error().message);
     document = std::move(*parsed);
     baseDir = std::filesystem::current_path();
-  } else if (py::isinstance<py::str>(doc) || py::isinstance<py::bytes>(doc) || py::hasattr(doc, "__fspath__")) {
+  } else if (py::isinstance<py::str>(doc) || py::isinstance<py::bytes>(doc) ||
+             py::hasattr(doc, "__fspath__")) {
     const std::filesystem::path path = pathArgument(doc);
     auto read = guarded([&] {
       const py::gil_scoped_release nogil;
@@ -335,8 +341,9 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
     document = std::move(*read);
     baseDir = path.parent_path();
   } else {
-    throw py::type_error("generate: doc must be a path (str or os.PathLike) or a dict in the document format, got " +
-                         std::string(py::str(py::type::handle_of(doc).attr("__name__"))));
+    throw py::type_error(
+        "generate: doc must be a path (str or os.PathLike) or a dict in the document format, got " +
+        std::string(py::str(py::type::handle_of(doc).attr("__name__"))));
   }
   if (const auto k = intOverride(wisps, "wisps", "wisps.count")) document.wisps.count = *k;
   if (const auto n = intOverride(strands, "strands", "wisps.strands")) document.wisps.strands = *n;
@@ -362,7 +369,8 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
 
 // === Docstrings
 
-constexpr const char* kModuleDoc = R"doc(HairFlow from Python: sketch-based vector-field hairstyling (Wang, Sun and Zhang 2009).
+constexpr const char* kModuleDoc =
+    R"doc(HairFlow from Python: sketch-based vector-field hairstyling (Wang, Sun and Zhang 2009).
 
 ``hairflow.generate(doc)`` grows the hairstyle of a document (a path or a dict in the
 document format of docs/document-format.md) and returns a :class:`Result` whose attributes are
@@ -373,7 +381,8 @@ right-handed, +Y up.
 Errors in the document, its files or the overrides raise :class:`hairflow.Error` (a
 ``ValueError``) with the one-line message ``hairflow generate`` prints.)doc";
 
-constexpr const char* kGenerateDoc = R"doc(Grows the hairstyle of ``doc``: head, constraints, field, masters, members and edits, as
+constexpr const char* kGenerateDoc =
+    R"doc(Grows the hairstyle of ``doc``: head, constraints, field, masters, members and edits, as
 ``hairflow generate`` does. The GIL is released while the pipeline runs; Ctrl-C stops it
 (``KeyboardInterrupt``).
 
@@ -416,7 +425,8 @@ constexpr const char* kConstraintsDoc = R"doc(The vector constraints the curves 
 constexpr const char* kResultDoc = R"doc(One run of the pipeline: strands, field, constraints and
 the report. Array attributes are built on first access and kept.)doc";
 
-constexpr const char* kExportDoc = R"doc(Writes the result in the format the extension of ``path`` names, atomically, as ``hairflow
+constexpr const char* kExportDoc =
+    R"doc(Writes the result in the format the extension of ``path`` names, atomically, as ``hairflow
 generate --out`` does: ``.vtp``, ``.obj``, ``.hair`` and ``.usda`` write every strand (masters,
 then members), ``.vti`` writes the field.
 
@@ -437,15 +447,22 @@ PYBIND11_MODULE(hairflow, m) {
       "one line ``hairflow generate`` prints for it, naming the key or file.";
 
   py::class_<Strands>(m, "Strands", kStrandsDoc)
-      .def_readonly("points", &Strands::points, "(P, 3) float64 view: every node, metres, root first per strand.")
-      .def_readonly("offsets", &Strands::offsets, "(S + 1,) uint32 view: strand i is points[offsets[i]:offsets[i + 1]].")
-      .def_readonly("wisp", &Strands::wisp, "(S,) int32 view: the wisp (scalp region) of each strand.")
+      .def_readonly("points", &Strands::points,
+                    "(P, 3) float64 view: every node, metres, root first per strand.")
+      .def_readonly("offsets", &Strands::offsets,
+                    "(S + 1,) uint32 view: strand i is points[offsets[i]:offsets[i + 1]].")
+      .def_readonly("wisp", &Strands::wisp,
+                    "(S,) int32 view: the wisp (scalp region) of each strand.")
       .def_readonly("master", &Strands::master, "(S,) bool view: True for master strands.")
-      .def_readonly("stop", &Strands::stop,
-                    "(S,) uint8 view: why each strand stopped (0 weak_field, 1 max_nodes, 2 left_grid, "
-                    "3 collision, 4 member_length, 5 cut).")
-      .def_readonly("s", &Strands::s, "(P,) float64 (computed): k / (n - 1) of node k in its strand of n nodes, 0 for one-node strands.")
-      .def("__len__", [](const Strands& s) { return s.count; }, "The strand count S.")
+      .def_readonly(
+          "stop", &Strands::stop,
+          "(S,) uint8 view: why each strand stopped (0 weak_field, 1 max_nodes, 2 left_grid, "
+          "3 collision, 4 member_length, 5 cut).")
+      .def_readonly("s", &Strands::s,
+                    "(P,) float64 (computed): k / (n - 1) of node k in its strand of n nodes, 0 "
+                    "for one-node strands.")
+      .def(
+          "__len__", [](const Strands& s) { return s.count; }, "The strand count S.")
       .def(
           "strand",
           [](const Strands& s, py::ssize_t i) {
@@ -462,13 +479,20 @@ PYBIND11_MODULE(hairflow, m) {
       });
 
   py::class_<Field>(m, "Field", kFieldDoc)
-      .def_readonly("vectors", &Field::vectors, "(nz, ny, nx, 3) float32 view: V at each node (zero where blocked or unreached).")
-      .def_readonly("magnitude", &Field::magnitude, "(nz, ny, nx) float32 (computed): |V| at each node.")
-      .def_readonly("constrained", &Field::constrained, "(nz, ny, nx) bool view: True where a curve set the node.")
-      .def_readonly("hops", &Field::hops,
-                    "(nz, ny, nx) int32 view: the layer of equation (1) that set the node; 0 constrained, "
-                    "-1 unreached, -2 inside the head.")
-      .def_readonly("curve", &Field::curve, "(nz, ny, nx) int32 view: the curve that constrained the node, -1 for filled nodes.")
+      .def_readonly(
+          "vectors", &Field::vectors,
+          "(nz, ny, nx, 3) float32 view: V at each node (zero where blocked or unreached).")
+      .def_readonly("magnitude", &Field::magnitude,
+                    "(nz, ny, nx) float32 (computed): |V| at each node.")
+      .def_readonly("constrained", &Field::constrained,
+                    "(nz, ny, nx) bool view: True where a curve set the node.")
+      .def_readonly(
+          "hops", &Field::hops,
+          "(nz, ny, nx) int32 view: the layer of equation (1) that set the node; 0 constrained, "
+          "-1 unreached, -2 inside the head.")
+      .def_readonly(
+          "curve", &Field::curve,
+          "(nz, ny, nx) int32 view: the curve that constrained the node, -1 for filled nodes.")
       .def_readonly("origin", &Field::origin, "(3,) float64: position of node (0, 0, 0), metres.")
       .def_readonly("cell", &Field::cell, "Node spacing, metres.")
       .def_readonly("dims", &Field::dims, "(nx, ny, nz): node counts along x, y and z.")
@@ -478,29 +502,39 @@ PYBIND11_MODULE(hairflow, m) {
       });
 
   py::class_<Constraints>(m, "Constraints", kConstraintsDoc)
-      .def_readonly("nodes", &Constraints::nodes, "(M,) int64 view: flat node indices i + nx * (j + ny * k), ascending.")
-      .def_readonly("vectors", &Constraints::vectors, "(M, 3) float32 view: the constraint vector of each node.")
-      .def_readonly("curve", &Constraints::curve, "(M,) int32 view: the index of the curve that set each node.")
-      .def("__len__", [](const Constraints& c) { return c.nodes.shape(0); }, "The constrained node count M.")
+      .def_readonly("nodes", &Constraints::nodes,
+                    "(M,) int64 view: flat node indices i + nx * (j + ny * k), ascending.")
+      .def_readonly("vectors", &Constraints::vectors,
+                    "(M, 3) float32 view: the constraint vector of each node.")
+      .def_readonly("curve", &Constraints::curve,
+                    "(M,) int32 view: the index of the curve that set each node.")
+      .def(
+          "__len__", [](const Constraints& c) { return c.nodes.shape(0); },
+          "The constrained node count M.")
       .def("__repr__", [](const Constraints& c) {
         return "<hairflow.Constraints: " + std::to_string(c.nodes.shape(0)) + " nodes>";
       });
 
   py::class_<Result>(m, "Result", kResultDoc)
-      .def_property_readonly("strands", &Result::strands, py::return_value_policy::reference_internal,
-                             "Strands: every strand, masters then members, as the exports write them "
-                             "(one concatenated copy; its arrays are views of it).")
-      .def_property_readonly("masters", &Result::masters, py::return_value_policy::reference_internal,
+      .def_property_readonly(
+          "strands", &Result::strands, py::return_value_policy::reference_internal,
+          "Strands: every strand, masters then members, as the exports write them "
+          "(one concatenated copy; its arrays are views of it).")
+      .def_property_readonly("masters", &Result::masters,
+                             py::return_value_policy::reference_internal,
                              "Strands: the master strands, one per wisp in wisp order (views).")
-      .def_property_readonly("members", &Result::members, py::return_value_policy::reference_internal,
+      .def_property_readonly("members", &Result::members,
+                             py::return_value_policy::reference_internal,
                              "Strands: the member strands of every wisp (views).")
       .def_property_readonly("field", &Result::field, py::return_value_policy::reference_internal,
                              "Field: the vector field and its provenance per node.")
-      .def_property_readonly("constraints", &Result::constraints, py::return_value_policy::reference_internal,
+      .def_property_readonly("constraints", &Result::constraints,
+                             py::return_value_policy::reference_internal,
                              "Constraints: the nodes the curves set.")
-      .def_property_readonly("report", &Result::report,
-                             "dict: the report ``hairflow generate --report`` writes (counts, grid, stop "
-                             "reasons, seconds per stage).")
+      .def_property_readonly(
+          "report", &Result::report,
+          "dict: the report ``hairflow generate --report`` writes (counts, grid, stop "
+          "reasons, seconds per stage).")
       .def_property_readonly("document", &Result::document,
                              "dict: the document that ran, overrides applied, every key written.")
       .def(

@@ -83,7 +83,8 @@ Expected<void> writeOutput(const PipelineResult& result, const std::filesystem::
   const auto format = exportFormatFor(path);
   if (!format) return Unexpected{format.error()};
   if (*format == ExportFormat::Vti) {
-    if (!result.field) return makeError(ErrorCode::WriteFailed, path.string() + ": the run has no field");
+    if (!result.field)
+      return makeError(ErrorCode::WriteFailed, path.string() + ": the run has no field");
     return writeField(*result.field, path);
   }
   if (!result.masters || !result.members) {

@@ -34,7 +34,8 @@ struct SmallRun {
 SmallRun smallRun() {
   const auto head = test::mannequinHeadModel();
   SmallRun run;
-  run.document = test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90)}, 12, 4);
+  run.document =
+      test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90)}, 12, 4);
   Pipeline pipeline;
   auto result = pipeline.run(run.document, ".");
   if (!result) throw std::runtime_error(result.error().message);
@@ -52,8 +53,8 @@ std::string readText(const fs::path& path) {
 /// A fresh folder under the system temp folder for one test (random suffix: parallel runs).
 fs::path freshFolder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("hf_report_") + info->name() + "_" + std::to_string(std::random_device{}()));
+  const fs::path dir = fs::temp_directory_path() / (std::string("hf_report_") + info->name() + "_" +
+                                                    std::to_string(std::random_device{}()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -77,7 +78,8 @@ TEST(Report, CountsGridAndStopsMatchTheResult) {
   EXPECT_EQ(grid["cell"].get<double>(), g.cell);
   // The origin is written with round-trip precision, so it reads back exactly.
   ASSERT_EQ(grid["origin"].size(), 3u);
-  for (int a = 0; a < 3; ++a) EXPECT_EQ(grid["origin"][static_cast<std::size_t>(a)].get<double>(), g.origin[a]);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_EQ(grid["origin"][static_cast<std::size_t>(a)].get<double>(), g.origin[a]);
   std::size_t constrained = 0;
   for (const auto c : r.field->constrained) constrained += c;
   EXPECT_EQ(grid["constrained"], constrained);
@@ -94,7 +96,8 @@ TEST(Report, CountsGridAndStopsMatchTheResult) {
   EXPECT_EQ(memberStops, r.members->strandCount());
 
   double total = 0.0;
-  for (int s = 0; s < kStageCount; ++s) total += report["seconds"][stageName(static_cast<Stage>(s))].get<double>();
+  for (int s = 0; s < kStageCount; ++s)
+    total += report["seconds"][stageName(static_cast<Stage>(s))].get<double>();
   EXPECT_NEAR(report["seconds"]["total"].get<double>(), total, kSecondsTol);
 }
 
@@ -102,8 +105,9 @@ TEST(Report, KeysKeepTheirOrder) {
   const SmallRun run = smallRun();
   const std::string text = formatReport(run.result, run.document);
   std::vector<std::size_t> at;
-  for (const char* key : {"\"hairflow_report\"", "\"wisps\"", "\"masters\"", "\"members\"", "\"strands\"",
-                          "\"nodes\"", "\"curves\"", "\"grid\"", "\"stop\"", "\"seconds\""}) {
+  for (const char* key :
+       {"\"hairflow_report\"", "\"wisps\"", "\"masters\"", "\"members\"", "\"strands\"",
+        "\"nodes\"", "\"curves\"", "\"grid\"", "\"stop\"", "\"seconds\""}) {
     at.push_back(text.find(key));
     ASSERT_NE(at.back(), std::string::npos) << key;
   }
@@ -129,8 +133,9 @@ TEST(WriteOutput, UnknownExtensionIsAnErrorNamingIt) {
   const SmallRun run = smallRun();
   const auto written = writeOutput(run.result, "nowhere/x.xyz");
   ASSERT_FALSE(written.has_value());
-  EXPECT_EQ(written.error().message,
-            "nowhere/x.xyz: unknown output format '.xyz' (expected .vtp, .obj, .hair, .usda or .vti)");
+  EXPECT_EQ(
+      written.error().message,
+      "nowhere/x.xyz: unknown output format '.xyz' (expected .vtp, .obj, .hair, .usda or .vti)");
   EXPECT_FALSE(fs::exists("nowhere"));
 }
 
