@@ -319,7 +319,7 @@ std::string documentText(const py::handle& doc) {
 }
 
 Result generate(const py::object& doc, const py::object& wisps, const py::object& strands,
-                const py::object& seed) {
+                const py::object& seed, const py::object& cacheDir) {
   HairstyleDocument document;
   std::filesystem::path baseDir;
   const py::module_ os = py::module_::import("os");
@@ -349,11 +349,13 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
   if (const auto n = intOverride(strands, "strands", "wisps.strands")) document.wisps.strands = *n;
   if (const auto s = seedOverride(seed)) document.seed = *s;
 
+  PipelineOptions options;
+  if (!cacheDir.is_none()) options.samplesCacheDir = pathArgument(cacheDir);
   InterruptSink sink;
   try {
     auto run = guarded([&] {
       const py::gil_scoped_release nogil;
-      Pipeline pipeline;
+      Pipeline pipeline(options);
       return pipeline.run(document, baseDir, &sink);
     });
     if (!run) throw UserError(run.error().message);
@@ -397,6 +399,10 @@ strands : int, optional
     Overrides ``wisps.strands`` (N), like ``--strands``.
 seed : int, optional
     Overrides ``seed``, like ``--seed``.
+cache_dir : str or os.PathLike, optional
+    Folder of the on-disk head-samples cache, like ``--cache-dir`` (the report's
+    ``samples_cache`` says whether it was a hit). None (the default) builds the samples without
+    a cache.
 
 Raises
 ------
@@ -543,5 +549,6 @@ PYBIND11_MODULE(hairflow, m) {
       .def("__repr__", &Result::repr);
 
   m.def("generate", &generate, py::arg("doc"), py::kw_only(), py::arg("wisps") = py::none(),
-        py::arg("strands") = py::none(), py::arg("seed") = py::none(), kGenerateDoc);
+        py::arg("strands") = py::none(), py::arg("seed") = py::none(),
+        py::arg("cache_dir") = py::none(), kGenerateDoc);
 }

@@ -68,6 +68,15 @@ consumer() {
   [[ "$out" == "10000" ]]
 }
 
+# usd-core (PyPI) for the USD read-back test, in a venv that also sees Debian's python3-vtk9; the
+# test skips with a reason when it could not be installed.
+if [[ ! -x build/venv-usd/bin/python3 ]] || ! build/venv-usd/bin/python3 -c "import pxr" 2>/dev/null; then
+  mkdir -p build
+  /usr/bin/python3 -m venv --system-site-packages build/venv-usd &&
+    build/venv-usd/bin/pip install --quiet --disable-pip-version-check usd-core ||
+    echo "test.sh: usd-core could not be installed: the USD read-back test will skip"
+fi
+
 if step "build (ci)" cmake --preset ci && step "build (ci)" cmake --build --preset ci -j "$jobs"; then
   step "tests (ci)" run_ctest ci -j "$jobs" -LE real-heads
   step "real-head tests (ci)" real_head_tests ci

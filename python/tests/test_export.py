@@ -41,7 +41,7 @@ def test_export_writes_what_the_cli_writes(tmp_path):
         pytest.skip("HF_CLI (the hairflow executable) is not set; ctest sets it")
     outs = [str(tmp_path / ("cli_" + name)) for name in FORMATS]
     subprocess.run([cli, "generate", str(FIG10), "--wisps", str(SMALL["wisps"]), "--strands", str(SMALL["strands"]),
-                    "--out", *outs, "--report", str(tmp_path / "cli.json")], check=True, capture_output=True)
+                    "--out", *outs, "--report", str(tmp_path / "cli.json"), "--no-cache"], check=True, capture_output=True)
     r = hairflow.generate(FIG10, **SMALL)
     for name in FORMATS:
         r.export(pathlib.PurePath(tmp_path / name))  # any os.PathLike

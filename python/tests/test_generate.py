@@ -100,6 +100,17 @@ def test_dict_and_path_give_the_same_result(fig10_doc):
         assert other.document == from_path.document
 
 
+def test_cache_dir_serves_the_head_samples_from_disk(tmp_path, small_run):
+    assert small_run.report["samples_cache"] == "off"  # no cache unless asked for
+    first = hairflow.generate(FIG10, cache_dir=tmp_path, **SMALL)
+    second = hairflow.generate(FIG10, cache_dir=str(tmp_path), **SMALL)
+    assert (first.report["samples_cache"], second.report["samples_cache"]) == ("miss", "hit")
+    assert len(list(tmp_path.glob("samples-*.bin"))) == 1
+    for run in (first, second):
+        assert np.array_equal(run.strands.points, small_run.strands.points)
+        assert np.array_equal(run.field.vectors, small_run.field.vectors)
+
+
 def test_overrides_change_only_their_key(fig10_doc):
     base = hairflow.generate(fig10_doc, wisps=12, strands=3, seed=7)
     assert len(base.masters) == 12 and len(base.strands) == 36
