@@ -209,13 +209,13 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
         auto bytes = format == ExportFormat::Vti ? Expected<std::string>(formatVti(*result->field))
                                                  : formatStrands(all, format, path, exportOptions);
         if (!bytes) return fail(bytes.error().message);
-        auto file = StagedFile::create(path, *bytes);
+        auto file = StagedFile::create(path, *bytes, Durability::Atomic);
         if (!file) return fail(file.error().message);
         staged.push_back(std::move(*file));
       }
       const std::string text = formatReport(*result, used);
       if (!report.empty() && !reportToStdout) {
-        auto file = StagedFile::create(report, text);
+        auto file = StagedFile::create(report, text, Durability::Atomic);
         if (!file) return fail(file.error().message);
         staged.push_back(std::move(*file));
       }

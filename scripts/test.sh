@@ -55,10 +55,9 @@ real_head_tests() {
 
 # Installs the core-only build into a temporary prefix, builds tests/consumer against it with
 # find_package(HairFlow CONFIG) and checks it grows Fig. 10's 10,000 strands.
-consumer() {
-  local prefix out
+consumer() (
   prefix=$(mktemp -d)
-  trap 'rm -rf "$prefix"' RETURN
+  trap 'rm -rf "$prefix"' EXIT
   cmake --install build/core-only --prefix "$prefix/usr" >/dev/null &&
     cmake -S tests/consumer -B "$prefix/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$prefix/usr" >/dev/null &&
@@ -66,7 +65,7 @@ consumer() {
   out=$("$prefix/build/hf_consumer" data/styles/fig10_straight.json) || return 1
   echo "test.sh: the consumer project printed $out"
   [[ "$out" == "10000" ]]
-}
+)
 
 # usd-core (PyPI) for the USD read-back test, in a venv that also sees Debian's python3-vtk9; the
 # test skips with a reason when it could not be installed.

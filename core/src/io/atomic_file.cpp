@@ -180,7 +180,7 @@ void removeStaleTemporaries(const std::filesystem::path& target) {
 /// Writes `bytes` to a new file `temp` (which must not exist) and fsyncs it.
 /// Returns an empty string on success, else the reason.
 std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path& target,
-                          const std::string& bytes, bool& created) {
+                          const std::string& bytes, bool sync, bool& created) {
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) return "cannot create a temporary file beside it: " + systemMessage(errno);
   created = true;
@@ -199,7 +199,7 @@ std::string writeTempFile(const std::filesystem::path& temp, const std::filesyst
       written += static_cast<std::size_t>(n);
     }
   }
-  if (reason.empty() && ::fsync(fd) != 0) reason = "fsync failed: " + systemMessage(errno);
+  if (reason.empty() && sync && ::fsync(fd) != 0) reason = "fsync failed: " + systemMessage(errno);
   if (::close(fd) != 0 && reason.empty()) reason = "close failed: " + systemMessage(errno);
   return reason;
 }
@@ -215,7 +215,7 @@ void syncDirectory(const std::filesystem::path& directory) {
 void removeStaleTemporaries(const std::filesystem::path&) {}
 
 std::string writeTempFile(const std::filesystem::path& temp, const std::filesystem::path&,
-                          const std::string& bytes, bool& created) {
+                          const std::string& bytes, bool, bool& created) {
   if (std::filesystem::exists(temp)) return "temporary file already exists";
   std::ofstream stream(temp, std::ios::binary | std::ios::trunc);
   if (!stream) return "cannot create a temporary file beside it";
@@ -262,31 +262,33 @@ Expected<void> checkWritableTarget(const std::filesystem::path& path) {
   return {};
 }
 
-Expected<StagedFile> StagedFile::create(const std::filesystem::path& target,
-                                        const std::string& bytes) {
+Expected<StagedFile> StagedFile::create(const std::filesystem::path& target, const std::string& bytes,
+                                        Durability durability) {
   if (auto ok = checkWritableTarget(target); !ok) return Unexpected{ok.error()};
   removeStaleTemporaries(target);
   std::filesystem::path temp = tempPathFor(target);
   // Registered before it exists: a signal in between finds nothing to unlink, which is fine.
   const int slot = registerTemporary(temp);
   bool created = false;
-  const std::string reason = writeTempFile(temp, target, bytes, created);
+  const std::string reason = writeTempFile(temp, target, bytes, durability == Durability::Synced, created);
   if (!reason.empty()) {
     std::error_code ec;
     if (created) std::filesystem::remove(temp, ec);
     unregisterTemporary(slot);
     return writeError(target, reason);
   }
-  return StagedFile(target, std::move(temp), slot);
+  return StagedFile(target, std::move(temp), slot, durability);
 }
 
-StagedFile::StagedFile(std::filesystem::path target, std::filesystem::path temp, int slot) noexcept
-    : target_(std::move(target)), temp_(std::move(temp)), slot_(slot) {}
+StagedFile::StagedFile(std::filesystem::path target, std::filesystem::path temp, int slot,
+                       Durability durability) noexcept
+    : target_(std::move(target)), temp_(std::move(temp)), slot_(slot), durability_(durability) {}
 
 StagedFile::StagedFile(StagedFile&& other) noexcept
     : target_(std::move(other.target_)),
       temp_(std::exchange(other.temp_, {})),
-      slot_(std::exchange(other.slot_, -1)) {}
+      slot_(std::exchange(other.slot_, -1)),
+      durability_(other.durability_) {}
 
 StagedFile& StagedFile::operator=(StagedFile&& other) noexcept {
   if (this != &other) {
@@ -294,6 +296,7 @@ StagedFile& StagedFile::operator=(StagedFile&& other) noexcept {
     target_ = std::move(other.target_);
     temp_ = std::exchange(other.temp_, {});
     slot_ = std::exchange(other.slot_, -1);
+    durability_ = other.durability_;
   }
   return *this;
 }
@@ -319,12 +322,13 @@ Expected<void> StagedFile::commit() {
   }
   temp_.clear();
   unregisterTemporary(std::exchange(slot_, -1));
-  syncDirectory(folderOf(target_));
+  if (durability_ == Durability::Synced) syncDirectory(folderOf(target_));
   return {};
 }
 
-Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
-  auto staged = StagedFile::create(path, bytes);
+Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes,
+                                   Durability durability) {
+  auto staged = StagedFile::create(path, bytes, durability);
   if (!staged) return Unexpected{staged.error()};
   return staged->commit();
 }

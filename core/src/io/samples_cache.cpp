@@ -11,7 +11,7 @@
 #include <system_error>
 #include <vector>
 
-#include "hf/io/document_io.h"
+#include "hf/io/atomic_file.h"
 
 namespace hf {
 namespace {
@@ -149,7 +149,7 @@ CachedSamples cachedHeadSamples(std::shared_ptr<const HeadModel> head, const Gri
   entry += samples->toBytes();
   putWord(entry, hashBytes(entry, key));
   std::filesystem::create_directories(folder, ec);
-  if (!ec && writeFileAtomically(file, entry)) prune(folder);
+  if (!ec && writeFileAtomically(file, entry, Durability::Atomic)) prune(folder);
   return {std::move(samples), outcome};
 }
 

@@ -563,7 +563,7 @@ Expected<void> writeStrands(const StrandSet& strands, const std::filesystem::pat
   if (auto ok = checkWritableTarget(path); !ok) return ok;
   const auto bytes = formatStrands(strands, *format, path, options);
   if (!bytes) return Unexpected{bytes.error()};
-  return writeFileAtomically(path, *bytes);
+  return writeFileAtomically(path, *bytes, Durability::Atomic);
 }
 
 Expected<void> writeField(const VectorField& field, const std::filesystem::path& path) {
@@ -575,7 +575,7 @@ Expected<void> writeField(const VectorField& field, const std::filesystem::path&
                          lowerExtension(path) + "'");
   }
   if (auto ok = checkWritableTarget(path); !ok) return ok;
-  return writeFileAtomically(path, formatVti(field));
+  return writeFileAtomically(path, formatVti(field), Durability::Atomic);
 }
 
 }  // namespace hf

@@ -20,6 +20,14 @@ Expected<void> checkWritableTarget(const std::filesystem::path& path);
 
 // === Atomic writes
 
+/// \brief How far an atomic write goes to survive a power loss (a crash of the process never
+/// leaves a half-written target either way).
+enum class Durability {
+  Synced,  ///< the temporary and the folder are fsynced: for the user's own files (documents)
+  Atomic,  ///< no fsync: for derived outputs that a rerun makes again (exports, caches), where
+           ///< fsyncing a 24 MB OBJ took 0.5 s
+};
+
 /// \brief A file whose new contents are written to a temporary beside it (`<name>.tmp-PID-N`,
 /// flushed and fsynced) and that replaces the target only when `commit()` renames it.
 ///
@@ -32,8 +40,8 @@ class StagedFile {
  public:
   /// \brief Writes `bytes` to a fresh temporary beside `target`.
   /// \returns the staged file, or an error naming `target` (see `checkWritableTarget`).
-  static Expected<StagedFile> create(const std::filesystem::path& target,
-                                     const std::string& bytes);
+  static Expected<StagedFile> create(const std::filesystem::path& target, const std::string& bytes,
+                                     Durability durability = Durability::Synced);
 
   StagedFile(StagedFile&& other) noexcept;
   StagedFile& operator=(StagedFile&& other) noexcept;
@@ -50,17 +58,19 @@ class StagedFile {
   const std::filesystem::path& temporary() const noexcept { return temp_; }
 
  private:
-  StagedFile(std::filesystem::path target, std::filesystem::path temp, int slot) noexcept;
+  StagedFile(std::filesystem::path target, std::filesystem::path temp, int slot, Durability durability) noexcept;
   void discard() noexcept;
 
   std::filesystem::path target_;
   std::filesystem::path temp_;
   int slot_ = -1;  ///< signal-cleanup registry slot, -1 when not registered
+  Durability durability_ = Durability::Synced;
 };
 
 /// \brief Writes `bytes` to `path` atomically: `StagedFile::create` then `commit()`.
 /// A failure leaves the previous file as it was and no temporary behind.
-Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
+Expected<void> writeFileAtomically(const std::filesystem::path& path, const std::string& bytes,
+                                   Durability durability = Durability::Synced);
 
 // === Interruption
 
