@@ -22,7 +22,7 @@ add_executable(hf_core_tests
   core/pipeline_test.cpp
 )
 target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main hf_warnings)
+target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main TBB::tbb hf_warnings)
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

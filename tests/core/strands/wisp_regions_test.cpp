@@ -2,6 +2,9 @@
 #include "hf/strands/wisp_regions.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
 
 #include "support/builders.h"
 
@@ -58,6 +61,94 @@ TEST(WispRegions, SameSeedSameRegions) {
   EXPECT_EQ(a.memberRoots, b.memberRoots);
   options.seed = 2;
   EXPECT_NE(partitionScalp(*head, options).memberRoots, a.memberRoots);
+}
+
+/// Each region's share of the area-uniform samples, over the mean share, in ascending order.
+std::vector<double> areaRatios(const WispRegions& regions) {
+  const std::size_t K = regions.centres.size();
+  std::vector<double> ratio(K, 0.0);
+  const double mean = static_cast<double>(regions.samples.size()) / static_cast<double>(K);
+  for (const auto r : regions.sampleRegion) ratio[static_cast<std::size_t>(r)] += 1.0 / mean;
+  std::sort(ratio.begin(), ratio.end());
+  return ratio;
+}
+
+TEST(WispRegions, RegionsHaveRoughlyEqualAreaOnTheBuiltInHead) {
+  const auto head = test::mannequinHeadModel();
+  for (const int K : {100, 1000}) {
+    RegionOptions options;
+    options.count = K;
+    options.membersPerWisp = 0;
+    options.samplesPerRegion = 200;  // enough samples per region to measure its area
+    const std::vector<double> ratio = areaRatios(partitionScalp(*head, options));
+    EXPECT_GT(ratio.front(), 0.5) << "K = " << K;
+    EXPECT_LT(ratio.back(), 1.6) << "K = " << K;
+  }
+}
+
+// Many regions (the grids' cells then hold few centres): every sample and member root is in the
+// region of its nearest centre, checked by brute force, and the regions stay about equal (six
+// Lloyd iterations leave a few more outliers as K grows: at K = 2000 the smallest region has
+// half the mean area, the 1st and 99th percentiles 0.71 and 1.33).
+TEST(WispRegions, ManyRegionsStayEqualAndExact) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 2000;
+  options.membersPerWisp = 2;
+  options.samplesPerRegion = 200;
+  const WispRegions regions = partitionScalp(*head, options);
+  ASSERT_EQ(regions.centres.size(), 2000u);
+  const std::vector<double> ratio = areaRatios(regions);
+  EXPECT_GT(ratio[20], 0.6);
+  EXPECT_LT(ratio[1980], 1.45);
+  EXPECT_GT(ratio.front(), 0.4);
+  EXPECT_LT(ratio.back(), 1.7);
+  auto nearest = [&](const Eigen::Vector3d& p) {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < regions.centres.size(); ++c) {
+      if ((regions.centres[c] - p).squaredNorm() < (regions.centres[best] - p).squaredNorm()) best = c;
+    }
+    return best;
+  };
+  for (std::size_t i = 0; i < regions.samples.size(); i += 197) {
+    EXPECT_EQ(static_cast<std::size_t>(regions.sampleRegion[i]), nearest(regions.samples[i])) << "sample " << i;
+  }
+  for (std::size_t w = 0; w < 2000; ++w) {
+    ASSERT_EQ(regions.memberOffsets[w + 1] - regions.memberOffsets[w], 2u);
+    for (auto m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
+      EXPECT_EQ(nearest(regions.memberRoots[m]), w) << "member root " << m;
+    }
+  }
+}
+
+// Farthest-point seeds are spread: no two centres closer than a fraction of a region's size.
+TEST(WispRegions, CentresAreSpreadOut) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 2000;
+  options.membersPerWisp = 0;
+  const WispRegions regions = partitionScalp(*head, options);
+  const double diameter = std::sqrt(head->scalpArea() / 2000.0);
+  double closest = 1e300;
+  for (std::size_t a = 0; a < regions.centres.size(); ++a) {
+    for (std::size_t b = a + 1; b < regions.centres.size(); ++b) {
+      closest = std::min(closest, (regions.centres[a] - regions.centres[b]).norm());
+    }
+  }
+  EXPECT_GT(closest, 0.25 * diameter);
+}
+
+TEST(WispRegions, SameRegionsOnOneThreadAsOnMany) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 1500;
+  options.membersPerWisp = 5;
+  const WispRegions many = partitionScalp(*head, options);
+  const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  const WispRegions single = partitionScalp(*head, options);
+  EXPECT_EQ(single.centres, many.centres);
+  EXPECT_EQ(single.sampleRegion, many.sampleRegion);
+  EXPECT_EQ(single.memberRoots, many.memberRoots);
 }
 
 }  // namespace

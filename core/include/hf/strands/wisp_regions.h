@@ -33,7 +33,11 @@ struct RegionOptions {
 /// \brief Partitions the scalp by Lloyd's algorithm on area-uniform samples (a centroidal
 /// Voronoi tessellation, so regions have roughly equal area); each region's centre, projected on
 /// the scalp, is its master root. Member roots are area-uniform scalp samples that fall in the
-/// region (rejection by nearest centre). Deterministic for a given seed (std::mt19937_64).
+/// region (rejection by nearest centre). Deterministic for a given seed (std::mt19937_64), and
+/// independent of the number of threads.
+///
+/// Complexity: about K log K for the farthest-point seeds and linear in the samples for each
+/// Lloyd iteration and the member roots (nearest centres through a grid of buckets).
 /// \throws InvalidInput when count < 1 or membersPerWisp < 0.
 WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options);
 
