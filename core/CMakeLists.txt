@@ -8,6 +8,7 @@ add_library(hf_core STATIC
   src/geometry/head_samples.cpp
   src/geometry/mannequin.cpp
   src/document/hairstyle_document.cpp
+  src/document/size_budget.cpp
   src/constraints/curve_geometry.cpp
   src/constraints/constraint_set.cpp
   src/field/vector_field.cpp

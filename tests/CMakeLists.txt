@@ -8,6 +8,7 @@ add_executable(hf_core_tests
   core/geometry/head_model_test.cpp
   core/geometry/head_samples_test.cpp
   core/geometry/mannequin_test.cpp
+  core/document/size_budget_test.cpp
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "hf/document/size_budget.h"
 #include "hf/exception.h"
 #include "hf/io/head_io.h"
 #include "hf/strands/curl.h"
@@ -15,9 +16,6 @@ namespace hf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// The largest field grid a document may ask for (about 0.6 GB of samples and field).
-constexpr std::int64_t kMaxGridNodes = 8LL * 1024 * 1024;
 
 double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -163,6 +161,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   }
   r.head = c.head;
   checkCancel();
+  if (auto fits = checkSizeBudget(doc, *c.head); !fits) return Unexpected{fits.error()};  // with the real grid
   if (!c.samples || !(c.gridSpec == doc.grid)) {
     Grid grid;
     try {

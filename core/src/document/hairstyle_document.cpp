@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/document/hairstyle_document.h"
 
+#include "hf/document/size_budget.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -68,11 +70,7 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     return bad("wisps", "count x strands must not exceed 2,000,000, got " +
                             std::to_string(static_cast<long long>(d.wisps.count) * d.wisps.strands));
   }
-  const double nodeBudget = static_cast<double>(d.wisps.count) * d.wisps.strands * d.growth.maxNodes;
-  if (nodeBudget > 5.0e7) {
-    return bad("growth.max_nodes", "wisps.count x wisps.strands x growth.max_nodes must not exceed 50,000,000 "
-                                   "strand nodes (about 1.2 GB), got " + show(nodeBudget));
-  }
+  if (auto fits = checkSizeBudget(d); !fits) return fits;  // memory, before anything is allocated
   if (!(std::isfinite(d.wisps.density) && d.wisps.density > 0.0 && d.wisps.density <= 1.0)) {
     return bad("wisps.density", "must be in (0, 1], got " + show(d.wisps.density));
   }
