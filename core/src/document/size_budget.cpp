@@ -83,7 +83,9 @@ Expected<void> checkSizeBudget(const HairstyleDocument& d, std::int64_t gridNode
 }
 
 Expected<void> checkSizeBudget(const HairstyleDocument& d, const HeadModel& head) {
-  return checkSizeBudget(d, gridNodesFor(d, head));
+  const std::int64_t nodes = gridNodesFor(d, head);
+  // A grid over its own cap is refused by that check, which names grid.cell.
+  return checkSizeBudget(d, nodes <= kMaxGridNodes ? nodes : 0);
 }
 
 }  // namespace hf

@@ -109,5 +109,18 @@ TEST(SizeBudget, TheGridCountsOnceTheHeadIsKnown) {
   EXPECT_EQ(run.error().message, together.error().message);
 }
 
+// A grid over its node cap is the grid's error, not the budget's, even with many strands.
+TEST(SizeBudget, AGridOverItsCapIsLeftToTheGridCheck) {
+  const auto head = test::mannequinHeadModel();
+  HairstyleDocument doc = sized(20000, 100, 1);
+  doc.grid.cell = 0.0001;
+  doc.growth.maxNodes = largestMaxNodes(20000, 100);
+  EXPECT_TRUE(checkSizeBudget(doc, *head).has_value());
+  Pipeline pipeline;
+  const auto run = pipeline.run(doc, ".");
+  ASSERT_FALSE(run.has_value());
+  EXPECT_EQ(run.error().message.rfind("grid.cell: a grid of ", 0), 0u) << run.error().message;
+}
+
 }  // namespace
 }  // namespace hf

@@ -45,12 +45,13 @@ std::int64_t gridNodesFor(const HairstyleDocument& document, const HeadModel& he
 
 /// \brief Refuses a document whose estimated peak memory is over kMemoryBudgetBytes, with one
 /// line naming the key most above its default and the keys that lower it, e.g.
-/// `wisps.count: 20000 wisps x 100 strands x 25 nodes need up to about 6.6 GB, over the 4.0 GB
+/// `wisps.count: 20000 wisps x 100 strands x 25 nodes need up to about 6.7 GB, over the 4.0 GB
 /// limit (lower wisps.count, wisps.strands or growth.max_nodes)`, naming the grid's nodes when
 /// it is counted (the grid alone stays under the budget: kMaxGridNodes caps it). Costs a few
 /// multiplications, allocates nothing.
 Expected<void> checkSizeBudget(const HairstyleDocument& document, std::int64_t gridNodes = 0);
-/// \brief The same with the real grid over `head` (the pipeline calls this before sampling).
+/// \brief The same with the real grid over `head` (the pipeline calls this before sampling); a
+/// grid over kMaxGridNodes is left to the grid's own check, which names `grid.cell`.
 Expected<void> checkSizeBudget(const HairstyleDocument& document, const HeadModel& head);
 
 }  // namespace hf
