@@ -63,6 +63,10 @@ hf_cli_error(render_needs_a_png "unknown image format '.jpg'"
 hf_cli_error(out_of_range_option_is_a_user_error "--wisps"
   generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --wisps 0)
 hf_cli_error(missing_subcommand_is_a_user_error "subcommand")
+# Over the memory budget: refused in one line before anything is built (it would take 31 GB).
+hf_cli_error(over_the_memory_budget_is_a_user_error
+  "wisps.count: 20000 wisps x 100 strands x 120 nodes need up to about [0-9.]+ GB, over the 4.0 GB limit"
+  generate ${PROJECT_SOURCE_DIR}/data/styles/fig10_straight.json --wisps 20000 --strands 100)
 add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
