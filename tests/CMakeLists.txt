@@ -8,6 +8,7 @@ add_executable(hf_core_tests
   core/geometry/head_model_test.cpp
   core/geometry/head_samples_test.cpp
   core/geometry/mannequin_test.cpp
+  core/document/size_budget_test.cpp
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
@@ -26,7 +27,7 @@ add_executable(hf_core_tests
 )
 target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  hf_warnings)
+  TBB::tbb hf_warnings)
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -78,6 +79,10 @@ hf_cli_error(render_needs_a_png "unknown image format '.jpg'"
 hf_cli_error(out_of_range_option_is_a_user_error "--wisps"
   generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --wisps 0)
 hf_cli_error(missing_subcommand_is_a_user_error "subcommand")
+# Over the memory budget: refused in one line before anything is built (it would take 31 GB).
+hf_cli_error(over_the_memory_budget_is_a_user_error
+  "wisps.count: 20000 wisps x 100 strands x 120 nodes need up to about [0-9.]+ GB, over the 4.0 GB limit"
+  generate ${PROJECT_SOURCE_DIR}/data/styles/fig10_straight.json --wisps 20000 --strands 100)
 add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
