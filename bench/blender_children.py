@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Blender's side of bench/warm_run.py: the time Blender takes to interpolate 10,000 hair children
-# (100 guides on the head's scalp, 100 interpolated children each, 32 segments per path).
+# (100 guides on the head's scalp, 100 interpolated children each, 64 segments per path: about
+# the 60 nodes per strand of bench/warm_run.py's document).
 # Run: blender -b --factory-startup --python bench/blender_children.py -- HEAD.obj [TRIALS]
 # Prints one line per trial: "children N seconds S".
 import sys
@@ -22,8 +23,8 @@ settings = psys.settings
 settings.type = 'HAIR'
 settings.count = 100
 settings.hair_length = 0.2
-settings.hair_step = 37
-settings.display_step = 5  # 2^5 = 32 segments per displayed path
+settings.hair_step = 50  # guide segments (Blender's most)
+settings.display_step = 6  # 2^6 = 64 segments per interpolated path
 if "scalp" in ob.vertex_groups:
     psys.vertex_group_density = "scalp"
 depsgraph = bpy.context.evaluated_depsgraph_get()
@@ -39,5 +40,5 @@ for _ in range(trials):
     evaluated = ob.evaluated_get(depsgraph)
     children = len(evaluated.particle_systems[0].child_particles)
     # Reading the last child's tip makes sure its path was interpolated.
-    evaluated.particle_systems[0].co_hair(evaluated, particle_no=100 + children - 1, step=5)
+    evaluated.particle_systems[0].co_hair(evaluated, particle_no=100 + children - 1, step=6)
     print(f"children {children} seconds {time.perf_counter() - start:.4f}", flush=True)

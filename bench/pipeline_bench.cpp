@@ -6,16 +6,20 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "hf/constraints/constraint_set.h"
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
 #include "hf/geometry/mannequin.h"
 #include "hf/io/document_io.h"
+#include "hf/io/samples_cache.h"
 #include "hf/io/mesh_io.h"
 #include "hf/pipeline.h"
 #include "hf/strands/growth.h"
@@ -113,6 +117,26 @@ void headPrecompute(benchmark::State& state) {
     benchmark::DoNotOptimize(samples.headDistance(0));
   }
   state.counters["grid_nodes"] = static_cast<double>(grid64(*fixture(id).head, 0.12).nodeCount());
+}
+
+/// The same samples read back from the on-disk cache (`hairflow generate`'s warm runs): the read,
+/// the checksum and the checks, every iteration a hit.
+void samplesFromDiskCache(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("hf_bench_cache_" + std::to_string(::getpid()));
+  if (cachedHeadSamples(f.head, f.samples->grid(), folder).outcome != SamplesCacheOutcome::Miss) {
+    state.SkipWithError("the cache folder was not empty");
+  }
+  for (auto _ : state) {
+    const CachedSamples hit = cachedHeadSamples(f.head, f.samples->grid(), folder);
+    if (hit.outcome != SamplesCacheOutcome::Hit) state.SkipWithError("not a hit");
+    benchmark::DoNotOptimize(hit.samples->headDistance(0));
+  }
+  std::error_code ec;
+  state.counters["entry_MB"] =
+      static_cast<double>(std::filesystem::file_size(samplesCacheFile(folder, *f.head, f.samples->grid()), ec)) / 1e6;
+  std::filesystem::remove_all(folder, ec);
 }
 
 void curvesAndConstraints(benchmark::State& state) {
@@ -299,6 +323,7 @@ void sizeArgs(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(headPrecompute)->Apply(headArgs)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(samplesFromDiskCache)->Apply(headArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(curvesAndConstraints)->Apply(headArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(fieldFill)->Apply(headArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(regions)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
