@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "hf/exception.h"
 #include "hf/io/head_io.h"
@@ -60,6 +61,43 @@ StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& cu
     guides.add(path[w], grown.wisp[w], true, grown.stop[w]);
   }
   return guides;
+}
+
+/// The key to blame when the grid is refused: the padding when the scalp's box alone would fit
+/// at this cell, else the cell.
+std::string gridKeyAtFault(const Box3& scalp, const GridSpec& spec) {
+  try {
+    (void)Grid::covering(scalp, spec.cell, 0.0, kMaxGridNodes);
+  } catch (const InvalidInput&) {
+    return "grid.cell";
+  }
+  return "grid.padding";
+}
+
+/// The last line of defence of "no output holds a non-finite number": a strand node or field
+/// vector that is not finite is a bug, refused with one line instead of being written.
+Expected<void> checkFinite(const PipelineResult& r) {
+  for (const auto* set : {r.masters.get(), r.members.get()}) {
+    if (set == nullptr) continue;
+    for (std::size_t s = 0; s < set->strandCount(); ++s) {
+      for (const Eigen::Vector3d* p = set->begin(s); p != set->begin(s) + set->size(s); ++p) {
+        if (!(p->cwiseAbs().maxCoeff() < 1e30)) {
+          return makeError(ErrorCode::BadDocument,
+                           "internal error: a strand of wisp " + std::to_string(set->wisp[s]) +
+                               " has a non-finite or huge node (please report this document)");
+        }
+      }
+    }
+  }
+  if (r.field) {
+    for (const Eigen::Vector3f& v : r.field->vectors) {
+      if (!v.allFinite()) {
+        return makeError(ErrorCode::BadDocument,
+                         "internal error: the vector field has a non-finite vector (please report this document)");
+      }
+    }
+  }
+  return {};
 }
 
 /// Roots of the curves, for deciding which curl curve governs a wisp.
@@ -168,7 +206,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     try {
       grid = Grid::covering(c.head->scalpBounds(), doc.grid.cell, doc.grid.padding, kMaxGridNodes);
     } catch (const InvalidInput& e) {
-      return makeError(ErrorCode::BadParameter, std::string("grid.cell: ") + e.what());
+      const std::string key = gridKeyAtFault(c.head->scalpBounds(), doc.grid);
+      return makeError(ErrorCode::BadParameter, key + ": " + e.what() +
+                                                    (key == "grid.cell" ? ": use a larger cell" : ": use a smaller padding"));
     }
     timed(Stage::Samples, [&] { c.samples = std::make_shared<const HeadSamples>(c.head, grid); });
     c.gridSpec = doc.grid;
@@ -211,6 +251,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     c.endMagnitude = endMagnitude;
     c.field.reset();
   }
+  if (auto ok = checkEveryCurveConstrains(*c.constraints, "curves"); !ok) return Unexpected{ok.error()};
   r.constraints = c.constraints;
   checkCancel();
   if (!c.field || c.sigma != doc.field.sigma) {
@@ -343,6 +384,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   r.editReports = c.editReports;
   r.edited = c.edited;
   r.members = c.members;
+  if (auto ok = checkFinite(r); !ok) return Unexpected{ok.error()};
   return r;
 }
 

@@ -214,5 +214,134 @@ TEST(Pipeline, AbsurdGridIsRefusedWithAMessage) {
   EXPECT_NE(r.error().message.find("larger cell"), std::string::npos) << r.error().message;
 }
 
+// === Issue 8, section 6
+
+TEST(Pipeline, SilentCurveBeyondTheGridIsAnErrorNamingIt) {
+  // A straight curve 2 m above the head constrained nothing and was silently ignored.
+  Pipeline pipeline;
+  HairstyleDocument doc = fourCurves(10, 2);
+  HairCurve above;
+  above.points = {{0.0, 2.0, 0.0}, {0.0, 2.3, 0.1}};
+  doc.curves.insert(doc.curves.begin() + 3, above);
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().message.rfind("curves[3]: sets no constraint: no point of it lies in the field grid [", 0), 0u)
+      << r.error().message;
+  EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
+}
+
+TEST(Pipeline, SilentRegenerateCurveBeyondTheGridIsRefusedInItsReport) {
+  Pipeline pipeline;
+  HairstyleDocument doc = fourCurves(10, 2);
+  WispEdit regenerate;
+  regenerate.type = EditType::Regenerate;
+  regenerate.wisps = {1};
+  HairCurve above;
+  above.points = {{0.0, 2.0, 0.0}, {0.0, 2.3, 0.1}};
+  regenerate.curves = {above};
+  doc.edits = {regenerate};
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_EQ(r->editReports->size(), 1u);
+  EXPECT_FALSE(r->editReports->at(0).applied);
+  EXPECT_EQ(r->editReports->at(0).message.rfind("edits[0]: curves[0]: sets no constraint", 0), 0u)
+      << r->editReports->at(0).message;
+}
+
+TEST(Pipeline, MessagePaddingTooLargeBlamesGridPadding) {
+  Pipeline pipeline;
+  HairstyleDocument doc = fourCurves(10, 2);
+  doc.grid.padding = 100.0;
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().message.rfind("grid.padding: a grid of ", 0), 0u) << r.error().message;
+  EXPECT_NE(r.error().message.find("use a smaller padding"), std::string::npos) << r.error().message;
+}
+
+TEST(Pipeline, MessageNodeLimitPrintsTheCellAndTheCountsNotZero) {
+  // "grid too large: cell 0.000000 m" printed a cell of 1e-7 m as 0.
+  Pipeline pipeline;
+  HairstyleDocument doc = fourCurves(10, 2);
+  doc.grid.cell = 1e-7;
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  const std::string& m = r.error().message;
+  EXPECT_EQ(m.rfind("grid.cell: a grid of ", 0), 0u) << m;
+  EXPECT_NE(m.find("at a cell of 1e-07 m"), std::string::npos) << m;
+  EXPECT_NE(m.find("exceeds the limit of 8388608 nodes"), std::string::npos) << m;
+  EXPECT_EQ(m.find("0.000000"), std::string::npos) << m;
+}
+
+TEST(Pipeline, NonFiniteValidateRefusesExtremeValuesOfADocumentBuiltInCode) {
+  // The GUI builds documents without the reader: validate holds the same limits.
+  auto refused = [](const HairstyleDocument& doc, const std::string& key) {
+    const auto ok = Pipeline::validate(doc);
+    ASSERT_FALSE(ok.has_value()) << key;
+    EXPECT_EQ(ok.error().message.rfind(key + ": ", 0), 0u) << ok.error().message;
+  };
+  HairstyleDocument doc = fourCurves(10, 2);
+  ASSERT_TRUE(Pipeline::validate(doc).has_value());
+  {
+    HairstyleDocument d = doc;
+    d.wisps.twist = 1e308;
+    refused(d, "wisps.twist");
+  }
+  {
+    HairstyleDocument d = doc;
+    d.growth.step = 1e-300;
+    refused(d, "growth.step");
+  }
+  {
+    HairstyleDocument d = doc;
+    d.growth.stop = 2.0;
+    refused(d, "growth.stop");
+  }
+  {
+    HairstyleDocument d = doc;
+    d.field.tieOffset = 1e6;
+    refused(d, "field.tie_offset");
+  }
+  {
+    HairstyleDocument d = doc;
+    d.wisps.deviation = {{0.0, 1.0}, {1.0, 1e300}};
+    refused(d, "wisps.deviation[1]");
+  }
+  {
+    HairstyleDocument d = doc;
+    d.curves[2].points[1].x() = 1e300;
+    refused(d, "curves[2].points[1]");
+  }
+  {
+    HairstyleDocument d = doc;
+    WispEdit drag;
+    drag.type = EditType::Drag;
+    drag.wisps = {0};
+    drag.translation = Eigen::Vector3d(1e50, 0.0, 0.0);
+    d.edits = {drag};
+    refused(d, "edits[0].translation");
+  }
+}
+
+TEST(Pipeline, NonFiniteTinyGrowthStepWithCurlsIsRefusedAndTheSmallestAllowedIsFinite) {
+  Pipeline pipeline;
+  const auto head = test::mannequinHeadModel();
+  HairstyleDocument doc = fourCurves(10, 2);
+  doc.growth.step = 1e-12;
+  EXPECT_FALSE(pipeline.run(doc, ".").has_value());
+  // At the smallest step allowed the masters curl and every node is finite.
+  doc.growth.step = kMinGrowthStep;
+  doc.growth.maxNodes = 60;
+  HairCurve curl;
+  curl.type = CurveType::Curl;
+  for (int i = 0; i <= 200; ++i) {
+    const double s = 0.001 * i;
+    curl.points.emplace_back(0.005 * std::sin(2.0 * M_PI * s / 0.02), head->scalpBounds().max.y() + 0.005 + 0.5 * s, 0.0);
+  }
+  doc.curves.push_back(curl);
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  for (const auto& p : r->allStrands().points) ASSERT_TRUE(p.allFinite());
+}
+
 }  // namespace
 }  // namespace hf

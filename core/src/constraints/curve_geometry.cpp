@@ -3,7 +3,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 #include <string>
 
 namespace hf {
@@ -64,6 +68,13 @@ double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vec
 }
 
 std::string curveName(std::size_t index) { return "curves[" + std::to_string(index) + "]"; }
+
+/// Shortest text that reads back as `value`, in the "%g" style for messages.
+std::string shortText(double value) {
+  std::ostringstream out;
+  out << std::setprecision(4) << value;
+  return out.str();
+}
 
 Unexpected prefixed(const std::string& prefix, const Error& error) {
   return Unexpected{Error{error.code, prefix + ": " + error.message}};
@@ -146,8 +157,11 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
   if (points.size() < 2 || !(spacing > 0.0)) return points;
   const std::vector<double> s = arcLengths(points);
   const double total = s.back();
-  if (!(total > 0.0)) return {points.front()};
-  const auto segments = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(total / spacing - 1e-9)));
+  if (!(total > 0.0) || !std::isfinite(total)) return {points.front()};
+  // Callers refuse curves longer than kMaxCurveSamples steps (checkCurveLength); the clamp
+  // keeps the count, and the cast, bounded for any other input.
+  const double wanted = std::min(std::ceil(total / spacing - 1e-9), static_cast<double>(kMaxCurveSamples));
+  const auto segments = std::max<std::size_t>(1, static_cast<std::size_t>(wanted));
   std::vector<Eigen::Vector3d> out;
   out.reserve(segments + 1);
   std::size_t j = 0;
@@ -166,6 +180,15 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
     out = std::move(next);
   }
   return out;
+}
+
+Expected<void> checkCurveLength(const std::vector<Eigen::Vector3d>& points, double spacing) {
+  if (points.size() < 2) return {};
+  const double length = arcLengths(points).back();
+  if (spacing > 0.0 && length / spacing <= static_cast<double>(kMaxCurveSamples)) return {};
+  return makeError(ErrorCode::BadDocument,
+                   "is " + shortText(length) + " m long; resampled every " + shortText(spacing) +
+                       " m a curve may be at most " + shortText(spacing * kMaxCurveSamples) + " m");
 }
 
 Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double spacing) {
@@ -235,13 +258,19 @@ Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double
   halfPeriod /= static_cast<double>(fit.inflexions.size() - 1);
   fit.frequency = 1.0 / (2.0 * halfPeriod);
   // A: mean over the complete half-waves of the largest distance from the centre curve.
+  // One pass over the samples (arc ascends), each measured against the centre curve near its
+  // half-wave (half-wave w runs between centre points w + 1 and w + 2; one segment more on
+  // either side), so a stroke of many waves costs linear time, not samples x waves.
   double amplitude = 0.0;
+  std::size_t i = 0;
   for (std::size_t w = 0; w + 1 < inflexionArc.size(); ++w) {
     double peak = 0.0;
-    for (std::size_t i = 0; i < wavy.size(); ++i) {
-      if (arc[i] > inflexionArc[w] && arc[i] < inflexionArc[w + 1]) {
-        peak = std::max(peak, distanceToPolyline(wavy[i], centre));
-      }
+    while (i < wavy.size() && !(arc[i] > inflexionArc[w])) ++i;
+    const std::size_t from = w, to = std::min(centre.size(), w + 4);
+    const std::vector<Eigen::Vector3d> near(centre.begin() + static_cast<std::ptrdiff_t>(from),
+                                            centre.begin() + static_cast<std::ptrdiff_t>(to));
+    for (std::size_t k = i; k < wavy.size() && arc[k] < inflexionArc[w + 1]; ++k) {
+      peak = std::max(peak, distanceToPolyline(wavy[k], near));
     }
     amplitude += peak;
   }
@@ -277,6 +306,8 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
     }
   }
   // Smoothing happens in resampleCurve; the curl needs its wave intact, so it gets one pass.
+  const double spacing = curve.type == CurveType::Curl ? 0.5 * options.spacing : options.spacing;
+  if (auto ok = checkCurveLength(raw, spacing); !ok) return prefixed(name, ok.error());
   CurveGeometry geometry;
   switch (curve.type) {
     case CurveType::Straight:
@@ -312,6 +343,7 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
       geometry.tiePoint = onScalp.point + field.tieOffset * onScalp.normal;
       // The tail starts at O.
       raw.front() = geometry.tiePoint;
+      if (auto ok = checkCurveLength(raw, options.spacing); !ok) return prefixed(name, ok.error());
       geometry.points = resampleCurve(raw, options.spacing, options.smoothingPasses);
       break;
     }

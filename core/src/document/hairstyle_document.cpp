@@ -17,6 +17,52 @@ Unexpected bad(const std::string& key, const std::string& what) {
   return makeError(ErrorCode::BadParameter, key + ": " + what);
 }
 
+/// Head-space points within kMaxCoordinate of the origin on every axis.
+Expected<void> checkPoints(const std::vector<Eigen::Vector3d>& points, const std::string& key) {
+  if (points.size() > kMaxPoints) {
+    return bad(key, "at most " + std::to_string(kMaxPoints) + " points, got " + std::to_string(points.size()));
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!(points[i].cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      return bad(key + "[" + std::to_string(i) + "]", "coordinates must be in [-" + show(kMaxCoordinate) + ", " +
+                                                          show(kMaxCoordinate) + "] m");
+    }
+  }
+  return {};
+}
+
+Expected<void> checkStroke(const Stroke& stroke, const std::string& key) {
+  const Camera& c = stroke.camera;
+  for (const auto& [name, v] : {std::pair{"position", c.position}, {"focal_point", c.focalPoint}, {"view_up", c.viewUp}}) {
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      return bad(key + ".camera." + name, "coordinates must be in [-" + show(kMaxCoordinate) + ", " +
+                                              show(kMaxCoordinate) + "]");
+    }
+  }
+  if (stroke.points.size() > kMaxPoints) {
+    return bad(key + ".points", "at most " + std::to_string(kMaxPoints) + " points, got " + std::to_string(stroke.points.size()));
+  }
+  for (std::size_t i = 0; i < stroke.points.size(); ++i) {
+    if (!(stroke.points[i].cwiseAbs().maxCoeff() <= kMaxStrokePixel)) {
+      return bad(key + ".points[" + std::to_string(i) + "]", "pixels must be in [-" + show(kMaxStrokePixel) + ", " +
+                                                                 show(kMaxStrokePixel) + "]");
+    }
+  }
+  return {};
+}
+
+Expected<void> checkCurve(const HairCurve& curve, const std::string& key) {
+  if (auto ok = checkPoints(curve.points, key + ".points"); !ok) return ok;
+  if (auto ok = checkPoints(curve.circle, key + ".circle"); !ok) return ok;
+  if (curve.stroke) {
+    if (auto ok = checkStroke(*curve.stroke, key + ".stroke"); !ok) return ok;
+  }
+  if (curve.circleStroke) {
+    if (auto ok = checkStroke(*curve.circleStroke, key + ".circle_stroke"); !ok) return ok;
+  }
+  return {};
+}
+
 }  // namespace
 
 const char* curveTypeName(CurveType type) {
@@ -48,12 +94,15 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
   if (!(std::isfinite(d.field.sigma) && d.field.sigma > 0.0 && d.field.sigma <= 1.0)) {
     return bad("field.sigma", "must be in (0, 1], got " + show(d.field.sigma));
   }
-  if (!(std::isfinite(d.field.tieOffset) && d.field.tieOffset >= 0.0)) {
-    return bad("field.tie_offset", "must be zero or positive, got " + show(d.field.tieOffset));
+  if (!(d.field.tieOffset >= 0.0 && d.field.tieOffset <= kMaxTieOffset)) {
+    return bad("field.tie_offset", "must be in [0, " + show(kMaxTieOffset) + "] m, got " + show(d.field.tieOffset));
   }
-  if (!positive(d.growth.step)) return bad("growth.step", "must be a positive length in metres, got " + show(d.growth.step));
-  if (!(std::isfinite(d.growth.stop) && d.growth.stop >= 0.0)) {
-    return bad("growth.stop", "must be zero or positive, got " + show(d.growth.stop));
+  if (!(std::isfinite(d.growth.step) && d.growth.step >= kMinGrowthStep)) {
+    return bad("growth.step", "must be a length of at least " + show(kMinGrowthStep) + " m, got " + show(d.growth.step));
+  }
+  // Field magnitudes lie in [0, 1] (constraints fall from 1 to growth.stop along a curve).
+  if (!(d.growth.stop >= 0.0 && d.growth.stop <= 1.0)) {
+    return bad("growth.stop", "must be in [0, 1], got " + show(d.growth.stop));
   }
   if (d.growth.maxNodes < 1 || d.growth.maxNodes > 100000) {
     return bad("growth.max_nodes", "must be in [1, 100000], got " + std::to_string(d.growth.maxNodes));
@@ -80,14 +129,32 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     return bad("wisps.length_spread", "must not be negative, got " + std::to_string(d.wisps.lengthSpread));
   }
   if (d.wisps.deviation.empty()) return bad("wisps.deviation", "needs at least one [s, d] knot");
+  if (d.wisps.deviation.size() > kMaxPoints) {
+    return bad("wisps.deviation", "at most " + std::to_string(kMaxPoints) + " knots, got " +
+                                      std::to_string(d.wisps.deviation.size()));
+  }
   for (std::size_t i = 0; i < d.wisps.deviation.size(); ++i) {
     const auto& k = d.wisps.deviation[i];
     const std::string key = "wisps.deviation[" + std::to_string(i) + "]";
     if (!(std::isfinite(k.x()) && k.x() >= 0.0 && k.x() <= 1.0)) return bad(key, "s must be in [0, 1], got " + show(k.x()));
-    if (!(std::isfinite(k.y()) && k.y() >= 0.0)) return bad(key, "d must be zero or positive, got " + show(k.y()));
+    if (!(k.y() >= 0.0 && k.y() <= kMaxDeviation)) {
+      return bad(key, "d must be in [0, " + show(kMaxDeviation) + "], got " + show(k.y()));
+    }
     if (i > 0 && !(k.x() > d.wisps.deviation[i - 1].x())) return bad(key, "s values must ascend strictly");
   }
-  if (!std::isfinite(d.wisps.twist)) return bad("wisps.twist", "must be a finite angle in degrees");
+  if (!(std::abs(d.wisps.twist) <= kMaxTwistDegrees)) {
+    return bad("wisps.twist", "must be an angle in [-" + show(kMaxTwistDegrees) + ", " + show(kMaxTwistDegrees) +
+                                  "] degrees, got " + show(d.wisps.twist));
+  }
+  if (d.curves.size() > kMaxCurves) {
+    return bad("curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(d.curves.size()));
+  }
+  if (d.edits.size() > kMaxEdits) {
+    return bad("edits", "at most " + std::to_string(kMaxEdits) + " edits, got " + std::to_string(d.edits.size()));
+  }
+  for (std::size_t c = 0; c < d.curves.size(); ++c) {
+    if (auto ok = checkCurve(d.curves[c], "curves[" + std::to_string(c) + "]"); !ok) return ok;
+  }
   for (std::size_t e = 0; e < d.edits.size(); ++e) {
     const WispEdit& edit = d.edits[e];
     const std::string key = "edits[" + std::to_string(e) + "]";
@@ -96,7 +163,19 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     }
     if (edit.type == EditType::Drag) {
       if (edit.node < 0) return bad(key + ".node", "must not be negative");
-      if (!edit.translation.allFinite()) return bad(key + ".translation", "must be finite");
+      if (!(edit.translation.norm() <= kMaxDragLength)) {
+        return bad(key + ".translation", "must be at most " + show(kMaxDragLength) + " m long, got " +
+                                             show(edit.translation.norm()) + " m");
+      }
+    }
+    if (edit.type == EditType::Cut || edit.type == EditType::Curl) {
+      if (auto ok = checkStroke(edit.stroke, key + ".stroke"); !ok) return ok;
+    }
+    if (edit.curves.size() > kMaxCurves) {
+      return bad(key + ".curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(edit.curves.size()));
+    }
+    for (std::size_t c = 0; c < edit.curves.size(); ++c) {
+      if (auto ok = checkCurve(edit.curves[c], key + ".curves[" + std::to_string(c) + "]"); !ok) return ok;
     }
   }
   return {};

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/polygon_soup.h"
 
+#include "geometry/cgal_errors.h"
+#include "hf/error_text.h"
+
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
@@ -29,7 +32,7 @@ std::string lowerExtension(const std::filesystem::path& path) {
 }  // namespace
 
 Expected<PolygonSoup> readPolygonSoup(const std::filesystem::path& path) {
-  const std::string name = path.string();
+  const std::string name = printable(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path).good()) {
     return makeError(ErrorCode::FileNotFound, name + ": no such readable file");
@@ -38,6 +41,8 @@ Expected<PolygonSoup> readPolygonSoup(const std::filesystem::path& path) {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
+  installCgalHandlers();
+  try {
   if (ext == ".ply") {
     ok = CGAL::IO::read_PLY(name, points, polygons, CGAL::parameters::verbose(false));
   } else if (ext == ".off") {
@@ -49,10 +54,17 @@ Expected<PolygonSoup> readPolygonSoup(const std::filesystem::path& path) {
     for (const auto& t : triangles) polygons.push_back({t[0], t[1], t[2]});
   } else {
     return makeError(ErrorCode::BadFormat,
-                     name + ": unsupported mesh format '" + ext + "' (use .obj, .ply, .off, .stl)");
+                     name + ": unsupported mesh format '" + printable(ext) + "' (use .obj, .ply, .off, .stl)");
+  }
+  } catch (const CGAL::Failure_exception& e) {
+    try {
+      rethrowCgal(e, name);
+    } catch (const InvalidInput& one) {
+      return makeError(ErrorCode::BadFormat, one.what());
+    }
   }
   if (!ok) {
-    return makeError(ErrorCode::BadFormat, name + ": not a valid " + ext.substr(1) + " file");
+    return makeError(ErrorCode::BadFormat, name + ": not a valid " + printable(ext.substr(1)) + " file");
   }
 
   PolygonSoup soup;

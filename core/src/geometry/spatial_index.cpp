@@ -12,6 +12,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "geometry/cgal_errors.h"
 #include "geometry/triangle_distance.h"
 #include "hf/exception.h"
 
@@ -61,6 +62,7 @@ struct SpatialIndex::Impl {
 
 SpatialIndex::SpatialIndex(const TriangleMesh& mesh, const std::vector<std::int32_t>& faceIds)
     : impl_(std::make_unique<Impl>()) {
+  detail::installCgalHandlers();
   auto& m = *impl_;
   std::vector<std::int32_t> ids = faceIds;
   if (ids.empty()) {
@@ -106,9 +108,13 @@ SpatialIndex::SpatialIndex(const TriangleMesh& mesh, const std::vector<std::int3
       m.edgeNormals[i][e] = len > 0.0 ? Eigen::Vector3d(n / len) : m.faceNormals[i];
     }
   }
-  m.tree.insert(m.triangles.cbegin(), m.triangles.cend());
-  m.tree.build();
-  m.tree.accelerate_distance_queries();
+  try {
+    m.tree.insert(m.triangles.cbegin(), m.triangles.cend());
+    m.tree.build();
+    m.tree.accelerate_distance_queries();
+  } catch (const CGAL::Failure_exception& e) {
+    detail::rethrowCgal(e, "building the mesh's search tree");
+  }
 }
 
 SpatialIndex::~SpatialIndex() = default;
@@ -169,8 +175,13 @@ ClosestPoint SpatialIndex::Impl::describe(const Eigen::Vector3d& p, const Eigen:
 
 ClosestPoint SpatialIndex::closestPoint(const Eigen::Vector3d& p) const {
   const auto& m = *impl_;
-  const auto [point, primitive] = m.tree.closest_point_and_primitive(toCgal(p));
-  return m.describe(p, toEigen(point), static_cast<std::size_t>(primitive - m.triangles.cbegin()));
+  if (!p.allFinite()) throw InvalidInput("closest point query at a non-finite point");
+  try {
+    const auto [point, primitive] = m.tree.closest_point_and_primitive(toCgal(p));
+    return m.describe(p, toEigen(point), static_cast<std::size_t>(primitive - m.triangles.cbegin()));
+  } catch (const CGAL::Failure_exception& e) {
+    detail::rethrowCgal(e, "closest point query");
+  }
 }
 
 ClosestPoint SpatialIndex::closestPoint(const Eigen::Vector3d& p, const ClosestPoint& hint) const {
@@ -179,9 +190,14 @@ ClosestPoint SpatialIndex::closestPoint(const Eigen::Vector3d& p, const ClosestP
                                  ? m.localOf[static_cast<std::size_t>(hint.face)]
                                  : -1;
   if (local < 0) return closestPoint(p);
-  const Tree::Point_and_primitive_id start(toCgal(hint.point), m.triangles.cbegin() + local);
-  const auto [point, primitive] = m.tree.closest_point_and_primitive(toCgal(p), start);
-  return m.describe(p, toEigen(point), static_cast<std::size_t>(primitive - m.triangles.cbegin()));
+  if (!p.allFinite()) throw InvalidInput("closest point query at a non-finite point");
+  try {
+    const Tree::Point_and_primitive_id start(toCgal(hint.point), m.triangles.cbegin() + local);
+    const auto [point, primitive] = m.tree.closest_point_and_primitive(toCgal(p), start);
+    return m.describe(p, toEigen(point), static_cast<std::size_t>(primitive - m.triangles.cbegin()));
+  } catch (const CGAL::Failure_exception& e) {
+    detail::rethrowCgal(e, "closest point query");
+  }
 }
 
 ClosestPoint SpatialIndex::closestPointAmong(const Eigen::Vector3d& p, const std::int32_t* faceIds,
@@ -218,10 +234,17 @@ std::optional<RayHit> SpatialIndex::rayHit(const Eigen::Vector3d& origin,
                                            const Eigen::Vector3d& direction) const {
   const auto& m = *impl_;
   const double len = direction.norm();
-  if (!(len > 0.0)) return std::nullopt;
+  if (!(len > 0.0) || !std::isfinite(len) || !origin.allFinite()) return std::nullopt;
   const Eigen::Vector3d dir = direction / len;
-  const Ray ray(toCgal(origin), toCgal(origin + dir));
-  const auto hit = m.tree.first_intersection(ray);
+  // Far from the origin a unit step may not change the point: CGAL's ray would be degenerate.
+  if (origin + dir == origin) return std::nullopt;
+  boost::optional<Tree::Intersection_and_primitive_id<Ray>::Type> hit;
+  try {
+    const Ray ray(toCgal(origin), toCgal(origin + dir));
+    hit = m.tree.first_intersection(ray);
+  } catch (const CGAL::Failure_exception& e) {
+    detail::rethrowCgal(e, "ray query");
+  }
   if (!hit) return std::nullopt;
   const Point* point = boost::get<Point>(&hit->first);
   Eigen::Vector3d where;

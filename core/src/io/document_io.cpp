@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "hf/assert.h"
+#include "hf/error_text.h"
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <fcntl.h>
@@ -37,10 +38,12 @@ constexpr std::int64_t kMaxCount = 100000;
 
 // === Paths and messages
 
+/// The key path of `key` inside `parent`; a key the user wrote is escaped so that the message
+/// naming it stays on one line.
 std::string childPath(const std::string& parent, std::string_view key) {
   std::string out = parent;
   if (!out.empty()) out += '.';
-  out += key;
+  out += printable(key);
   return out;
 }
 
@@ -60,7 +63,7 @@ std::string quoteValue(const Json& value) {
   std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
   constexpr std::size_t kMaxLength = 40;
   if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
-  return text;
+  return printable(text);
 }
 
 /// The closed or open interval a number must lie in; infinite ends are unbounded.
@@ -88,7 +91,15 @@ const Bound kAnyNumber{};
 const Bound kPositive{0.0, true, kInf, true};
 const Bound kNonNegative{0.0, false, kInf, true};
 const Bound kUnitOpenClosed{0.0, true, 1.0, false};
+const Bound kUnitClosed{0.0, false, 1.0, false};  // growth.stop: field magnitudes lie in [0, 1]
 const Bound kViewAngle{0.0, true, 180.0, true};
+const Bound kCoordinate{-kMaxCoordinate, false, kMaxCoordinate, false};
+const Bound kPixel{-kMaxStrokePixel, false, kMaxStrokePixel, false};
+const Bound kStep{kMinGrowthStep, false, kInf, true};
+const Bound kTieOffset{0.0, false, kMaxTieOffset, false};
+const Bound kTwist{-kMaxTwistDegrees, false, kMaxTwistDegrees, false};
+const Bound kDeviation{0.0, false, kMaxDeviation, false};
+const Bound kDeviationSlope{-kMaxDeviation, false, kMaxDeviation, false};
 
 // === Reading: every function returns false after recording the first error in `Reader`
 
@@ -115,9 +126,14 @@ class Reader {
     return true;
   }
 
-  bool array(const Json& value, const std::string& path) {
-    if (value.is_array()) return true;
-    return fail(path, std::string("expected an array, got ") + value.type_name());
+  /// An array of at most `maxCount` entries.
+  bool array(const Json& value, const std::string& path, std::size_t maxCount, const char* what) {
+    if (!value.is_array()) return fail(path, std::string("expected an array, got ") + value.type_name());
+    if (value.size() > maxCount) {
+      return fail(path, "at most " + std::to_string(maxCount) + " " + what + ", got " +
+                            std::to_string(value.size()));
+    }
+    return true;
   }
 
   bool number(const Json& value, const std::string& path, const Bound& bound, double& out) {
@@ -178,7 +194,8 @@ class Reader {
     return true;
   }
 
-  /// A fixed-size array of finite numbers, such as [x, y, z] or [u, v].
+  /// A fixed-size array of finite numbers: [x, y, z] in head space or [u, v] in pixels, each
+  /// within the document's limits.
   template <int N>
   bool vector(const Json& value, const std::string& path, Eigen::Matrix<double, N, 1>& out) {
     const char* shape = N == 3 ? "[x, y, z]" : "[u, v]";
@@ -190,7 +207,9 @@ class Reader {
     }
     for (int i = 0; i < N; ++i) {
       const auto index = static_cast<std::size_t>(i);
-      if (!number(value[index], indexPath(path, index), kAnyNumber, out[i])) return false;
+      if (!number(value[index], indexPath(path, index), N == 3 ? kCoordinate : kPixel, out[i])) {
+        return false;
+      }
     }
     return true;
   }
@@ -199,7 +218,7 @@ class Reader {
   template <int N>
   bool vectors(const Json& value, const std::string& path, std::size_t minCount,
                std::vector<Eigen::Matrix<double, N, 1>>& out) {
-    if (!array(value, path)) return false;
+    if (!array(value, path, kMaxPoints, "points")) return false;
     if (value.size() < minCount) {
       return fail(path, "needs at least " + std::to_string(minCount) + " points, got " +
                             std::to_string(value.size()));
@@ -289,7 +308,7 @@ bool readGrid(Reader& reader, const Json& value, const std::string& path, GridSp
 bool readField(Reader& reader, const Json& value, const std::string& path, FieldSpec& field) {
   if (!reader.object(value, path, {"sigma", "sampling", "tie_offset"})) return false;
   if (!optionalNumber(reader, value, path, "sigma", kUnitOpenClosed, field.sigma)) return false;
-  if (!optionalNumber(reader, value, path, "tie_offset", kNonNegative, field.tieOffset)) {
+  if (!optionalNumber(reader, value, path, "tie_offset", kTieOffset, field.tieOffset)) {
     return false;
   }
   std::string sampling;
@@ -310,8 +329,8 @@ bool readField(Reader& reader, const Json& value, const std::string& path, Field
 
 bool readGrowth(Reader& reader, const Json& value, const std::string& path, GrowthSpec& growth) {
   return reader.object(value, path, {"step", "stop", "max_nodes"}) &&
-         optionalNumber(reader, value, path, "step", kPositive, growth.step) &&
-         optionalNumber(reader, value, path, "stop", kNonNegative, growth.stop) &&
+         optionalNumber(reader, value, path, "step", kStep, growth.step) &&
+         optionalNumber(reader, value, path, "stop", kUnitClosed, growth.stop) &&
          optionalInteger(reader, value, path, "max_nodes", 1, kMaxCount, growth.maxNodes);
 }
 
@@ -323,12 +342,13 @@ bool readDeviation(Reader& reader, const Json& value, const std::string& path,
     double a = 1.0;
     double b = 1.0;
     if (!reader.object(value, path, {"a", "b"}) ||
-        !optionalNumber(reader, value, path, "a", kAnyNumber, a) ||
-        !optionalNumber(reader, value, path, "b", kNonNegative, b)) {
+        !optionalNumber(reader, value, path, "a", kDeviationSlope, a) ||
+        !optionalNumber(reader, value, path, "b", kDeviation, b)) {
       return false;
     }
-    if (!(a + b >= 0.0)) {
-      return reader.fail(path, "d(1) = a + b must be >= 0, got " + shortNumber(a + b));
+    if (!kDeviation.contains(a + b)) {
+      return reader.fail(path, "d(1) = a + b must be " + kDeviation.describe() + ", got " +
+                                   shortNumber(a + b));
     }
     deviation = {{0.0, b}, {1.0, a + b}};
     return true;
@@ -339,6 +359,9 @@ bool readDeviation(Reader& reader, const Json& value, const std::string& path,
                                  value.type_name());
   }
   if (value.empty()) return reader.fail(path, "needs at least one [s, d] knot");
+  if (value.size() > kMaxPoints) {
+    return reader.fail(path, "at most " + std::to_string(kMaxPoints) + " knots, got " + std::to_string(value.size()));
+  }
   std::vector<Eigen::Vector2d> knots(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string knotPath = indexPath(path, i);
@@ -362,7 +385,9 @@ bool readDeviation(Reader& reader, const Json& value, const std::string& path,
                                        " must be greater than the previous knot's s = " +
                                        shortNumber(knots[i - 1].x()));
     }
-    if (d < 0.0) return reader.fail(knotPath, "d = " + shortNumber(d) + " must be >= 0");
+    if (!kDeviation.contains(d)) {
+      return reader.fail(knotPath, "d = " + shortNumber(d) + " must be " + kDeviation.describe());
+    }
     knots[i] = {s, d};
   }
   deviation = std::move(knots);
@@ -379,7 +404,7 @@ bool readWisps(Reader& reader, const Json& value, const std::string& path, WispS
       !optionalNumber(reader, value, path, "density", kUnitOpenClosed, wisps.density) ||
       !optionalInteger(reader, value, path, "length_spread", 0,
                        std::numeric_limits<int>::max(), wisps.lengthSpread) ||
-      !optionalNumber(reader, value, path, "twist", kAnyNumber, wisps.twist)) {
+      !optionalNumber(reader, value, path, "twist", kTwist, wisps.twist)) {
     return false;
   }
   const Json* deviation = member(value, "deviation");
@@ -502,7 +527,7 @@ bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEd
   }
   const Json* wisps = member(value, "wisps");
   if (wisps == nullptr) return reader.fail(path, "an edit needs \"wisps\", the wisps it applies to");
-  if (!reader.array(*wisps, childPath(path, "wisps"))) return false;
+  if (!reader.array(*wisps, childPath(path, "wisps"), static_cast<std::size_t>(kMaxCount), "wisps")) return false;
   for (std::size_t i = 0; i < wisps->size(); ++i) {
     std::int64_t w = 0;
     if (!reader.integer((*wisps)[i], indexPath(childPath(path, "wisps"), i), 0, 100000, w)) return false;
@@ -530,12 +555,17 @@ bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEd
     if (!reader.integer(*node, childPath(path, "node"), 0, 100000, k)) return false;
     edit.node = static_cast<std::int32_t>(k);
     if (!reader.vector<3>(*translation, childPath(path, "translation"), edit.translation)) return false;
+    if (!(edit.translation.norm() <= kMaxDragLength)) {
+      return reader.fail(childPath(path, "translation"),
+                         "must be at most " + shortNumber(kMaxDragLength) + " m long, got " +
+                             shortNumber(edit.translation.norm()) + " m");
+    }
   } else if (member(value, "node") != nullptr || member(value, "translation") != nullptr) {
     return reader.fail(path, "only a drag edit takes \"node\" and \"translation\"");
   }
   if (const Json* curves = member(value, "curves")) {
     if (edit.type != EditType::Regenerate) return reader.fail(childPath(path, "curves"), what + " takes no curves");
-    if (!reader.array(*curves, childPath(path, "curves"))) return false;
+    if (!reader.array(*curves, childPath(path, "curves"), kMaxCurves, "curves")) return false;
     edit.curves.resize(curves->size());
     for (std::size_t i = 0; i < curves->size(); ++i) {
       if (!readCurve(reader, (*curves)[i], indexPath(childPath(path, "curves"), i), edit.curves[i])) return false;
@@ -602,7 +632,7 @@ bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& docum
     }
   }
   if (const Json* curves = member(root, "curves")) {
-    if (!reader.array(*curves, "curves")) return false;
+    if (!reader.array(*curves, "curves", kMaxCurves, "curves")) return false;
     document.curves.resize(curves->size());
     for (std::size_t i = 0; i < curves->size(); ++i) {
       if (!readCurve(reader, (*curves)[i], indexPath("curves", i), document.curves[i])) {
@@ -611,7 +641,7 @@ bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& docum
     }
   }
   if (const Json* edits = member(root, "edits")) {
-    if (!reader.array(*edits, "edits")) return false;
+    if (!reader.array(*edits, "edits", kMaxEdits, "edits")) return false;
     document.edits.resize(edits->size());
     for (std::size_t i = 0; i < edits->size(); ++i) {
       if (!readEdit(reader, (*edits)[i], indexPath("edits", i), document.edits[i])) return false;
@@ -884,13 +914,13 @@ Expected<HairstyleDocument> parseDocument(const std::string& json) {
       what = what.substr(colon + 2);
     }
     return makeError(ErrorCode::BadDocument, "document: JSON parse error at byte " +
-                                                 std::to_string(e.byte) + ": " + what + where);
+                                                 std::to_string(e.byte) + ": " + printable(what) + where);
   } catch (const Json::exception& e) {
     // Number overflow ("1e999") is reported as out_of_range, without a byte position.
     std::string what = e.what();
     const auto bracket = what.find("] ");
     if (bracket != std::string::npos) what = what.substr(bracket + 2);
-    return makeError(ErrorCode::BadDocument, "document: JSON parse error: " + what);
+    return makeError(ErrorCode::BadDocument, "document: JSON parse error: " + printable(what));
   }
   Reader reader;
   HairstyleDocument document;
@@ -905,17 +935,17 @@ Expected<HairstyleDocument> parseDocument(const std::string& json) {
 Expected<HairstyleDocument> readDocument(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    return makeError(ErrorCode::FileNotFound, path.string() + ": cannot open (is a directory)");
+    return makeError(ErrorCode::FileNotFound, printable(path) + ": cannot open (is a directory)");
   }
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     const std::string reason = std::filesystem::exists(path, ec) ? "permission denied or unreadable"
                                                                   : "no such file";
-    return makeError(ErrorCode::FileNotFound, path.string() + ": cannot open (" + reason + ")");
+    return makeError(ErrorCode::FileNotFound, printable(path) + ": cannot open (" + reason + ")");
   }
   std::ostringstream text;
   text << stream.rdbuf();
-  if (stream.bad()) return makeError(ErrorCode::FileNotFound, path.string() + ": read error");
+  if (stream.bad()) return makeError(ErrorCode::FileNotFound, printable(path) + ": read error");
   return parseDocument(text.str());
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "hf/error_text.h"
 #include "hf/exception.h"
 #include "hf/geometry/mannequin.h"
 #include "hf/io/mesh_io.h"
@@ -41,7 +42,7 @@ Expected<std::shared_ptr<const HeadModel>> loadHead(const HeadSpec& spec,
     auto read = readMesh(path, spec.scale);
     if (!read) return withKey("head.mesh", read.error());
     mesh = std::move(read).value();
-    source = path.string();
+    source = printable(path);
   }
 
   std::vector<std::int32_t> scalpFaces;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "geometry/polygon_soup.h"
+#include "hf/error_text.h"
 
 namespace hf {
 namespace {
@@ -65,7 +67,7 @@ bool parseIndex(std::string_view token, long long& value) {
 
 Unexpected lineError(ErrorCode code, const std::filesystem::path& path, std::size_t line,
                      const std::string& what) {
-  return makeError(code, path.string() + ":" + std::to_string(line) + ": " + what);
+  return makeError(code, printable(path) + ":" + std::to_string(line) + ": " + what);
 }
 
 // === OBJ
@@ -79,7 +81,7 @@ struct ObjFace {
 
 Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(ErrorCode::FileNotFound, path.string() + ": no such readable file");
+  if (!in) return makeError(ErrorCode::FileNotFound, printable(path) + ": no such readable file");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
@@ -114,7 +116,7 @@ Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
         }
         if (!parseDouble(token, p[k])) {
           return lineError(ErrorCode::BadFormat, path, lineNumber,
-                           "bad vertex coordinate '" + std::string(token) + "'");
+                           "bad vertex coordinate '" + printable(token) + "'");
         }
       }
       if (!p.allFinite()) {
@@ -129,7 +131,7 @@ Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
         long long index = 0;
         if (!parseIndex(position, index) || index == 0) {
           return lineError(ErrorCode::BadFormat, path, lineNumber,
-                           "bad face vertex '" + std::string(token) + "'");
+                           "bad face vertex '" + printable(token) + "'");
         }
         // Negative indices count back from the latest vertex.
         const long long resolved =
@@ -183,7 +185,155 @@ Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
 
 // === PLY, OFF, STL
 
+// A header's counts are checked against the file's size before the reader sees them: a header
+// may claim billions of elements, and a reader that reserves them allocates gigabytes for a
+// file of a few bytes. Each element needs at least a few bytes of the file (ASCII: a digit and
+// a separator per value; binary: the values' sizes), so a count the rest of the file cannot
+// hold is a lie, refused in one line.
+
+Unexpected headerLie(const std::filesystem::path& path, const std::string& claim, std::uintmax_t need,
+                     std::uintmax_t have) {
+  return makeError(ErrorCode::BadMesh, printable(path) + ": the header claims " + claim + ", which needs at least " +
+                                           std::to_string(need) + " bytes, but the file has " +
+                                           std::to_string(have) + " after its header");
+}
+
+/// Whitespace-separated tokens of an OFF header, `#` comments skipped, at most `count`.
+std::vector<std::string> offHeaderTokens(const std::string& text, std::size_t count, std::size_t& end) {
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  while (i < text.size() && tokens.size() < count) {
+    const char c = text[i];
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+    } else {
+      const std::size_t start = i;
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '#') ++i;
+      tokens.emplace_back(text, start, i - start);
+    }
+  }
+  end = i;
+  return tokens;
+}
+
+Expected<void> checkOffHeader(const std::filesystem::path& path, const std::string& head, std::uintmax_t size) {
+  std::size_t end = 0;
+  std::vector<std::string> tokens = offHeaderTokens(head, 6, end);
+  if (tokens.empty() || tokens[0].find("OFF") == std::string::npos) return {};  // the reader says why
+  std::size_t next = 1;
+  if (tokens[0].front() == 'n' && next < tokens.size()) ++next;  // nOFF: the dimension
+  if (next < tokens.size() && tokens[next] == "BINARY") return {};
+  long long counts[2] = {0, 0};
+  for (long long& c : counts) {
+    if (next >= tokens.size() || !parseIndex(tokens[next], c)) return {};
+    ++next;
+  }
+  if (counts[0] < 0 || counts[1] < 0) {
+    return makeError(ErrorCode::BadMesh, printable(path) + ": the header's vertex and face counts must not be negative");
+  }
+  // ASCII: "0 0 0" and a separator per vertex; a face at least its count and a separator.
+  const auto need = 6.0 * static_cast<double>(counts[0]) + 2.0 * static_cast<double>(counts[1]);
+  const std::uintmax_t have = size > end ? size - end : 0;
+  if (need > static_cast<double>(have)) {
+    return headerLie(path, std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) + " faces",
+                     static_cast<std::uintmax_t>(std::min(need, 1e19)), have);
+  }
+  return {};
+}
+
+/// Bytes of one binary PLY scalar type, 0 when unknown.
+std::size_t plyTypeSize(std::string_view type) {
+  for (const auto& [name, bytes] : std::initializer_list<std::pair<std::string_view, std::size_t>>{
+           {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2},
+           {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+           {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}}) {
+    if (type == name) return bytes;
+  }
+  return 0;
+}
+
+Expected<void> checkPlyHeader(const std::filesystem::path& path, const std::string& head, std::uintmax_t size) {
+  const std::size_t endHeader = head.find("end_header");
+  if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos) return {};  // the reader says why
+  const std::size_t bodyStart = head.find('\n', endHeader);
+  const std::uintmax_t have = bodyStart == std::string::npos || size <= bodyStart + 1 ? 0 : size - bodyStart - 1;
+  bool ascii = true;
+  double need = 0.0;
+  double elementCount = 0.0, elementBytes = 0.0;
+  std::string claim;
+  std::string_view rest(head.data(), endHeader);
+  while (!rest.empty()) {
+    const std::size_t eol = rest.find('\n');
+    std::string_view line = rest.substr(0, eol);
+    rest.remove_prefix(eol == std::string_view::npos ? rest.size() : eol + 1);
+    const std::string_view keyword = nextToken(line);
+    if (keyword == "format") {
+      ascii = nextToken(line) == "ascii";
+    } else if (keyword == "element") {
+      need += elementCount * elementBytes;
+      const std::string_view name = nextToken(line);
+      long long count = 0;
+      if (!parseIndex(nextToken(line), count)) return {};
+      if (count < 0) return makeError(ErrorCode::BadMesh, printable(path) + ": the header's element counts must not be negative");
+      elementCount = static_cast<double>(count);
+      elementBytes = 0.0;
+      claim += (claim.empty() ? "" : " and ") + std::to_string(count) + " " + printable(name);
+    } else if (keyword == "property") {
+      std::string_view type = nextToken(line);
+      if (type == "list") type = nextToken(line);  // the count's type; the list may be empty
+      const std::size_t bytes = plyTypeSize(type);
+      if (bytes == 0) return {};  // the reader says why
+      elementBytes += ascii ? 2.0 : static_cast<double>(bytes);
+    }
+  }
+  need += elementCount * elementBytes;
+  if (need > static_cast<double>(have)) {
+    return headerLie(path, claim + " elements", static_cast<std::uintmax_t>(std::min(need, 1e19)), have);
+  }
+  return {};
+}
+
+/// A binary STL is exactly 84 bytes and 50 per triangle, and its header's count says how many:
+/// one that claims fewer triangles than it holds would be read short without a word.
+Expected<void> checkStlHeader(const std::filesystem::path& path, const std::string& head, std::uintmax_t size) {
+  if (head.size() < 84) {
+    if (head.find("solid") != std::string::npos) return {};  // ASCII: the reader checks it
+    return makeError(ErrorCode::BadMesh, printable(path) + ": too short for a binary STL (" + std::to_string(size) +
+                                             " bytes, at least 84)");
+  }
+  std::uint32_t claimed = 0;
+  for (int b = 3; b >= 0; --b) {
+    claimed = (claimed << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(b)]);
+  }
+  const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(claimed);
+  if (expected == size) return {};
+  std::size_t first = 0;
+  while (first < head.size() && std::isspace(static_cast<unsigned char>(head[first]))) ++first;
+  if (head.compare(first, 5, "solid") == 0) return {};  // ASCII: the reader checks it
+  return makeError(ErrorCode::BadMesh,
+                   printable(path) + ": the binary STL header claims " + std::to_string(claimed) +
+                       " triangles (84 + 50 x " + std::to_string(claimed) + " = " + std::to_string(expected) +
+                       " bytes) but the file has " + std::to_string(size) + " bytes");
+}
+
+Expected<void> checkSoupHeader(const std::filesystem::path& path, const std::string& ext) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return {};  // the reader says why
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  if (ext == ".off") return checkOffHeader(path, head, size);
+  if (ext == ".ply") return checkPlyHeader(path, head, size);
+  if (ext == ".stl") return checkStlHeader(path, head, size);
+  return {};
+}
+
 Expected<TriangleMesh> readSoup(const std::filesystem::path& path) {
+  if (auto ok = checkSoupHeader(path, lowerExtension(path)); !ok) return Unexpected{ok.error()};
   auto soup = detail::readPolygonSoup(path);
   if (!soup) return Unexpected{soup.error()};
   TriangleMesh mesh;
@@ -192,18 +342,18 @@ Expected<TriangleMesh> readSoup(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite()) {
       return makeError(ErrorCode::BadMesh,
-                       path.string() + ": vertex " + std::to_string(i) + " is not finite");
+                       printable(path) + ": vertex " + std::to_string(i) + " is not finite");
     }
   }
   for (std::size_t p = 0; p < soup->polygons.size(); ++p) {
     const auto& polygon = soup->polygons[p];
     if (polygon.size() < 3) {
-      return makeError(ErrorCode::BadMesh, path.string() + ": polygon " + std::to_string(p) +
+      return makeError(ErrorCode::BadMesh, printable(path) + ": polygon " + std::to_string(p) +
                                                " has fewer than 3 vertices");
     }
     for (const std::size_t v : polygon) {
       if (v >= vertexCount) {
-        return makeError(ErrorCode::BadMesh, path.string() + ": polygon " + std::to_string(p) +
+        return makeError(ErrorCode::BadMesh, printable(path) + ": polygon " + std::to_string(p) +
                                                  " has vertex index " + std::to_string(v) +
                                                  " out of range (" + std::to_string(vertexCount) +
                                                  " vertices)");
@@ -233,22 +383,22 @@ void appendNumber(std::string& out, double value) {
 Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale) {
   if (!std::isfinite(scale) || scale <= 0.0) {
     return makeError(ErrorCode::BadParameter,
-                     path.string() + ": scale must be a positive number");
+                     printable(path) + ": scale must be a positive number");
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    return makeError(ErrorCode::FileNotFound, path.string() + ": no such readable file");
+    return makeError(ErrorCode::FileNotFound, printable(path) + ": no such readable file");
   }
   const std::string ext = lowerExtension(path);
   auto mesh = ext == ".obj" ? readObj(path) : readSoup(path);
   if (!mesh) return mesh;
-  if (mesh->faces.empty()) return makeError(ErrorCode::BadMesh, path.string() + ": no faces");
+  if (mesh->faces.empty()) return makeError(ErrorCode::BadMesh, printable(path) + ": no faces");
   if (scale != 1.0) {
     for (auto& v : mesh->vertices) {
       v *= scale;
       if (!v.allFinite()) {
         return makeError(ErrorCode::BadMesh,
-                         path.string() + ": coordinates overflow when scaled");
+                         printable(path) + ": coordinates overflow when scaled");
       }
     }
   }
@@ -258,7 +408,7 @@ Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale)
 Expected<void> writeObjMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
   const std::size_t faceCount = mesh.faces.size();
   if (!mesh.groups.empty() && mesh.groups.size() != faceCount) {
-    return makeError(ErrorCode::BadMesh, path.string() + ": mesh has " +
+    return makeError(ErrorCode::BadMesh, printable(path) + ": mesh has " +
                                              std::to_string(mesh.groups.size()) +
                                              " group entries for " + std::to_string(faceCount) +
                                              " faces");
@@ -267,14 +417,14 @@ Expected<void> writeObjMesh(const TriangleMesh& mesh, const std::filesystem::pat
   for (const std::int32_t g : mesh.groups) {
     if (g < 0 || static_cast<std::size_t>(g) >= groupCount) {
       return makeError(ErrorCode::BadMesh,
-                       path.string() + ": face group " + std::to_string(g) + " has no name");
+                       printable(path) + ": face group " + std::to_string(g) + " has no name");
     }
   }
   const auto vertexCount = static_cast<std::int64_t>(mesh.vertices.size());
   for (const auto& t : mesh.faces) {
     for (const std::int32_t v : t) {
       if (v < 0 || v >= vertexCount) {
-        return makeError(ErrorCode::BadMesh, path.string() + ": vertex index " +
+        return makeError(ErrorCode::BadMesh, printable(path) + ": vertex index " +
                                                  std::to_string(v) + " out of range");
       }
     }

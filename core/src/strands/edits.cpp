@@ -133,7 +133,21 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
           count += strands[static_cast<std::size_t>(w)].size();
         }
         centre /= static_cast<double>(std::max<std::size_t>(1, count));
-        const auto wavy = resampleCurve(unprojectAtDepth(edit.stroke, centre), 0.001, 1);
+        // The wavy curve is resampled every millimetre: a stroke unprojected to kilometres
+        // (a very wide stroke) is refused before that, not resampled for minutes.
+        constexpr double kCurlSpacing = 0.001;
+        const std::vector<Eigen::Vector3d> unprojected = unprojectAtDepth(edit.stroke, centre);
+        bool finite = true;
+        for (const auto& p : unprojected) finite = finite && p.allFinite();
+        if (!finite) {
+          refuse("stroke: its samples do not unproject to finite points");
+          break;
+        }
+        if (auto ok = checkCurveLength(unprojected, kCurlSpacing); !ok) {
+          refuse("stroke: " + ok.error().message);
+          break;
+        }
+        const auto wavy = resampleCurve(unprojected, kCurlSpacing, 1);
         const auto fit = fitCurl(wavy, 0.004);
         if (!fit) {
           refuse("stroke: " + fit.error().message);
@@ -175,6 +189,10 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
         ConstraintOptions constraintOptions;
         constraintOptions.endMagnitude = context.grow.stop;
         const ConstraintSet constraints = buildConstraints(curves, *context.samples, constraintOptions);
+        if (auto ok = checkEveryCurveConstrains(constraints, "curves"); !ok) {
+          refuse(ok.error().message);
+          break;
+        }
         const VectorField field = solveField(constraints, *context.samples, FieldOptions{context.sigma});
         std::vector<Eigen::Vector3d> roots;
         std::vector<std::int32_t> ids;

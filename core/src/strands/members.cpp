@@ -243,14 +243,15 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t wisp) {
 double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s) {
   if (knots.empty()) return 1.0;
   if (s <= knots.front().x()) return knots.front().y();
-  for (std::size_t i = 1; i < knots.size(); ++i) {
-    if (s <= knots[i].x()) {
-      const double span = knots[i].x() - knots[i - 1].x();
-      const double t = span > 0.0 ? (s - knots[i - 1].x()) / span : 1.0;
-      return (1.0 - t) * knots[i - 1].y() + t * knots[i].y();
-    }
-  }
-  return knots.back().y();
+  // The first knot at or past s, by bisection: a table of many knots costs log of its size.
+  const auto it = std::lower_bound(knots.begin() + 1, knots.end(), s,
+                                   [](const Eigen::Vector2d& knot, double x) { return knot.x() < x; });
+  if (it == knots.end()) return knots.back().y();
+  const Eigen::Vector2d& hi = *it;
+  const Eigen::Vector2d& lo = *(it - 1);
+  const double span = hi.x() - lo.x();
+  const double t = span > 0.0 ? (s - lo.x()) / span : 1.0;
+  return (1.0 - t) * lo.y() + t * hi.y();
 }
 
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,

@@ -53,5 +53,42 @@ TEST(ConstraintSet, PonytailPointsAlongTheScalpTowardO) {
   EXPECT_GT(scalpNodes, 50u);
 }
 
+// === Issue 8, section 6
+
+TEST(ConstraintSet, UndefinedBehaviourCurveFarFromTheGridReachesNothingAndWalksNoFarIndices) {
+  // A segment from 1e300 m away (its float -> int index casts were undefined behaviour), one of
+  // a million metres that never comes near, and one 2 m above the head: none reaches a node.
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  CurveGeometry far, long_, above;
+  far.points = {{1e300, 0.0, 0.0}, {-1e300, 1e300, 0.0}};
+  long_.points = {{-1e6, 5.0, 0.0}, {1e6, 5.0, 0.0}};
+  above.points = {{0.0, 2.3, 0.0}, {0.0, 2.6, 0.1}};
+  const ConstraintSet set = buildConstraints({far, long_, above}, samples);
+  EXPECT_TRUE(set.nodes.empty());
+  ASSERT_EQ(set.reached.size(), 3u);
+  for (const auto n : set.reached) EXPECT_EQ(n, 0);
+  const auto error = checkEveryCurveConstrains(set, "curves");
+  ASSERT_FALSE(error.has_value());
+  EXPECT_EQ(error.error().message.rfind("curves[0]: sets no constraint: no point of it lies in the field grid [", 0), 0u)
+      << error.error().message;
+}
+
+TEST(ConstraintSet, UndefinedBehaviourSegmentCrossingTheGridFromAfarConstrainsItsInsidePart) {
+  // A two-million-metre segment through the grid sets the same nodes as its part in the grid.
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  const Grid& grid = samples.grid();
+  const double y = grid.extent().y() - 0.02, z = 0.5 * (grid.origin.z() + grid.extent().z());
+  CurveGeometry crossing, inside;
+  crossing.points = {{-1e6, y, z}, {1e6, y, z}};
+  inside.points = {{grid.origin.x(), y, z}, {grid.extent().x(), y, z}};
+  const ConstraintSet a = buildConstraints({crossing}, samples);
+  const ConstraintSet b = buildConstraints({inside}, samples);
+  ASSERT_FALSE(a.nodes.empty());
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_TRUE(checkEveryCurveConstrains(a, "curves").has_value());
+}
+
 }  // namespace
 }  // namespace hf

@@ -110,5 +110,57 @@ TEST(CurveGeometry, PonytailTiePointSitsAboveTheCircle) {
   EXPECT_NEAR((g->points.front() - g->tiePoint).norm(), 0.0, 1e-12);
 }
 
+// === Issue 8, section 6
+
+TEST(CurveGeometry, HangVeryLongStraightCurveIsRefusedNamingIt) {
+  // Resampled every 4 mm, a 10 km curve was 2.5 million points (slow, then out of memory).
+  const auto head = test::sphereHead();
+  HairCurve curve;
+  curve.points = {{0.0, 0.31, 0.0}, {0.0, 0.31, 10000.0}};
+  const auto g = buildCurveGeometry(curve, 3, *head, FieldSpec{});
+  ASSERT_FALSE(g.has_value());
+  EXPECT_EQ(g.error().message, "curves[3]: is 1e+04 m long; resampled every 0.004 m a curve may be at most 400 m");
+  curve.type = CurveType::Curl;
+  const auto curl = buildCurveGeometry(curve, 0, *head, FieldSpec{});
+  ASSERT_FALSE(curl.has_value());
+  EXPECT_NE(curl.error().message.find("resampled every 0.002 m"), std::string::npos) << curl.error().message;
+  curve.type = CurveType::Straight;
+  curve.points = {{0.0, 0.31, 0.0}, {0.0, 0.31, 300.0}};
+  EXPECT_TRUE(buildCurveGeometry(curve, 0, *head, FieldSpec{}).has_value());
+}
+
+TEST(CurveGeometry, UndefinedBehaviourResamplingHugeOrNonFiniteLengthsIsBounded) {
+  // ceil(total / spacing) of 1e300 or inf cast to size_t was undefined behaviour.
+  const auto huge = resampleCurve({{0.0, 0.0, 0.0}, {1e300, 0.0, 0.0}}, 0.004, 0);
+  EXPECT_LE(huge.size(), kMaxCurveSamples + 1);
+  for (const auto& p : huge) EXPECT_TRUE(p.allFinite());
+  const auto infinite = resampleCurve({{-1e300, 0.0, 0.0}, {1e300, 1e300, 0.0}}, 0.004, 0);
+  EXPECT_EQ(infinite.size(), 1u);
+  EXPECT_TRUE(checkCurveLength({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}, 0.004).has_value());
+  EXPECT_FALSE(checkCurveLength({{0.0, 0.0, 0.0}, {1e300, 0.0, 0.0}}, 0.004).has_value());
+}
+
+TEST(CurveGeometry, HangCurlFitOfManyWavesMatchesTheFewWaveFit) {
+  // The amplitude used to measure every sample against the whole centre curve for every half
+  // wave (samples x waves); now each half wave looks at its own part: the fit is unchanged.
+  auto wave = [](int waves) {
+    std::vector<Eigen::Vector3d> wavy;
+    const double wavelength = 0.02, amplitude = 0.004;
+    for (int i = 0; i <= waves * 200; ++i) {
+      const double s = wavelength * i / 200.0;
+      wavy.emplace_back(amplitude * std::sin(2.0 * M_PI * s / wavelength), -s, 0.0);
+    }
+    return wavy;
+  };
+  const auto few = fitCurl(wave(4), 0.004);
+  const auto many = fitCurl(wave(2000), 0.004);
+  ASSERT_TRUE(few.has_value());
+  ASSERT_TRUE(many.has_value());
+  constexpr double kRelative = 1e-3;
+  EXPECT_NEAR(many->curl.amplitude, few->curl.amplitude, kRelative * few->curl.amplitude);
+  EXPECT_NEAR(many->curl.frequency, few->curl.frequency, kRelative * few->curl.frequency);
+  EXPECT_NEAR(few->curl.amplitude, 0.004, 0.05 * 0.004);
+}
+
 }  // namespace
 }  // namespace hf

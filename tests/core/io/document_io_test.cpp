@@ -297,9 +297,9 @@ TEST(DocumentIo, OutOfRangeIsAnError) {
       {R"("grid": {"padding": -0.5})", "grid.padding: must be >= 0, got -0.5"},
       {R"("field": {"sigma": 0})", "field.sigma: must be in (0, 1], got 0"},
       {R"("field": {"sigma": 1.5})", "field.sigma: must be in (0, 1], got 1.5"},
-      {R"("field": {"tie_offset": -1})", "field.tie_offset: must be >= 0, got -1"},
-      {R"("growth": {"step": -0.001})", "growth.step: must be > 0, got -0.001"},
-      {R"("growth": {"stop": -1})", "growth.stop: must be >= 0, got -1"},
+      {R"("field": {"tie_offset": -1})", "field.tie_offset: must be in [0, 1], got -1"},
+      {R"("growth": {"step": -0.001})", "growth.step: must be >= 1e-05, got -0.001"},
+      {R"("growth": {"stop": -1})", "growth.stop: must be in [0, 1], got -1"},
       {R"("growth": {"max_nodes": 0})", "growth.max_nodes: must be in [1, 100000], got 0"},
       {R"("growth": {"max_nodes": 100001})",
        "growth.max_nodes: must be in [1, 100000], got 100001"},
@@ -313,9 +313,9 @@ TEST(DocumentIo, OutOfRangeIsAnError) {
        "wisps.deviation[1]: s = 1.5 is outside [0, 1]"},
       {R"("wisps": {"deviation": [[0, 1], [0.5, 2], [0.5, 3]]})",
        "wisps.deviation[2]: s = 0.5 must be greater than the previous knot's s = 0.5"},
-      {R"("wisps": {"deviation": [[0, -1]]})", "wisps.deviation[0]: d = -1 must be >= 0"},
+      {R"("wisps": {"deviation": [[0, -1]]})", "wisps.deviation[0]: d = -1 must be in [0, 100]"},
       {R"("wisps": {"deviation": {"a": -2, "b": 1}})",
-       "wisps.deviation: d(1) = a + b must be >= 0, got -1"},
+       "wisps.deviation: d(1) = a + b must be in [0, 100], got -1"},
       {R"("seed": -1)", "seed: must be >= 0, got -1"},
       {R"("head": {"scale": 0})", "head.scale: must be > 0, got 0"},
       {R"("curves": [{"stroke": {"camera": {"view_angle": 180}, "points": [[0,0],[1,1]]}}])",
@@ -505,6 +505,62 @@ TEST_F(DocumentIoFiles, AtomicWriteFailsWhenTheFolderIsMissing) {
   EXPECT_EQ(result.error().code, ErrorCode::WriteFailed);
   EXPECT_EQ(result.error().message.rfind(path.string() + ": ", 0), 0U) << result.error().message;
   EXPECT_FALSE(fs::exists(path));
+}
+
+// === Issue 8, section 6: every bad value is refused in one line naming its key
+
+TEST(DocumentIo, HangAndNonFiniteExtremeValuesAreRefusedNamingTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // hang: members 1e300 times their offset away
+      {R"("wisps": {"deviation": [[0, 1], [1, 1e300]]})", "wisps.deviation[1]: d = 1e+300 must be in [0, 100]"},
+      {R"("wisps": {"deviation": {"a": 1e300, "b": 1}})", "wisps.deviation.a: must be in [-100, 100], got 1e+300"},
+      {R"("wisps": {"deviation": {"a": 60, "b": 60}})", "wisps.deviation: d(1) = a + b must be in [0, 100], got 120"},
+      // non-finite output: cos and sin of an infinite angle, nodes at 1e50 m
+      {R"("wisps": {"twist": 1e308})", "wisps.twist: must be in [-3600, 3600], got 1e+308"},
+      {R"("edits": [{"type": "drag", "wisps": [0], "node": 3, "translation": [1e50, 0, 0]}])",
+       "edits[0].translation[0]: must be in [-1000, 1000], got 1e+50"},
+      {R"("edits": [{"type": "drag", "wisps": [0], "node": 3, "translation": [0, 20, 0]}])",
+       "edits[0].translation: must be at most 10 m long, got 20 m"},
+      // non-finite output: a step so small that successive nodes coincide
+      {R"("growth": {"step": 1e-300})", "growth.step: must be >= 1e-05, got 1e-300"},
+      // non-finite output: constraint magnitudes of 1e300 overflow the field's floats
+      {R"("growth": {"stop": 1e300})", "growth.stop: must be in [0, 1], got 1e+300"},
+      // memory: a tie point a million metres out makes a tail of 250 million samples
+      {R"("field": {"tie_offset": 1e6})", "field.tie_offset: must be in [0, 1], got 1000000.0"},
+      // undefined behaviour: curves far from the head
+      {R"("curves": [{"points": [[0, 0, 0], [1e300, 0, 0]]}])", "curves[0].points[1][0]: must be in [-1000, 1000], got 1e+300"},
+      {R"("curves": [{"stroke": {"points": [[0, 0], [1e300, 0]]}}])",
+       "curves[0].stroke.points[1][0]: must be in [-1e+07, 1e+07], got 1e+300"},
+      {R"("curves": [{"stroke": {"camera": {"position": [0, 0, 1e300]}, "points": [[0, 0], [1, 0]]}}])",
+       "curves[0].stroke.camera.position[2]: must be in [-1000, 1000], got 1e+300"},
+  };
+  for (const auto& [body, message] : cases) expectDocumentError(withVersion(body), message);
+}
+
+TEST(DocumentIo, HangLongArraysAreRefusedNamingTheKey) {
+  std::string curves = "[";
+  for (int i = 0; i < 1001; ++i) curves += std::string(i ? "," : "") + R"({"points": [[0, 0.3, 0], [0, 0.2, 0.1]]})";
+  curves += "]";
+  expectDocumentError(withVersion("\"curves\": " + curves), "curves: at most 1000 curves, got 1001");
+  std::string points = "[";
+  for (int i = 0; i < 100001; ++i) points += std::string(i ? "," : "") + "[0, 0, 0]";
+  points += "]";
+  expectDocumentError(withVersion(R"("curves": [{"points": )" + points + "}]"),
+                      "curves[0].points: at most 100000 points, got 100001");
+}
+
+TEST(DocumentIo, MessageNewlineInAKeyOrValueStaysOnOneLine) {
+  // A newline, other control characters and Unicode's line separators are printed escaped.
+  expectDocumentError(withVersion(R"("grid": {"ce\nll": 1})"), R"(grid.ce\nll: unknown key)");
+  expectDocumentError(withVersion(R"("a\u0001\u2028b": 1)"), R"(a\x01\u2028b: unknown key)");
+  expectDocumentError(withVersion(R"("curves": [{"type": "x\u2029y\r"}])"),
+                      R"(curves[0].type: unknown curve type "x\u2029y\r" (expected straight, ponytail or curl))");
+  const auto parse = parseDocument("{\"hairflow\": 1, \"seed\": \xe2\x80\xa8}");
+  ASSERT_FALSE(parse.has_value());
+  EXPECT_EQ(parse.error().message.find("\xe2\x80\xa8"), std::string::npos) << parse.error().message;
+  const auto missing = readDocument("no\nsuch\ndocument.json");
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().message, R"(no\nsuch\ndocument.json: cannot open (no such file))");
 }
 
 }  // namespace

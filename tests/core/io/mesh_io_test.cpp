@@ -226,6 +226,87 @@ TEST(MeshIo, UnknownExtensionAndGarbageAreBadFormat) {
   EXPECT_NE(garbage.error().message.find("garbage.off"), std::string::npos);
 }
 
+// === Issue 8, section 6: headers that lie, names that break lines
+
+/// A binary STL of `triangles` copies of one triangle whose header claims `claimed`.
+std::string binaryStl(std::uint32_t triangles, std::uint32_t claimed) {
+  std::string out(80, ' ');
+  for (int b = 0; b < 4; ++b) out += static_cast<char>((claimed >> (8 * b)) & 0xff);
+  const float values[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  for (std::uint32_t t = 0; t < triangles; ++t) {
+    out.append(reinterpret_cast<const char*>(values), sizeof(values));
+    out += std::string(2, '\0');
+  }
+  return out;
+}
+
+TEST(MeshIo, MemoryOffHeaderClaimingBillionsOfVerticesIsRefusedBeforeAllocating) {
+  const TempDir dir;
+  const auto mesh = readMesh(dir.file("lying.off", "OFF\n3000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  ASSERT_FALSE(mesh.has_value());
+  EXPECT_EQ(mesh.error().code, ErrorCode::BadMesh);
+  EXPECT_NE(mesh.error().message.find("lying.off: the header claims 3000000000 vertices and 1 faces"),
+            std::string::npos)
+      << mesh.error().message;
+  const auto negative = readMesh(dir.file("negative.off", "OFF\n-3 1 0\n"));
+  ASSERT_FALSE(negative.has_value());
+  EXPECT_NE(negative.error().message.find("must not be negative"), std::string::npos) << negative.error().message;
+  // An honest header still reads.
+  const auto cube = readMesh(dir.file("cube.off", kCubeOff));
+  ASSERT_TRUE(cube.has_value()) << cube.error().message;
+  EXPECT_EQ(cube->faces.size(), 12u);
+}
+
+TEST(MeshIo, MemoryPlyHeaderClaimingMoreThanTheFileHoldsIsRefused) {
+  const TempDir dir;
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const auto mesh = readMesh(dir.file("lying.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  ASSERT_FALSE(mesh.has_value());
+  EXPECT_EQ(mesh.error().code, ErrorCode::BadMesh);
+  EXPECT_NE(mesh.error().message.find("the header claims 4000000000 vertex and 1 face elements"), std::string::npos)
+      << mesh.error().message;
+  std::string honest = header;
+  honest.replace(honest.find("4000000000"), 10, "3");
+  const auto read = readMesh(dir.file("honest.ply", honest + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  ASSERT_TRUE(read.has_value()) << read.error().message;
+  EXPECT_EQ(read->faces.size(), 1u);
+}
+
+TEST(MeshIo, BinaryStlHeaderClaimingFewerTrianglesThanItHoldsIsAnError) {
+  const TempDir dir;
+  const auto fewer = readMesh(dir.file("fewer.stl", binaryStl(2, 1)));
+  ASSERT_FALSE(fewer.has_value());
+  EXPECT_EQ(fewer.error().code, ErrorCode::BadMesh);
+  EXPECT_NE(fewer.error().message.find("fewer.stl: the binary STL header claims 1 triangles (84 + 50 x 1 = 134 "
+                                       "bytes) but the file has 184 bytes"),
+            std::string::npos)
+      << fewer.error().message;
+  const auto more = readMesh(dir.file("more.stl", binaryStl(1, 1000000000)));
+  ASSERT_FALSE(more.has_value());
+  EXPECT_NE(more.error().message.find("claims 1000000000 triangles"), std::string::npos) << more.error().message;
+  const auto exact = readMesh(dir.file("exact.stl", binaryStl(2, 2)));
+  ASSERT_TRUE(exact.has_value()) << exact.error().message;
+  EXPECT_EQ(exact->faces.size(), 2u);
+}
+
+TEST(MeshIo, MessageNewlineInMeshFileNameStaysOnOneLine) {
+  const TempDir dir;
+  const auto mesh = readMesh(dir.file("bad\nname.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"));
+  ASSERT_FALSE(mesh.has_value());
+  EXPECT_EQ(mesh.error().message.find('\n'), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message.find("bad\\nname.obj:4:"), std::string::npos) << mesh.error().message;
+  const auto missing = readMesh(dir.path() / "no\rsuch\x01.off");
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_NE(missing.error().message.find("no\\rsuch\\x01.off"), std::string::npos) << missing.error().message;
+  HeadSpec spec;
+  spec.mesh = "line\nbreak.obj";
+  const auto head = loadHead(spec, dir.path());
+  ASSERT_FALSE(head.has_value());
+  EXPECT_EQ(head.error().message.find('\n'), std::string::npos) << head.error().message;
+}
+
 TEST(MeshIo, RejectsNonPositiveScale) {
   const TempDir dir;
   const fs::path path = dir.file("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");

@@ -46,5 +46,16 @@ TEST(Curl, ZeroAmplitudeLeavesTheStrand) {
   EXPECT_EQ(curlStrand(strand, CurlParams{0.0, 10.0}, Eigen::Vector3d(0, 1, 0)), strand);
 }
 
+TEST(Curl, NonFiniteZeroLengthSegmentsKeepTheStrandFinite) {
+  // A tiny growth.step made nodes coincide: the frame's z of a zero segment was NaN.
+  const std::vector<Eigen::Vector3d> strand{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, -0.01, 0}, {0, -0.01, 0}, {0, -0.02, 0}};
+  const auto curled = curlStrand(strand, CurlParams{0.005, 20.0}, Eigen::Vector3d(0.0, 0.25, 0.0));
+  ASSERT_EQ(curled.size(), strand.size());
+  for (const auto& p : curled) EXPECT_TRUE(p.allFinite());
+  EXPECT_EQ(curled[1], strand[1]) << "nothing to curl about before the first segment";
+  const std::vector<Eigen::Vector3d> still(5, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_EQ(curlStrand(still, CurlParams{0.005, 20.0}, Eigen::Vector3d::Zero()), still);
+}
+
 }  // namespace
 }  // namespace hf

@@ -393,5 +393,32 @@ TEST(Edits, TheFig13ExamplesEditOnlyTheirWisps) {
   }
 }
 
+TEST(Edits, HangVeryWideCurlStrokeIsRefusedNotResampled) {
+  // A curl stroke ten million pixels wide unprojects to kilometres, which resampled every
+  // millimetre took minutes and gigabytes; it is refused in its report instead.
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.02, 0.1));
+  EditContext context;
+  context.samples = &samples;
+  context.upTarget = Eigen::Vector3d(0.0, 0.25, 0.0);
+  StrandSet masters;
+  masters.add(straightDown(40), 0, true, StopReason::MaxNodes);
+  Camera camera;
+  camera.position = Eigen::Vector3d(0.1, 0.2, 0.6);
+  camera.focalPoint = Eigen::Vector3d(0.1, 0.2, 0.0);
+  WispEdit curl;
+  curl.type = EditType::Curl;
+  curl.wisps = {0};
+  curl.stroke = Stroke{camera, {}};
+  for (int i = 0; i < 20; ++i) curl.stroke.points.emplace_back(-5e6 + 5e5 * i, 300.0 + (i % 2 ? 50.0 : -50.0));
+  const EditResult result = applyEdits(masters, {curl}, context);
+  ASSERT_EQ(result.reports.size(), 1u);
+  EXPECT_FALSE(result.reports[0].applied);
+  EXPECT_EQ(result.reports[0].message.rfind("edits[0]: stroke: is ", 0), 0u) << result.reports[0].message;
+  EXPECT_NE(result.reports[0].message.find("a curve may be at most 100 m"), std::string::npos) << result.reports[0].message;
+  EXPECT_EQ(std::vector<Eigen::Vector3d>(result.masters.begin(0), result.masters.begin(0) + result.masters.size(0)),
+            straightDown(40));
+}
+
 }  // namespace
 }  // namespace hf

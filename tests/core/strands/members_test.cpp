@@ -228,5 +228,20 @@ TEST(Members, DeviationFunctionIsPiecewiseLinear) {
   EXPECT_NEAR(evaluateDeviation(knots, 2.0), 2.0, kTol);
 }
 
+TEST(Members, HangDeviationTableOfManyKnotsEvaluatesLikeItsPieces) {
+  // A long knot table used to be scanned for every node of every member; bisection gives the
+  // same piecewise-linear value.
+  std::vector<Eigen::Vector2d> knots;
+  for (int i = 0; i <= 10000; ++i) knots.emplace_back(i / 10000.0, (i % 3) * 0.5);
+  for (const double s : {0.0, 0.00005, 0.3333, 0.5, 0.77777, 1.0}) {
+    const auto i = static_cast<std::size_t>(std::floor(s * 10000.0));
+    const std::size_t j = std::min<std::size_t>(i + 1, 10000);
+    const double t = i == j ? 0.0 : (s - knots[i].x()) / (knots[j].x() - knots[i].x());
+    EXPECT_NEAR(evaluateDeviation(knots, s), (1.0 - t) * knots[i].y() + t * knots[j].y(), 1e-9) << s;
+  }
+  EXPECT_EQ(evaluateDeviation(knots, -1.0), knots.front().y());
+  EXPECT_EQ(evaluateDeviation(knots, 2.0), knots.back().y());
+}
+
 }  // namespace
 }  // namespace hf

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hf/constraints/curve_geometry.h"
@@ -36,6 +37,9 @@ struct ConstraintSet {
   std::vector<std::int64_t> nodes;       ///< node indices, unique, ascending
   std::vector<Eigen::Vector3f> vectors;  ///< one per node
   std::vector<std::int32_t> curves;      ///< index of the curve that set each node
+  /// Per input curve, the nodes it reached (in the grid, outside the head, within its radius),
+  /// counting those a later curve then overwrote: 0 means the curve constrains nothing.
+  std::vector<std::int64_t> reached;
 };
 
 /// \brief Writes each curve's constraints into the grid nodes near it.
@@ -48,5 +52,10 @@ struct ConstraintSet {
 /// ponytail scalp vectors. Nodes inside the head are never constrained.
 ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const HeadSamples& samples,
                                const ConstraintOptions& options = {});
+
+/// \brief An error naming the first curve that reached no node (`set.reached`), such as a curve
+/// entirely beyond the grid: "curves[3]: sets no constraint: ...". `prefix` names the curve list
+/// in the document ("curves", "edits[2].curves").
+Expected<void> checkEveryCurveConstrains(const ConstraintSet& set, const std::string& prefix);
 
 }  // namespace hf

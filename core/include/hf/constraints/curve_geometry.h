@@ -63,8 +63,16 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> pixelRay(const Camera& camera, const
 /// \brief The pixel where `camera` sees `p` (the inverse of `pixelRay`).
 Eigen::Vector2d projectToPixel(const Camera& camera, const Eigen::Vector3d& p);
 
+/// \brief Most samples a resampled curve may have: longer curves are refused (checkCurveLength).
+constexpr std::size_t kMaxCurveSamples = 100000;
+
+/// \brief An error ("is 1e+07 m long; resampled every 0.004 m a curve may be at most 400 m")
+/// when resampling `points` at `spacing` would take more than kMaxCurveSamples samples.
+Expected<void> checkCurveLength(const std::vector<Eigen::Vector3d>& points, double spacing);
+
 /// \brief Even arc-length resampling at `spacing` (the last point kept), then `passes` of
-/// Laplacian smoothing with fixed ends.
+/// Laplacian smoothing with fixed ends. At most kMaxCurveSamples segments: a longer curve is
+/// resampled more coarsely (callers refuse it first with checkCurveLength).
 std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& points,
                                            double spacing, int passes);
 

@@ -142,6 +142,32 @@ const char* curveTypeName(CurveType type);
 
 namespace hf {
 
+// === Limits: beyond them a value is refused, not clamped (issue 8, section 6)
+
+/// \brief Largest |coordinate| of a head-space point a document may hold (curve points,
+/// cameras), metres: far beyond any head, well inside single precision.
+constexpr double kMaxCoordinate = 1000.0;
+/// \brief Largest |u| or |v| of a stroke sample, pixels.
+constexpr double kMaxStrokePixel = 1.0e7;
+/// \brief Shortest `growth.step`, metres: below it successive nodes are no longer distinct.
+constexpr double kMinGrowthStep = 1.0e-5;
+/// \brief Largest `field.tie_offset`, metres.
+constexpr double kMaxTieOffset = 1.0;
+/// \brief Largest |`wisps.twist`|, degrees (ten turns).
+constexpr double kMaxTwistDegrees = 3600.0;
+/// \brief Largest d of `wisps.deviation`: members at most this many times their root offset
+/// from the master.
+constexpr double kMaxDeviation = 100.0;
+/// \brief Largest |translation| of a drag edit, metres.
+constexpr double kMaxDragLength = 10.0;
+
+/// \brief Most curves in a document, or in one regenerate edit.
+constexpr std::size_t kMaxCurves = 1000;
+/// \brief Most edits in a document.
+constexpr std::size_t kMaxEdits = 1000;
+/// \brief Most points in one point list or stroke, and most knots of `wisps.deviation`.
+constexpr std::size_t kMaxPoints = 100000;
+
 /// \brief Checks every parameter's range; the error names the key path at fault
 /// ("grid.cell: must be positive, got -1").
 Expected<void> validateDocument(const HairstyleDocument& document);
