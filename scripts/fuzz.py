@@ -55,6 +55,42 @@ def tetra_obj(group="scalp"):
             % group)
 
 
+def sphere_obj(radius=0.1, centre=(0.0, 0.2, 0.0), rings=12, segments=16, flip=False,
+               degenerate=0, open_top=False):
+    """A UV sphere whose upper half is the group "scalp": a head the pipeline can grow on."""
+    verts = [(centre[0], centre[1] + radius, centre[2])]
+    for r in range(1, rings):
+        theta = math.pi * r / rings
+        for k in range(segments):
+            phi = 2 * math.pi * k / segments
+            verts.append((centre[0] + radius * math.sin(theta) * math.cos(phi),
+                          centre[1] + radius * math.cos(theta),
+                          centre[2] + radius * math.sin(theta) * math.sin(phi)))
+    verts.append((centre[0], centre[1] - radius, centre[2]))
+    faces = {"scalp": [], "skin": []}
+
+    def ring(r, k):
+        return 2 + (r - 1) * segments + k % segments
+
+    for k in range(segments):
+        if not open_top:
+            faces["scalp"].append((1, ring(1, k + 1), ring(1, k)))
+        faces["skin"].append((len(verts), ring(rings - 1, k), ring(rings - 1, k + 1)))
+    for r in range(1, rings - 1):
+        group = "scalp" if r < rings // 2 else "skin"
+        for k in range(segments):
+            faces[group].append((ring(r, k), ring(r, k + 1), ring(r + 1, k + 1)))
+            faces[group].append((ring(r, k), ring(r + 1, k + 1), ring(r + 1, k)))
+    lines = ["v %r %r %r" % v for v in verts]
+    for group, tris in faces.items():
+        lines.append("g " + group)
+        for n, (a, b, c) in enumerate(tris):
+            if n < degenerate:
+                b = c = a
+            lines.append("f %d %d %d" % ((a, c, b) if flip else (a, b, c)))
+    return ("\n".join(lines) + "\n").encode()
+
+
 def binary_stl(triangles, claimed):
     out = bytearray(b"HairFlow fuzz binary STL".ljust(80, b" "))
     out += struct.pack("<I", claimed)
@@ -74,6 +110,13 @@ def broken_meshes():
     """name -> bytes: meshes with lying headers, NaN, bad indices, empty and degenerate ones."""
     m = {}
     m["ok_tetra.obj"] = tetra_obj().encode()
+    m["sphere.obj"] = sphere_obj()
+    m["sphere_flipped.obj"] = sphere_obj(flip=True)
+    m["sphere_degenerate.obj"] = sphere_obj(degenerate=20)
+    m["sphere_open.obj"] = sphere_obj(open_top=True)
+    m["sphere_tiny.obj"] = sphere_obj(radius=1e-4)
+    m["sphere_huge.obj"] = sphere_obj(radius=50.0, centre=(0.0, 0.0, 0.0))
+    m["sphere_far.obj"] = sphere_obj(centre=(500.0, -300.0, 800.0))
     m["nan_vertex.obj"] = b"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
     m["inf_vertex.obj"] = b"v inf 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
     m["index_range.obj"] = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n"
@@ -318,7 +361,9 @@ def extreme_key(rng, doc):
 
 
 def use_mesh(rng, doc, meshes):
-    name = rng.choice(sorted(meshes))
+    # Half the time a head the pipeline can grow on, so the later stages meet odd heads too.
+    spheres = sorted(n for n in meshes if n.startswith("sphere"))
+    name = rng.choice(spheres if rng.random() < 0.5 else sorted(meshes))
     head = doc.get("head") if isinstance(doc.get("head"), dict) else {}
     head["mesh"] = name
     if rng.random() < 0.5:
@@ -329,7 +374,48 @@ def use_mesh(rng, doc, meshes):
     return doc
 
 
-TREE_MUTATIONS = [mutate_value, mutate_number, swap_type, delete_key, long_array, weird_string,
+def boundary_value(rng, doc):
+    """A key at the edge of what the document allows: accepted, so the pipeline must cope."""
+    choices = [
+        ("wisps", "deviation", [[0.0, 100.0], [1.0, 100.0]]),
+        ("wisps", "deviation", [[i / 99999.0, 100.0 * (i % 2)] for i in range(0, 100000, 7)]),
+        ("wisps", "twist", rng.choice([3600.0, -3600.0])),
+        ("growth", "step", 1e-5),
+        ("growth", "stop", rng.choice([0.0, 1.0])),
+        ("growth", "max_nodes", 100000),
+        ("field", "tie_offset", 1.0),
+        ("field", "sigma", rng.choice([1e-300, 1.0])),
+        ("grid", "padding", rng.choice([0.0, 2.0])),
+        ("head", "scale", rng.choice([1e-3, 50.0])),
+        ("wisps", "density", 5e-324),
+    ]
+    a, b, v = rng.choice(choices)
+    if not isinstance(doc.get(a), dict):
+        doc[a] = {}
+    doc[a][b] = v
+    kind = rng.randrange(3)
+    if kind == 0:  # a curve at the coordinate limit, or a stroke at the pixel limit
+        doc.setdefault("curves", [])
+        if isinstance(doc["curves"], list):
+            doc["curves"].append({"type": rng.choice(["straight", "curl"]),
+                                  "points": [[0.0, 0.25, 0.0], rng.choice([[250.0, 0.0, 0.0], [0.0, 999.0, 0.0]])]})
+    elif kind == 1:
+        edit = {"type": "drag", "wisps": [0, 1, 2, 3], "node": rng.choice([0, 3, 100000]),
+                "translation": rng.choice([[10.0, 0.0, 0.0], [0.0, -7.0, 7.0], [1e-300, 0, 0]])}
+        if not isinstance(doc.get("edits"), list):
+            doc["edits"] = []
+        doc["edits"].append(edit)
+    else:
+        stroke = json.loads(json.dumps(STROKE))
+        stroke["points"] = [[x * rng.choice([1.0, 3e3]), y] for x, y in stroke["points"]]
+        if not isinstance(doc.get("edits"), list):
+            doc["edits"] = []
+        doc["edits"].append({"type": rng.choice(["curl", "cut"]), "wisps": list(range(10)),
+                             "stroke": stroke})
+    return doc
+
+
+TREE_MUTATIONS = [boundary_value, boundary_value, boundary_value, mutate_value, mutate_number, swap_type, delete_key, long_array, weird_string,
                   far_curve, extreme_edit, extreme_key, extreme_key, extreme_edit]
 
 
@@ -370,7 +456,7 @@ def make_case(rng, styles, meshes, cell=0.0):
     if rng.random() < 0.25:
         doc = use_mesh(rng, doc, meshes)
         done.append("mesh=" + repr(doc["head"]["mesh"]))
-    for _ in range(rng.choice([1, 1, 2, 3])):
+    for _ in range(rng.choice([1, 1, 1, 2, 3])):
         mutation = rng.choice(TREE_MUTATIONS)
         try:
             doc = mutation(rng, doc)
@@ -378,7 +464,7 @@ def make_case(rng, styles, meshes, cell=0.0):
             pass
         done.append(mutation.__name__)
     text = json.dumps(doc, indent=1, allow_nan=True)
-    if rng.random() < 0.2:
+    if rng.random() < 0.12:
         text = text_mutation(rng, text)
         done.append("text")
     return text.encode("utf-8", errors="surrogateescape"), done

@@ -21,8 +21,9 @@ add_executable(hf_core_tests
   core/strands/edits_test.cpp
   core/pipeline_test.cpp
 )
-target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main hf_warnings)
+# core/src for the geometry module's CGAL error bridge (geometry/cgal_errors.h), tested directly.
+target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(hf_core_tests PRIVATE hf::core CGAL::CGAL GTest::gtest GTest::gtest_main hf_warnings)
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -66,3 +67,15 @@ add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "unknown output format '.xyz'")
+
+# === Fuzzer (issue 8 §6)
+# A short run of scripts/fuzz.py: mutated documents and broken meshes against the CLI, each
+# answered by output without NaN or by one line on stderr (docs/fuzzing.md has the long run).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fuzz.short_run
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fuzz.py --runs 60 --seed 8 --jobs 2
+            --cell 0.02 --wisps 20 --strands 5 --timeout 60 --hairflow $<TARGET_FILE:hairflow>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set_tests_properties(fuzz.short_run PROPERTIES LABELS fuzz TIMEOUT 1500
+    PASS_REGULAR_EXPRESSION "60 passed, 0 failed")
+endif()

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "geometry/cgal_errors.h"
 #include "hf/exception.h"
 #include "support/builders.h"
 
@@ -64,6 +67,37 @@ TEST(SpatialIndex, DegenerateMeshIsRejected) {
   mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   mesh.faces = {{0, 1, 2}};
   EXPECT_THROW(SpatialIndex index(mesh), InvalidInput);
+}
+
+// === Issue 8, section 6
+
+TEST(SpatialIndex, MessageCgalFailureIsOneLineAndCgalPrintsNothing) {
+  // CGAL's own handler printed five lines before throwing, and its what() has four.
+  detail::installCgalHandlers();
+  testing::internal::CaptureStderr();
+  std::string message;
+  try {
+    try {
+      CGAL::precondition_fail("!is_degenerate()", "Ray_3.h", 42, "a ray needs\ntwo points");
+    } catch (const CGAL::Failure_exception& e) {
+      EXPECT_NE(std::string(e.what()).find('\n'), std::string::npos) << "CGAL's own message spans lines";
+      detail::rethrowCgal(e, "ray query");
+    }
+  } catch (const InvalidInput& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(message, R"(ray query: CGAL CGAL check failed: !is_degenerate() (a ray needs\ntwo points))");
+}
+
+TEST(SpatialIndex, CrashQueriesFromFarAwayOrNotFiniteAreNoHitsNotCgalFailures) {
+  // From 1e300 m a unit step does not move the ray's second point: CGAL's ray was degenerate.
+  const SpatialIndex index(test::sphereMesh(0.1, Eigen::Vector3d::Zero(), 3));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(index.rayHit(Eigen::Vector3d(0, 0, 1e300), Eigen::Vector3d(0, 0, -1)).has_value());
+  EXPECT_FALSE(index.rayHit(Eigen::Vector3d(nan, 0, 1), Eigen::Vector3d(0, 0, -1)).has_value());
+  EXPECT_FALSE(index.rayHit(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(nan, 0, -1)).has_value());
+  EXPECT_THROW((void)index.closestPoint(Eigen::Vector3d(nan, 0, 0)), InvalidInput);
 }
 
 }  // namespace
