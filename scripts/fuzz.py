@@ -398,7 +398,8 @@ def boundary_value(rng, doc):
         doc.setdefault("curves", [])
         if isinstance(doc["curves"], list):
             doc["curves"].append({"type": rng.choice(["straight", "curl"]),
-                                  "points": [[0.0, 0.25, 0.0], rng.choice([[250.0, 0.0, 0.0], [0.0, 999.0, 0.0]])]})
+                                  "points": rng.choice([[[0.0, 0.25, 0.0], [250.0, 0.0, 0.0]],
+                                                        [[999.0, 999.0, 999.0], [999.0, 999.0, 998.0]]])})
     elif kind == 1:
         edit = {"type": "drag", "wisps": [0, 1, 2, 3], "node": rng.choice([0, 3, 100000]),
                 "translation": rng.choice([[10.0, 0.0, 0.0], [0.0, -7.0, 7.0], [1e-300, 0, 0]])}
