@@ -57,13 +57,17 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
       const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
       const Eigen::Vector3d lo = ((a.cwiseMin(b).cwiseMin(c)).array() - band - grid.origin.array()) / grid.cell;
       const Eigen::Vector3d hi = ((a.cwiseMax(b).cwiseMax(c)).array() + band - grid.origin.array()) / grid.cell;
-      const int ka = std::max(k0, static_cast<int>(std::ceil(lo.z())));
-      const int kb = std::min(k1, static_cast<int>(std::floor(hi.z())));
+      // Clamped in double first: a face far from the grid must not overflow the int cast.
+      const auto node = [](double x, int first, int last) {
+        return static_cast<int>(std::clamp(x, first - 1.0, last + 1.0));
+      };
+      const int ka = std::max(k0, node(std::ceil(lo.z()), k0, k1));
+      const int kb = std::min(k1, node(std::floor(hi.z()), k0, k1));
       if (ka > kb) continue;
-      const int ja = std::max(0, static_cast<int>(std::ceil(lo.y())));
-      const int jb = std::min(grid.dims[1] - 1, static_cast<int>(std::floor(hi.y())));
-      const int ia = std::max(0, static_cast<int>(std::ceil(lo.x())));
-      const int ib = std::min(grid.dims[0] - 1, static_cast<int>(std::floor(hi.x())));
+      const int ja = std::max(0, node(std::ceil(lo.y()), 0, grid.dims[1] - 1));
+      const int jb = std::min(grid.dims[1] - 1, node(std::floor(hi.y()), 0, grid.dims[1] - 1));
+      const int ia = std::max(0, node(std::ceil(lo.x()), 0, grid.dims[0] - 1));
+      const int ib = std::min(grid.dims[0] - 1, node(std::floor(hi.x()), 0, grid.dims[0] - 1));
       if (ja > jb || ia > ib) continue;
       if (!((b - a).cross(c - a).squaredNorm() > 1e-36)) continue;  // degenerate: no surface
       for (int k = ka; k <= kb; ++k) {

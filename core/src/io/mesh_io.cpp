@@ -378,6 +378,12 @@ void appendNumber(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+std::string shortNumber(double value) {
+  std::string out;
+  appendNumber(out, value);
+  return out;
+}
+
 }  // namespace
 
 Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale) {
@@ -400,6 +406,16 @@ Expected<TriangleMesh> readMesh(const std::filesystem::path& path, double scale)
         return makeError(ErrorCode::BadMesh,
                          printable(path) + ": coordinates overflow when scaled");
       }
+    }
+  }
+  // A head a kilometre across is a unit mistake, and coordinates near 1e300 overflow every
+  // squared distance computed from them.
+  constexpr double kMaxMeshCoordinate = 1000.0;
+  for (std::size_t i = 0; i < mesh->vertices.size(); ++i) {
+    if (!(mesh->vertices[i].cwiseAbs().maxCoeff() <= kMaxMeshCoordinate)) {
+      return makeError(ErrorCode::BadMesh, printable(path) + ": vertex " + std::to_string(i + 1) +
+                                               " lies more than 1000 m from the origin (after head.scale " +
+                                               shortNumber(scale) + ")");
     }
   }
   return mesh;

@@ -134,5 +134,23 @@ TEST(HeadSamples, NearSurfaceSamplesMatchTreeOnScannedHead) {
   expectExactNearSurface(test::sharedHeadModel("lps_head.obj"), 0.0075, 12, 6);
 }
 
+TEST(HeadSamples, UndefinedBehaviourFaceFarFromAFineGridIsSkipped) {
+  // A skin face 900 m away is 9e9 cells of 1e-7 m from a tiny scalp's grid: its cell range
+  // overflowed the int cast. It is simply outside the grid.
+  TriangleMesh mesh = test::sphereMesh(1e-5, Eigen::Vector3d::Zero(), 2);
+  const auto scalpFaces = static_cast<std::int32_t>(mesh.faces.size());
+  const auto base = static_cast<std::int32_t>(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), {{900.0, 0.0, 0.0}, {900.0, 1.0, 0.0}, {900.0, 0.0, 1.0}});
+  mesh.faces.push_back({base, base + 1, base + 2});
+  std::vector<std::int32_t> scalp(static_cast<std::size_t>(scalpFaces));
+  for (std::int32_t f = 0; f < scalpFaces; ++f) scalp[static_cast<std::size_t>(f)] = f;
+  const auto head = std::make_shared<const HeadModel>(std::move(mesh), std::move(scalp));
+  const Grid grid = Grid::covering(head->scalpBounds(), 1e-7, 2e-6);
+  const HeadSamples samples(head, grid);
+  const Eigen::Vector3d outside(0.0, 1.5e-5, 0.0);
+  EXPECT_GT(samples.sample(outside).signedDistance, 0.0);
+  EXPECT_LT(samples.sample(Eigen::Vector3d::Zero()).signedDistance, 0.0);
+}
+
 }  // namespace
 }  // namespace hf

@@ -291,6 +291,20 @@ TEST(MeshIo, BinaryStlHeaderClaimingFewerTrianglesThanItHoldsIsAnError) {
   EXPECT_EQ(exact->faces.size(), 2u);
 }
 
+TEST(MeshIo, UndefinedBehaviourVerticesFarFromTheOriginAreRefused) {
+  // Coordinates of 1e300 overflowed every squared distance, and with a grid around a small scalp
+  // they made face-to-cell index casts overflow.
+  const TempDir dir;
+  const auto far = readMesh(dir.file("far.obj", "v 0 0 0\nv 1 0 0\nv 0 1e300 0\nf 1 2 3\n"));
+  ASSERT_FALSE(far.has_value());
+  EXPECT_EQ(far.error().message, (dir.path() / "far.obj").string() +
+                                     ": vertex 3 lies more than 1000 m from the origin (after head.scale 1)");
+  const auto scaled = readMesh(dir.file("mm.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nf 1 2 3\n"), 100.0);
+  ASSERT_FALSE(scaled.has_value());
+  EXPECT_NE(scaled.error().message.find("(after head.scale 100)"), std::string::npos) << scaled.error().message;
+  EXPECT_TRUE(readMesh(dir.file("mm.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nf 1 2 3\n"), 0.001).has_value());
+}
+
 TEST(MeshIo, MessageNewlineInMeshFileNameStaysOnOneLine) {
   const TempDir dir;
   const auto mesh = readMesh(dir.file("bad\nname.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"));
