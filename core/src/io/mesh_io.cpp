@@ -218,6 +218,33 @@ std::vector<std::string> offHeaderTokens(const std::string& text, std::size_t co
   return tokens;
 }
 
+/// Each ASCII OFF face line starts with its vertex count, which a reader allocates: a count the
+/// line does not hold ("4000000000 0 1 2") is refused.
+Expected<void> checkOffFaceSizes(const std::filesystem::path& path, long long vertices, long long faces,
+                                 std::size_t headerEnd) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(headerEnd));
+  std::string line;
+  long long seen = 0;
+  while (seen < vertices + faces && std::getline(in, line)) {
+    std::string_view rest(line);
+    if (const auto hash = rest.find('#'); hash != std::string_view::npos) rest = rest.substr(0, hash);
+    const std::string_view first = nextToken(rest);
+    if (first.empty()) continue;
+    if (seen++ < vertices) continue;
+    long long count = 0;
+    if (!parseIndex(first, count)) return {};  // the reader says why
+    long long held = 0;
+    while (!nextToken(rest).empty()) ++held;
+    if (count < 0 || count > held) {
+      return makeError(ErrorCode::BadMesh, printable(path) + ": face " + std::to_string(seen - vertices - 1) +
+                                               " claims " + std::to_string(count) + " vertices but its line holds " +
+                                               std::to_string(held));
+    }
+  }
+  return {};
+}
+
 Expected<void> checkOffHeader(const std::filesystem::path& path, const std::string& head, std::uintmax_t size) {
   std::size_t end = 0;
   std::vector<std::string> tokens = offHeaderTokens(head, 6, end);
@@ -240,7 +267,7 @@ Expected<void> checkOffHeader(const std::filesystem::path& path, const std::stri
     return headerLie(path, std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) + " faces",
                      static_cast<std::uintmax_t>(std::min(need, 1e19)), have);
   }
-  return {};
+  return checkOffFaceSizes(path, counts[0], counts[1], end);
 }
 
 /// Bytes of one binary PLY scalar type, 0 when unknown.

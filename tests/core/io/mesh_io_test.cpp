@@ -251,6 +251,11 @@ TEST(MeshIo, MemoryOffHeaderClaimingBillionsOfVerticesIsRefusedBeforeAllocating)
   const auto negative = readMesh(dir.file("negative.off", "OFF\n-3 1 0\n"));
   ASSERT_FALSE(negative.has_value());
   EXPECT_NE(negative.error().message.find("must not be negative"), std::string::npos) << negative.error().message;
+  const auto face = readMesh(dir.file("face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"));
+  ASSERT_FALSE(face.has_value());
+  EXPECT_NE(face.error().message.find("face.off: face 0 claims 4000000000 vertices but its line holds 3"),
+            std::string::npos)
+      << face.error().message;
   // An honest header still reads.
   const auto cube = readMesh(dir.file("cube.off", kCubeOff));
   ASSERT_TRUE(cube.has_value()) << cube.error().message;
