@@ -655,6 +655,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=60, help="number of mutated documents")
     parser.add_argument("--seed", type=int, default=8, help="seed of the mutations")
+    parser.add_argument("--first", type=int, default=0,
+                        help="number of the first run (a long run can go in chunks)")
     parser.add_argument("--hairflow", required=True, help="the hairflow binary")
     parser.add_argument("--work", required=True, help="folder for the runs (failures are kept)")
     parser.add_argument("--timeout", type=float, default=20.0, help="seconds per run")
@@ -678,7 +680,7 @@ def main():
     Path(args.work).mkdir(parents=True, exist_ok=True)
     meshes = broken_meshes()
     sanitized = is_sanitized(args.hairflow)
-    indices = args.only if args.only else range(args.runs)
+    indices = args.only if args.only else range(args.first, args.first + args.runs)
     counts = {}
     failures = []
     slowest = (0.0, -1)
