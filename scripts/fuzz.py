@@ -684,23 +684,43 @@ def main():
     counts = {}
     failures = []
     slowest = (0.0, -1)
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+    completed = 0
+    interrupted = False
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+
+    # SIGTERM (a scheduler's time limit) ends the run like Ctrl-C: with the summary so far.
+    signal.signal(signal.SIGTERM, stop)
+    results = open(Path(args.work) / "results.tsv", "a")
+    pool = ThreadPoolExecutor(max_workers=max(1, args.jobs))
+    try:
         futures = [pool.submit(run_case, i, args, meshes, styles, sanitized) for i in indices]
         for future in futures:
             index, kind, detail, seconds, done = future.result()
+            completed += 1
             counts[kind] = counts.get(kind, 0) + 1
             slowest = max(slowest, (seconds, index))
+            results.write("%d\t%s\t%.2f\t%s\n" % (index, kind, seconds, detail.replace("\t", " ")))
+            results.flush()
             if kind in FAILURES:
                 failures.append((index, kind, detail, done))
             if kind in FAILURES or args.verbose:
                 print("run-%05d %s %.1fs: %s [%s]" % (index, kind, seconds, detail, " ".join(done)),
                       flush=True)
-    print("fuzz.py: %d runs (seed %d, %s%s): %s; slowest run-%05d %.1f s" % (
-        len(indices), args.seed, Path(args.hairflow).name, " sanitized" if sanitized else "",
+    except KeyboardInterrupt:
+        interrupted = True
+        pool.shutdown(wait=False, cancel_futures=True)
+    else:
+        pool.shutdown()
+    results.close()
+    print("fuzz.py: %d runs%s (seed %d, %s%s): %s; slowest run-%05d %.1f s" % (
+        completed, " (interrupted, of %d)" % len(indices) if interrupted else "", args.seed,
+        Path(args.hairflow).name, " sanitized" if sanitized else "",
         ", ".join("%s %d" % (k, counts[k]) for k in sorted(counts)), slowest[1], slowest[0]))
     failed = len(failures)
-    print("%d passed, %d failed" % (len(indices) - failed, failed))
-    return 1 if failed else 0
+    print("%d passed, %d failed" % (completed - failed, failed), flush=True)
+    return 1 if failed or interrupted else 0
 
 
 if __name__ == "__main__":
