@@ -51,6 +51,7 @@ option(HF_BUILD_PYTHON "Build the hairflow Python module (pybind11)" ${hf_python
 if(HF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(Python3 COMPONENTS Interpreter)  # scripts/fuzz.py's short run (tests/CMakeLists.txt)
 endif()
 if(HF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

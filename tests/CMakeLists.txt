@@ -25,9 +25,10 @@ add_executable(hf_core_tests
   core/strands/edits_test.cpp
   core/pipeline_test.cpp
 )
-target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hf_core_tests PRIVATE hf::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  TBB::tbb hf_warnings)
+# core/src for the geometry module's CGAL error bridge (geometry/cgal_errors.h), tested directly.
+target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(hf_core_tests PRIVATE hf::core CGAL::CGAL GTest::gtest GTest::gtest_main
+  nlohmann_json::nlohmann_json TBB::tbb hf_warnings)
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -168,4 +169,16 @@ if(HF_GNU_PARALLEL)
   add_test(NAME cli.generate_many_with_gnu_parallel
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_many_test.sh $<TARGET_FILE:hairflow> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.generate_many_with_gnu_parallel PROPERTIES LABELS cli)
+endif()
+
+# === Fuzzer (issue 8 §6)
+# A short run of scripts/fuzz.py: mutated documents and broken meshes against the CLI, each
+# answered by output without NaN or by one line on stderr (docs/fuzzing.md has the long run).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fuzz.short_run
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fuzz.py --runs 60 --seed 8 --jobs 2
+            --cell 0.02 --wisps 20 --strands 5 --timeout 60 --hairflow $<TARGET_FILE:hairflow>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set_tests_properties(fuzz.short_run PROPERTIES LABELS fuzz TIMEOUT 1500
+    PASS_REGULAR_EXPRESSION "60 passed, 0 failed")
 endif()
