@@ -17,36 +17,16 @@
 #include "hf/io/atomic_file.h"
 #include "hf/io/document_io.h"
 #include "hf/io/mesh_io.h"
+#include "hf/error_text.h"
 #include "hf/io/report.h"
 #include "hf/io/strand_export.h"
 
 namespace hf::app {
 namespace {
 
-/// `text` with every control character escaped (\n, \r, \t, \xHH), so whatever it names (a
+/// `text` with every control character escaped (core's `printable`), so whatever it names (a
 /// key, a file name, another library's message) prints as one line.
-std::string oneLine(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xfU];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+std::string oneLine(std::string_view text) { return printable(text); }
 
 /// Prints the one-line message of a user error and gives exit status 1.
 int fail(const std::string& message) {
@@ -56,9 +36,11 @@ int fail(const std::string& message) {
 
 /// `message` about `path`, naming the path once: readers that already name it are left alone.
 std::string prefixedOnce(const std::string& path, const std::string& message) {
-  const std::string prefix = path + ": ";
-  if (message.compare(0, prefix.size(), prefix) == 0) return message;
-  return prefix + message;
+  // Core names files with their control characters escaped.
+  for (const std::string& name : {path, printable(path)}) {
+    if (message.compare(0, name.size() + 2, name + ": ") == 0) return message;
+  }
+  return path + ": " + message;
 }
 
 std::string lowerExtension(const std::filesystem::path& path) {
