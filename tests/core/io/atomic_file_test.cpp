@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "support/temp_dir.h"
 
 namespace hf {
 namespace {
@@ -46,18 +47,8 @@ pid_t deadPid() {
 
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("hf-atomic-file-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
+  const test::TempDir temp_;  // a fresh folder named after the test, removed afterwards
+  const fs::path dir_ = temp_.path();
 };
 
 // === Staging

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "support/temp_dir.h"
 
 namespace hf {
 namespace {
@@ -120,19 +121,8 @@ bool hasTempFile(const fs::path& directory) {
 /// A fresh folder under the system temp directory, removed afterwards.
 class DocumentIoFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("hf-document-io-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  const test::TempDir temp_;  // a fresh folder named after the test, removed afterwards
+  const fs::path dir_ = temp_.path();
 };
 
 // === Round trips

@@ -17,6 +17,7 @@
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
 #include "hf/pipeline.h"
+#include "support/temp_dir.h"
 
 namespace hf {
 namespace {
@@ -542,15 +543,8 @@ TEST(StrandExport, VtiIsWellFormedImageData) {
 
 class StrandExportFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("hf-strand-export-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const test::TempDir temp_;  // a fresh folder named after the test, removed afterwards
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(StrandExportFiles, WriteStrandsPicksTheFormatByExtension) {
