@@ -447,6 +447,9 @@ def text_mutation(rng, text):
     return text + "\udcff" if rng.random() < 0.5 else text.replace("{", "{\"\\ud800\": 1,", 1)
 
 
+MAX_TEXT = 32 * 1024 * 1024
+
+
 def make_case(rng, styles, meshes, cell=0.0):
     """One mutated document as bytes, and a short description of what was done."""
     base = rng.choice(styles)
@@ -464,7 +467,16 @@ def make_case(rng, styles, meshes, cell=0.0):
         except (KeyError, IndexError, TypeError, AttributeError):
             pass
         done.append(mutation.__name__)
-    text = json.dumps(doc, indent=1, allow_nan=True)
+    # Long arrays of long arrays share their elements, so the text can be far larger than the
+    # tree (1e5 curves of 1e5 points): it is cut at MAX_TEXT, which makes it a truncated document.
+    text, size = [], 0
+    for chunk in json.JSONEncoder(indent=1, allow_nan=True).iterencode(doc):
+        text.append(chunk)
+        size += len(chunk)
+        if size > MAX_TEXT:
+            done.append("cut")
+            break
+    text = "".join(text)
     if rng.random() < 0.12:
         text = text_mutation(rng, text)
         done.append("text")
