@@ -1192,7 +1192,9 @@ TEST_F(HairViewport, PreviewWhileTheCameraMovesFullFrameWhenStill) {
   QTest::mouseMove(viewport_.get(), centre + QPoint(40, 0));
   EXPECT_TRUE(viewport_->scene().preview());
   QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, 0));
-  EXPECT_TRUE(viewport_->stillPending());
+  // The full frame is scheduled, or (on a loaded machine, where rendering the release takes
+  // longer than the still delay and lets the timer fire) already shown.
+  EXPECT_TRUE(viewport_->stillPending() || !viewport_->scene().preview());
   QElapsedTimer clock;
   clock.start();
   while (viewport_->stillPending() && clock.elapsed() < 2000) QTest::qWait(10);
