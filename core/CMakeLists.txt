@@ -19,6 +19,7 @@ add_library(hf_core STATIC
   src/strands/members.cpp
   src/strands/curl.cpp
   src/strands/edits.cpp
+  src/strands/curve_fidelity.cpp
   src/io/mesh_io.cpp
   src/io/document_io.cpp
   src/io/atomic_file.cpp

@@ -23,6 +23,7 @@ add_executable(hf_core_tests
   core/strands/members_test.cpp
   core/strands/curl_test.cpp
   core/strands/edits_test.cpp
+  core/strands/curve_fidelity_test.cpp
   core/pipeline_test.cpp
 )
 # core/src for the geometry module's CGAL error bridge (geometry/cgal_errors.h), tested directly.

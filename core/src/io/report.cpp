@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hf/io/strand_export.h"
+#include "hf/strands/curve_fidelity.h"
 
 namespace hf {
 
@@ -22,6 +23,29 @@ Json stopHistogram(const StrandSet* strands) {
   Json out = Json::object();
   for (int i = 0; i < kStopReasonCount; ++i) {
     out[stopReasonName(static_cast<StopReason>(i))] = counts[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+/// How well each curve was reproduced (hf/strands/curve_fidelity.h), in millimetres and shares.
+Json curveFidelityJson(const PipelineResult& result) {
+  Json out = Json::array();
+  if (!result.curves || !result.grownMasters) return out;
+  const std::vector<std::int32_t> curveWisp;
+  for (const CurveFidelity& f : measureCurveFidelity(*result.curves, *result.grownMasters, curveWisp)) {
+    Json entry;
+    entry["curve"] = f.curve;
+    entry["type"] = curveTypeName(f.type);
+    entry["length_mm"] = 1000.0 * f.length;
+    if (f.type == CurveType::Ponytail) {
+      entry["tie_masters"] = f.tieMasters;
+      entry["through_tie"] = f.throughTie;
+    } else {
+      entry["wisp"] = f.wisp;
+      entry["mean_distance_mm"] = 1000.0 * f.meanDistance;
+      entry["followed_share"] = f.followedShare;
+    }
+    out.push_back(std::move(entry));
   }
   return out;
 }
@@ -87,6 +111,7 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
   seconds["total"] = total;
   report["seconds"] = seconds;
   report["samples_cache"] = samplesCacheOutcomeName(result.samplesCache);
+  report["curve_fidelity"] = curveFidelityJson(result);
   return report.dump(2) + "\n";
 }
 

@@ -71,6 +71,21 @@ TEST(Report, CountsGridAndStopsMatchTheResult) {
   EXPECT_EQ(report["strands"], r.allStrands().strandCount());
   EXPECT_EQ(report["nodes"], r.allStrands().pointCount());
   EXPECT_EQ(report["curves"], 2);
+  // One fidelity entry per curve, with the figures of its type.
+  ASSERT_EQ(report["curve_fidelity"].size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    const Json& f = report["curve_fidelity"][c];
+    EXPECT_EQ(f["curve"], c);
+    EXPECT_EQ(f["type"], curveTypeName(run.document.curves[c].type));
+    EXPECT_GT(f["length_mm"].get<double>(), 0.0);
+    if (run.document.curves[c].type == CurveType::Ponytail) {
+      EXPECT_GE(f["through_tie"].get<double>(), 0.0);
+    } else {
+      EXPECT_GE(f["mean_distance_mm"].get<double>(), 0.0);
+      EXPECT_GE(f["followed_share"].get<double>(), 0.0);
+      EXPECT_LE(f["followed_share"].get<double>(), 1.0);
+    }
+  }
 
   const Grid& g = r.field->grid;
   const Json& grid = report["grid"];
