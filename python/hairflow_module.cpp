@@ -541,6 +541,12 @@ PYBIND11_MODULE(hairflow, m) {
           "report", &Result::report,
           "dict: the report ``hairflow generate --report`` writes (counts, grid, stop "
           "reasons, seconds per stage).")
+      .def_property_readonly(
+          "curve_fidelity", [](const Result& r) { return r.report()["curve_fidelity"]; },
+          "list of dict: how well each document curve was reproduced, in curve order (the "
+          "report's ``curve_fidelity``: ``mean_distance_mm`` of the master rooted at a straight or "
+          "curl curve, ``followed_share`` of its length with hair within 5 mm in the same "
+          "direction, curl ``fitted``/``realised`` A and P, ponytail ``through_tie``).")
       .def_property_readonly("document", &Result::document,
                              "dict: the document that ran, overrides applied, every key written.")
       .def(

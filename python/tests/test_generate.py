@@ -29,6 +29,15 @@ def test_counts_match_the_report(small_run):
     assert rep["grid"]["reached"] == int((r.field.hops >= 0).sum())
 
 
+def test_curve_fidelity_has_one_entry_per_curve(small_run):
+    figures = small_run.curve_fidelity
+    assert figures == small_run.report["curve_fidelity"]
+    assert [f["curve"] for f in figures] == list(range(len(small_run.document["curves"])))
+    for f, curve in zip(figures, small_run.document["curves"]):
+        assert f["type"] == curve["type"]
+        assert f["mean_distance_mm"] >= 0.0 and 0.0 <= f["followed_share"] <= 1.0
+
+
 @pytest.mark.parametrize("which", ["strands", "masters", "members"])
 def test_strand_arrays_are_consistent(small_run, which):
     s = getattr(small_run, which)
