@@ -41,6 +41,7 @@
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/exception.h"
+#include "hf/io/report.h"
 #include "hf/io/document_io.h"
 #include "hf/io/strand_export.h"
 #include "hf/widgets/curves_panel.h"
@@ -1287,6 +1288,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
   try {
     lastResult_ = std::move(result);
     resultDocument_ = document;
+    lastFidelity_ = curveFidelityOf(*lastResult_);
     viewport_->showResult(lastResult_, document);
     if (frameNextResult_) {
       viewport_->setView("front");
@@ -1339,7 +1341,7 @@ void MainWindow::refreshCurvesPanel() {
       if (resultDocument_.curves[i] == document_.curves[i]) fitted[i] = &geometry[i];
     }
   }
-  curvesPanel_->setCurves(document_.curves, fitted);
+  curvesPanel_->setCurves(document_.curves, fitted, lastFidelity_);
 }
 
 void MainWindow::setTool(Tool tool) {

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "hf/document/hairstyle_document.h"
 #include "hf/pipeline.h"
+#include "hf/strands/curve_fidelity.h"
 
 class QAction;
 class QActionGroup;
@@ -179,6 +180,7 @@ class MainWindow : public QMainWindow {
   std::filesystem::path baseDir_;
   std::filesystem::path documentPath_;
   std::shared_ptr<const PipelineResult> lastResult_;
+  std::vector<CurveFidelity> lastFidelity_;  ///< how well lastResult_ reproduced each curve
   HairstyleDocument resultDocument_;
   QString lastError_;
   bool frameNextResult_ = true;

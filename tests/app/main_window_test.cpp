@@ -9,6 +9,7 @@
 
 #include "support/scalp_pixel.h"
 #include "main_window.h"
+#include "hf/io/report.h"
 #include "hf/widgets/edits_panel.h"
 #include "hf/widgets/wisps_panel.h"
 
@@ -51,6 +52,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
 #include "hf/widgets/curves_panel.h"
+#include "hf/io/report.h"
 #include "hf/widgets/edits_panel.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
@@ -321,6 +323,12 @@ void MainWindowTest::opensTheDocumentAndGenerates() {
   QCOMPARE(result->curves->size(), expected->curves.size());
   QCOMPARE(window_->curvesPanel()->curveCount(), static_cast<int>(expected->curves.size()));
   QVERIFY(window_->curvesPanel()->fitText(0).contains("cm"));
+  // How well each curve was reproduced, as the report measures it.
+  const auto fidelity = hf::curveFidelityOf(*result);
+  QCOMPARE(fidelity.size(), expected->curves.size());
+  QVERIFY(window_->curvesPanel()->reproducedText(0).contains("mm off"));
+  QVERIFY(window_->curvesPanel()->reproducedText(0).contains(
+      QString::number(1000.0 * fidelity[0].meanDistance, 'f', 1)));
   const std::size_t strands = result->masters->strandCount() + result->members->strandCount();
   QCOMPARE(window_->statisticsPanel()->valueText("strands"),
            QLocale().toString(static_cast<qulonglong>(strands)));

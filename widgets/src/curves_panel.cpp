@@ -19,7 +19,7 @@
 namespace hf::widgets {
 namespace {
 
-enum Column { kColumnShown = 0, kColumnIndex, kColumnType, kColumnFit, kColumnCount };
+enum Column { kColumnShown = 0, kColumnIndex, kColumnType, kColumnFit, kColumnReproduced, kColumnCount };
 
 QColor toColor(const std::array<double, 3>& rgb) {
   return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
@@ -111,6 +111,29 @@ QString describeFitInFull(const CurveGeometry& g) {
   return {};
 }
 
+/// How well the hair reproduced a curve, in the units a user reads.
+QString describeFidelity(const CurveFidelity& f) {
+  if (f.type == CurveType::Ponytail) {
+    return CurvesPanel::tr("%1% through the tie").arg(std::round(100.0 * f.throughTie) + 0.0);
+  }
+  return CurvesPanel::tr("%1 mm off · %2% followed")
+      .arg(1000.0 * f.meanDistance, 0, 'f', 1)
+      .arg(std::round(100.0 * f.followedShare) + 0.0);
+}
+
+QString describeFidelityInFull(const CurveFidelity& f) {
+  if (f.type == CurveType::Ponytail) {
+    return CurvesPanel::tr("%1 of %2 masters pulled toward this tie pass within 2 cm of O")
+        .arg(std::lround(f.throughTie * static_cast<double>(f.tieMasters)))
+        .arg(f.tieMasters);
+  }
+  return CurvesPanel::tr("Master of wisp %1: mean distance %2 mm from the curve over its length; "
+                         "hair runs within 5 mm in the same direction along %3% of it")
+      .arg(f.wisp)
+      .arg(1000.0 * f.meanDistance, 0, 'f', 2)
+      .arg(100.0 * f.followedShare, 0, 'f', 1);
+}
+
 QString describeSource(const HairCurve& curve) {
   const std::size_t samples = curve.stroke ? curve.stroke->points.size() : curve.points.size();
   QString text = curve.stroke ? CurvesPanel::tr("Sketched stroke, %1 samples").arg(samples)
@@ -129,7 +152,11 @@ CurvesPanel::CurvesPanel(QWidget* parent) : QWidget(parent) {
   tree_ = new QTreeWidget;
   tree_->setObjectName("curves.list");
   tree_->setColumnCount(kColumnCount);
-  tree_->setHeaderLabels({QString(), "#", tr("Type"), tr("Fitted")});
+  tree_->setHeaderLabels({QString(), "#", tr("Type"), tr("Fitted"), tr("Reproduced")});
+  tree_->headerItem()->setToolTip(kColumnReproduced,
+                                  tr("How well the hair follows the curve: its master's mean "
+                                     "distance and the share of the curve with hair along it; a "
+                                     "ponytail's share of masters through its tie"));
   tree_->headerItem()->setToolTip(kColumnShown, tr("Shown in the view"));
   tree_->headerItem()->setToolTip(kColumnFit,
                                   tr("What was fitted: a straight curve's length, a ponytail's tie "
@@ -175,7 +202,8 @@ CurvesPanel::CurvesPanel(QWidget* parent) : QWidget(parent) {
 CurvesPanel::~CurvesPanel() = default;
 
 void CurvesPanel::setCurves(const std::vector<HairCurve>& curves,
-                            const std::vector<const CurveGeometry*>& fitted) {
+                            const std::vector<const CurveGeometry*>& fitted,
+                            const std::vector<CurveFidelity>& fidelity) {
   filling_ = true;
   const int count = static_cast<int>(curves.size());
   const bool keepHidden = count == tree_->topLevelItemCount();
@@ -203,6 +231,10 @@ void CurvesPanel::setCurves(const std::vector<HairCurve>& curves,
     for (int c = 0; c < kColumnCount; ++c) item->setToolTip(c, source);
     if (geometry)
       item->setToolTip(kColumnFit, describeFitInFull(*geometry) + QStringLiteral("\n") + source);
+    if (geometry && index < fidelity.size()) {
+      item->setText(kColumnReproduced, describeFidelity(fidelity[index]));
+      item->setToolTip(kColumnReproduced, describeFidelityInFull(fidelity[index]));
+    }
     tree_->addTopLevelItem(item);
   }
   if (selected >= 0 && selected < count) tree_->setCurrentItem(tree_->topLevelItem(selected));
@@ -234,6 +266,11 @@ bool CurvesPanel::curveHidden(int index) const {
 QString CurvesPanel::fitText(int index) const {
   if (index < 0 || index >= curveCount()) return {};
   return tree_->topLevelItem(index)->text(kColumnFit);
+}
+
+QString CurvesPanel::reproducedText(int index) const {
+  if (index < 0 || index >= curveCount()) return {};
+  return tree_->topLevelItem(index)->text(kColumnReproduced);
 }
 
 void CurvesPanel::keyPressEvent(QKeyEvent* event) {

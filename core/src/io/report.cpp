@@ -30,9 +30,7 @@ Json stopHistogram(const StrandSet* strands) {
 /// How well each curve was reproduced (hf/strands/curve_fidelity.h), in millimetres and shares.
 Json curveFidelityJson(const PipelineResult& result) {
   Json out = Json::array();
-  if (!result.curves || !result.grownMasters) return out;
-  const std::vector<std::int32_t> curveWisp;
-  for (const CurveFidelity& f : measureCurveFidelity(*result.curves, *result.grownMasters, curveWisp)) {
+  for (const CurveFidelity& f : curveFidelityOf(result)) {
     Json entry;
     entry["curve"] = f.curve;
     entry["type"] = curveTypeName(f.type);
@@ -51,6 +49,12 @@ Json curveFidelityJson(const PipelineResult& result) {
 }
 
 }  // namespace
+
+std::vector<CurveFidelity> curveFidelityOf(const PipelineResult& result) {
+  if (!result.curves || !result.grownMasters) return {};
+  const std::vector<std::int32_t> curveWisp;
+  return measureCurveFidelity(*result.curves, *result.grownMasters, curveWisp);
+}
 
 std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
   const std::size_t masters = result.masters ? result.masters->strandCount() : 0;

@@ -7,6 +7,7 @@
 #include "hf/document/hairstyle_document.h"
 #include "hf/expected.h"
 #include "hf/pipeline.h"
+#include "hf/strands/curve_fidelity.h"
 
 namespace hf {
 
@@ -21,11 +22,16 @@ namespace hf {
 /// (position of node (0, 0, 0) in head space, metres) and the `constrained`, `reached` (hops ≥ 0)
 /// and `blocked` (inside the head) node counts; `stop` with one histogram of stop reasons for
 /// `masters` and one for `members`, keyed by `stopReasonName`; `seconds` per stage, keyed by
-/// `stageName`, and their `total`.
+/// `stageName`, and their `total`; `curve_fidelity`, one entry per curve (`curveFidelityOf`).
 /// \param result a successful `Pipeline::run` result; stages it lacks count as empty.
 /// \param document the document that was run (with any overrides applied).
 /// \returns pretty-printed JSON text ending in a newline.
 std::string formatReport(const PipelineResult& result, const HairstyleDocument& document);
+
+/// \brief How well each of the run's curves was reproduced (hf/strands/curve_fidelity.h),
+/// measured on the grown masters with the wisp each curve seeded; empty when the run has no
+/// curves or masters.
+std::vector<CurveFidelity> curveFidelityOf(const PipelineResult& result);
 
 // === Outputs by extension
 
