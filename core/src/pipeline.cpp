@@ -9,6 +9,7 @@
 #include "hf/exception.h"
 #include "hf/io/head_io.h"
 #include "hf/strands/curl.h"
+#include "hf/strands/curl_owner.h"
 #include "hf/strands/growth.h"
 #include "hf/strands/edits.h"
 #include "hf/strands/members.h"
@@ -27,9 +28,10 @@ double since(Clock::time_point start) {
 /// applied in turn (a drag moves nodes by index, so it moves the path before curling as it
 /// moves the curled one); a cut only shortens a master, so it keeps its guide. A lone root,
 /// which guides nothing, for every other wisp, and for a wisp regenerated (a new path) or
-/// dragged after a cut (the drag's weights then follow the shorter master).
+/// dragged after a cut (the drag's weights then follow the shorter master). A curl that
+/// resampled its master (resampleForCurl) gets its guide resampled to the same node count.
 StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner,
-                     const std::vector<WispEdit>& edits) {
+                     const std::vector<WispEdit>& edits, const StrandSet& masters) {
   const std::size_t wisps = grown.strandCount();
   std::vector<std::vector<Eigen::Vector3d>> path(wisps);
   std::vector<std::uint8_t> curled(wisps, 0), cut(wisps, 0), lost(wisps, 0);
@@ -56,6 +58,12 @@ StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& cu
   StrandSet guides;
   for (std::size_t w = 0; w < wisps; ++w) {
     if (!curled[w] || lost[w]) path[w].resize(1);
+    const std::size_t wanted = w < masters.strandCount() ? masters.size(w) : 0;
+    if (path[w].size() > 1 && wanted > path[w].size() && !cut[w]) {
+      double length = 0.0;
+      for (std::size_t k = 1; k < path[w].size(); ++k) length += (path[w][k] - path[w][k - 1]).norm();
+      if (length > 0.0) path[w] = resampleCurve(path[w], length / static_cast<double>(wanted - 1), 0);
+    }
     guides.add(path[w], grown.wisp[w], true, grown.stop[w]);
   }
   return guides;
@@ -96,11 +104,6 @@ Expected<void> checkFinite(const PipelineResult& r) {
     }
   }
   return {};
-}
-
-/// Roots of the curves, for deciding which curl curve governs a wisp.
-Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
-  return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
 }
 
 }  // namespace
@@ -154,6 +157,7 @@ struct Pipeline::Cache {
   Sampling sampling = Sampling::InverseDistance;
   std::shared_ptr<const StrandSet> grownMasters;
   std::shared_ptr<const StrandSet> masters;
+  std::shared_ptr<const StrandSet> curlBases;  // grown masters, resampled where curled
   std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
 
   WispSpec wisps;
@@ -298,30 +302,23 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       auto grownSet = std::make_shared<const StrandSet>(
           growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress));
       c.grownMasters = grownSet;
-      StrandSet masters = *grownSet;
-      auto owner = std::make_shared<std::vector<std::int32_t>>(wispIds.size(), -1);
-      const auto& curves = *c.curves;
-      bool anyCurl = false;
-      for (const auto& g : curves) anyCurl = anyCurl || g.type == CurveType::Curl;
-      if (anyCurl) {
-        StrandSet curled;
-        for (std::size_t w = 0; w < wispIds.size(); ++w) {
-          const Eigen::Vector3d& root = c.regions->centres[w];
-          std::size_t nearest = 0;
-          for (std::size_t k = 1; k < curves.size(); ++k) {
-            if ((curveRoot(curves[k]) - root).squaredNorm() < (curveRoot(curves[nearest]) - root).squaredNorm()) nearest = k;
-          }
-          std::vector<Eigen::Vector3d> pts(masters.begin(w), masters.begin(w) + masters.size(w));
-          if (curves[nearest].type == CurveType::Curl) {
-            (*owner)[w] = static_cast<std::int32_t>(nearest);
-            const CurlParams params{curves[nearest].curl.amplitude, curves[nearest].curl.frequency};
-            pts = curlStrand(pts, params, c.head->scalpCentroid());
-            for (std::size_t k = 1; k < pts.size(); ++k) pts[k] = c.samples->pushOut(pts[k], grow.clearance);
-          }
-          curled.add(pts, masters.wisp[w], true, masters.stop[w]);
+      // Which hair each curl curve curls is decided on the grown paths (curl_owner.h); those
+      // masters are resampled where the period needs it (resampleForCurl) and then curled.
+      auto owner = std::make_shared<std::vector<std::int32_t>>(curlOwners(*c.field, *c.curves, *grownSet));
+      StrandSet masters, bases;
+      for (std::size_t w = 0; w < wispIds.size(); ++w) {
+        std::vector<Eigen::Vector3d> pts(grownSet->begin(w), grownSet->begin(w) + grownSet->size(w));
+        std::vector<Eigen::Vector3d> curledPts = pts;
+        if ((*owner)[w] >= 0) {
+          const CurlFit& fit = (*c.curves)[static_cast<std::size_t>((*owner)[w])].curl;
+          pts = resampleForCurl(pts, fit.frequency);
+          curledPts = curlStrand(pts, CurlParams{fit.amplitude, fit.frequency}, c.head->scalpCentroid());
+          for (std::size_t k = 1; k < curledPts.size(); ++k) curledPts[k] = c.samples->pushOut(curledPts[k], grow.clearance);
         }
-        masters = std::move(curled);
+        masters.add(curledPts, grownSet->wisp[w], true, grownSet->stop[w]);
+        bases.add(pts, grownSet->wisp[w], true, grownSet->stop[w]);
       }
+      c.curlBases = std::make_shared<const StrandSet>(std::move(bases));
       c.masters = std::make_shared<const StrandSet>(std::move(masters));
       c.curlOwner = owner;
     });
@@ -340,7 +337,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   memberOptions.seed = doc.seed;
   if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
     timed(Stage::Members, [&] {
-      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, {});
+      const StrandSet guides = curlGuides(*c.curlBases, *c.curlOwner, {}, *c.masters);
       c.baseMembers = std::make_shared<const StrandSet>(
           buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides));
     });
@@ -372,7 +369,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       context.upTarget = c.head->scalpCentroid();
       EditResult edited = applyEdits(*c.masters, doc.edits, context);
       auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
-      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, doc.edits);
+      const StrandSet guides = curlGuides(*c.curlBases, *c.curlOwner, doc.edits, *masters);
       const StrandSet rebuilt =
           buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &guides);
       c.members = std::make_shared<const StrandSet>(

@@ -166,16 +166,7 @@ TEST(Pipeline, CurlCurveCurlsItsWispsWithTheStrokesPeriodAndAmplitude) {
   constexpr double A = 0.006, period = 0.036;
   const auto head = test::mannequinHeadModel();
   const HairCurve base = test::fallingCurve(*head, 0, 30, 0.16);
-  const auto line = resampleCurve(base.points, 0.001, 2);
-  HairCurve wavy;
-  wavy.type = CurveType::Curl;
-  double arc = 0.0;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    if (i > 0) arc += (line[i] - line[i - 1]).norm();
-    const Eigen::Vector3d t = (i + 1 < line.size() ? line[i + 1] - line[i] : line[i] - line[i - 1]).normalized();
-    const Eigen::Vector3d side = t.cross(Eigen::Vector3d::UnitX()).normalized();  // in the curve's plane
-    wavy.points.push_back(line[i] + A * std::sin(2.0 * M_PI * arc / period) * side);
-  }
+  const HairCurve wavy = test::wavyCurve(base, A, period);
   Pipeline curled;
   const auto r = curled.run(test::documentWith({wavy}, 30, 5), ".");
   ASSERT_TRUE(r.has_value()) << r.error().message;
@@ -184,24 +175,33 @@ TEST(Pipeline, CurlCurveCurlsItsWispsWithTheStrokesPeriodAndAmplitude) {
   EXPECT_NEAR(1.0 / fit.frequency, period, 0.1 * period);
   std::size_t governed = 0;
   for (std::size_t w = 0; w < r->masters->strandCount(); ++w) {
-    if ((*r->curlOwner)[w] != 0) continue;  // every wisp belongs to the only curve
-    ++governed;
     const std::vector<Eigen::Vector3d> grown(r->grownMasters->begin(w), r->grownMasters->begin(w) + r->grownMasters->size(w));
-    const auto expected = curlStrand(grown, CurlParams{fit.amplitude, fit.frequency}, r->head->scalpCentroid());
-    ASSERT_EQ(r->masters->size(w), grown.size());
+    if ((*r->curlOwner)[w] != 0) {
+      // Hair that does not flow along the curl is not curled (curl_owner.h; issue 9).
+      ASSERT_EQ(r->masters->size(w), grown.size());
+      for (std::size_t k = 0; k < grown.size(); ++k) EXPECT_EQ(r->masters->begin(w)[k], grown[k]);
+      continue;
+    }
+    ++governed;
+    // Resampled to 8 segments a period (1/P = 36 mm > 8 x 5 mm: already fine here), then curled.
+    const auto path = resampleForCurl(grown, fit.frequency);
+    const auto expected = curlStrand(path, CurlParams{fit.amplitude, fit.frequency}, r->head->scalpCentroid());
+    ASSERT_EQ(r->masters->size(w), path.size());
     EXPECT_EQ(r->masters->begin(w)[0], grown[0]);  // roots never move
     double maxOffset = 0.0;
-    for (std::size_t k = 0; k < grown.size(); ++k) {
+    for (std::size_t k = 0; k < path.size(); ++k) {
       // Equation (4) exactly, except where a node had to be pushed out of the head.
       EXPECT_LT((r->masters->begin(w)[k] - expected[k]).norm(), 2e-3);
-      maxOffset = std::max(maxOffset, (r->masters->begin(w)[k] - grown[k]).norm());
+      maxOffset = std::max(maxOffset, (r->masters->begin(w)[k] - path[k]).norm());
     }
     if (static_cast<double>(grown.size()) * 0.005 > period) {
       // x and y offsets of radius A around an axis moved by A: the farthest point is 2A away.
       EXPECT_NEAR(maxOffset, 2.0 * fit.amplitude, 0.15 * fit.amplitude);
     }
   }
-  EXPECT_EQ(governed, r->masters->strandCount());
+  // The hair along the curl (at least one master) and not the rest.
+  EXPECT_GE(governed, 1u);
+  EXPECT_LT(governed, r->masters->strandCount() / 2);
   expectOutside(*r, *r->masters, 1);
 }
 

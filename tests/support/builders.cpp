@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "support/builders.h"
 
+#include <Eigen/Geometry>
+
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <utility>
 
+#include "hf/constraints/curve_geometry.h"
 #include "hf/geometry/mannequin.h"
 #include "hf/io/mesh_io.h"
 
@@ -120,6 +124,22 @@ HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevatio
                   r + 0.035 * root.normal + 0.05 * horizontal - drop * Eigen::Vector3d::UnitY()};
   curve.points.front() = root.point;
   return curve;
+}
+
+HairCurve wavyCurve(const HairCurve& base, double amplitude, double period) {
+  const auto line = resampleCurve(base.points, 0.001, 2);
+  Eigen::Vector3d horizontal = base.points.back() - base.points.front();
+  horizontal.y() = 0.0;
+  const Eigen::Vector3d normal = horizontal.normalized().cross(Eigen::Vector3d::UnitY());
+  HairCurve wavy;
+  wavy.type = CurveType::Curl;
+  double arc = 0.0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (i > 0) arc += (line[i] - line[i - 1]).norm();
+    const Eigen::Vector3d t = (i + 1 < line.size() ? line[i + 1] - line[i] : line[i] - line[i - 1]).normalized();
+    wavy.points.push_back(line[i] + amplitude * std::sin(2.0 * M_PI * arc / period) * t.cross(normal).normalized());
+  }
+  return wavy;
 }
 
 HairstyleDocument documentWith(std::vector<HairCurve> curves, int wisps, int strands) {

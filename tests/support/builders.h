@@ -47,6 +47,10 @@ namespace hf::test {
 /// the scalp and falls `drop` metres, like hair combed down.
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg = 30.0,
                        double drop = 0.15);
+/// \brief A curl curve: `base` (a fallingCurve, in a vertical plane) resampled every millimetre
+/// with a sine of amplitude `amplitude` and period `period` (metres of arc) added across it in
+/// its plane.
+HairCurve wavyCurve(const HairCurve& base, double amplitude, double period);
 /// \brief A document on the built-in head with `curves` and K wisps of N strands.
 HairstyleDocument documentWith(std::vector<HairCurve> curves, int wisps = 30, int strands = 20);
 

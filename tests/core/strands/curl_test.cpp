@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <string>
 
 namespace hf {
 namespace {
@@ -55,6 +57,72 @@ TEST(Curl, NonFiniteZeroLengthSegmentsKeepTheStrandFinite) {
   EXPECT_EQ(curled[1], strand[1]) << "nothing to curl about before the first segment";
   const std::vector<Eigen::Vector3d> still(5, Eigen::Vector3d(0.1, 0.2, 0.3));
   EXPECT_EQ(curlStrand(still, CurlParams{0.005, 20.0}, Eigen::Vector3d::Zero()), still);
+}
+
+
+/// A helix of radius A and pitch `period` (or, `planar`, a sine of amplitude A) around an axis
+/// that is straight, or bent along an arc of radius `bend` (0: straight), sampled every `step`.
+std::vector<Eigen::Vector3d> waveAround(double A, double period, double length, double step, bool planar,
+                                        double bend = 0.0) {
+  std::vector<Eigen::Vector3d> out;
+  for (double s = 0.0; s <= length + 1e-12; s += step) {
+    Eigen::Vector3d c(0.0, -s, 0.0), t(0.0, -1.0, 0.0), n(1.0, 0.0, 0.0);
+    if (bend > 0.0) {
+      const double a = s / bend;
+      c = Eigen::Vector3d(bend * (1.0 - std::cos(a)), -bend * std::sin(a), 0.0);
+      t = Eigen::Vector3d(std::sin(a), -std::cos(a), 0.0);
+      n = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    }
+    const Eigen::Vector3d b = t.cross(n);
+    const double phase = 2.0 * M_PI * s / period;
+    out.push_back(c + A * std::sin(phase) * n + (planar ? 0.0 : A * std::cos(phase)) * b);
+  }
+  return out;
+}
+
+TEST(Curl, MeasureFindsAmplitudeAndPeriodOfHelicesAndPlanarWaves) {
+  for (const bool planar : {false, true}) {
+    for (const double bend : {0.0, 0.08}) {
+      SCOPED_TRACE(std::string(planar ? "planar" : "helix") + (bend > 0.0 ? ", bent" : ", straight"));
+      const auto wave = waveAround(0.006, 0.04, 0.2, 0.004, planar, bend);
+      const CurlMeasurement m = measureCurl(wave, 0.04);
+      ASSERT_TRUE(m.measured);
+      EXPECT_NEAR(m.amplitude, 0.006, 0.03 * 0.006);
+      EXPECT_NEAR(m.frequency, 25.0, 0.03 * 25.0);
+      EXPECT_GE(m.halfPeriods, 4);
+    }
+  }
+}
+
+TEST(Curl, MeasureRefusesStraightAndShortStrands) {
+  std::vector<Eigen::Vector3d> line;
+  for (int k = 0; k < 50; ++k) line.emplace_back(0.0, -0.004 * k, 0.0);
+  EXPECT_FALSE(measureCurl(line, 0.04).measured) << "a straight strand has no waves";
+  EXPECT_FALSE(measureCurl(waveAround(0.006, 0.04, 0.05, 0.004, false), 0.04).measured) << "shorter than two periods";
+  EXPECT_FALSE(measureCurl(line, 0.0).measured);
+}
+
+TEST(Curl, CurledStrandMeasuresItsParameters) {
+  // curlStrand's helix, measured: A and P as given.
+  std::vector<Eigen::Vector3d> strand;
+  for (int k = 0; k < 100; ++k) strand.emplace_back(0.1, 0.3 - 0.002 * k, 0.0);
+  const CurlParams params{0.006, 25.0};
+  const CurlMeasurement m = measureCurl(curlStrand(strand, params, Eigen::Vector3d(0.0, 0.25, 0.0)), 0.04);
+  ASSERT_TRUE(m.measured);
+  EXPECT_NEAR(m.amplitude, params.amplitude, 0.02 * params.amplitude);
+  EXPECT_NEAR(m.frequency, params.frequency, 0.02 * params.frequency);
+}
+
+TEST(Curl, ResampleForCurlGivesEveryPeriodEightSegments) {
+  std::vector<Eigen::Vector3d> strand;
+  for (int k = 0; k < 21; ++k) strand.emplace_back(0.0, -0.005 * k, 0.0);  // 10 cm at 5 mm
+  EXPECT_EQ(resampleForCurl(strand, 20.0), strand) << "a 50 mm period already has 10 segments";
+  const auto fine = resampleForCurl(strand, 66.7);  // a 15 mm period: 3 segments before
+  ASSERT_GT(fine.size(), strand.size());
+  EXPECT_EQ(fine.front(), strand.front());
+  EXPECT_NEAR((fine.back() - strand.back()).norm(), 0.0, 1e-12);
+  for (std::size_t k = 1; k < fine.size(); ++k) EXPECT_LE((fine[k] - fine[k - 1]).norm(), 1.0 / (8.0 * 66.7) + 1e-9);
+  EXPECT_LE(resampleForCurl(strand, 1e6, 100).size(), 100u) << "at most maxNodes";
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Which hair a curl curve curls (issue 9, item 1): the hair that flows along it.
+#include "hf/strands/curl_owner.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "hf/pipeline.h"
+#include "support/builders.h"
+
+namespace hf {
+namespace {
+
+/// A ponytail tied at the back of the head, as in Pipeline.PonytailConvergesOnTheTiePoint.
+HairCurve backPonytail(const HeadModel& head) {
+  HairCurve pony;
+  pony.type = CurveType::Ponytail;
+  const Eigen::Vector3d back = head.scalpCentroid() + Eigen::Vector3d(0.0, 0.0, -0.2);
+  const ClosestPoint c = head.closestScalpPoint(back);
+  const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d t2 = c.normal.cross(t1);
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * M_PI * i / 16.0;
+    pony.circle.push_back(head.closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
+  }
+  pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),
+                 c.point + 0.05 * c.normal - 0.15 * Eigen::Vector3d::UnitY()};
+  return pony;
+}
+
+/// Mean distance of a strand's nodes from a polyline.
+double meanDistance(const StrandSet& set, std::size_t s, const std::vector<Eigen::Vector3d>& line) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < set.size(s); ++k) {
+    double best = 1e9;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const Eigen::Vector3d a = line[i], d = line[i + 1] - a;
+      const double t = std::clamp((set.begin(s)[k] - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (set.begin(s)[k] - (a + t * d)).norm());
+    }
+    sum += best;
+  }
+  return sum / static_cast<double>(std::max<std::size_t>(1, set.size(s)));
+}
+
+struct Census {
+  std::size_t curled = 0, along = 0, curledAlong = 0, wisps = 0;
+};
+
+/// Counts the curled masters and those whose grown path runs along `centre` (mean distance
+/// under `near`).
+Census census(const PipelineResult& r, std::size_t curlIndex, const std::vector<Eigen::Vector3d>& centre,
+              double near = 0.02) {
+  Census c;
+  c.wisps = r.grownMasters->strandCount();
+  for (std::size_t w = 0; w < c.wisps; ++w) {
+    const bool curled = (*r.curlOwner)[w] == static_cast<std::int32_t>(curlIndex);
+    const bool along = r.grownMasters->size(w) > 4 && meanDistance(*r.grownMasters, w, centre) < near;
+    c.curled += curled ? 1 : 0;
+    c.along += along ? 1 : 0;
+    c.curledAlong += curled && along ? 1 : 0;
+  }
+  return c;
+}
+
+TEST(CurlOwner, PonytailAndCurlBehindTheEarCurlsOnlyTheHairAlongTheCurl) {
+  const auto head = test::mannequinHeadModel();
+  const HairCurve curl = test::wavyCurve(test::fallingCurve(*head, 60, 20, 0.14), 0.006, 0.036);
+  Pipeline pipeline;
+  const auto r = pipeline.run(test::documentWith({backPonytail(*head), curl}, 100, 2), ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const Census c = census(*r, 1, r->curves->at(1).points);
+  // Before: the rule "nearest root" curled all 100 masters, the ponytail's too.
+  EXPECT_LT(c.curled, c.wisps / 5) << c.curled << " of " << c.wisps << " curled";
+  EXPECT_GE(c.curled, 1u);
+  EXPECT_EQ(c.curledAlong, c.curled) << "every curled master runs along the curl";
+  // The ponytail's hair (through the tie) is not curled.
+  const Eigen::Vector3d O = r->curves->at(0).tiePoint;
+  std::size_t ponytailCurled = 0, ponytail = 0;
+  for (std::size_t w = 0; w < c.wisps; ++w) {
+    double nearest = 1e9;
+    for (std::size_t k = 0; k < r->grownMasters->size(w); ++k) nearest = std::min(nearest, (r->grownMasters->begin(w)[k] - O).norm());
+    if (nearest > 0.02) continue;
+    ++ponytail;
+    ponytailCurled += (*r->curlOwner)[w] >= 0 ? 1 : 0;
+  }
+  EXPECT_GT(ponytail, c.wisps / 2);
+  EXPECT_EQ(ponytailCurled, 0u);
+}
+
+TEST(CurlOwner, StraightCurvesAndACurlKeepTheCurlLocal) {
+  const auto head = test::mannequinHeadModel();
+  const HairCurve curl = test::wavyCurve(test::fallingCurve(*head, 0, 30, 0.16), 0.006, 0.036);
+  Pipeline pipeline;
+  const auto r = pipeline.run(
+      test::documentWith({test::fallingCurve(*head, 90), test::fallingCurve(*head, -90), curl,
+                          test::fallingCurve(*head, 150), test::fallingCurve(*head, -150)},
+                         100, 2),
+      ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const Census c = census(*r, 2, r->curves->at(2).points);
+  EXPECT_GE(c.curled, 1u);
+  EXPECT_LT(c.curled, c.wisps / 4) << c.curled << " of " << c.wisps << " curled";
+  EXPECT_EQ(c.curledAlong, c.curled) << "every curled master runs along the curl";
+}
+
+TEST(CurlOwner, ACurlAloneCurlsOnlyTheHairFollowingIt) {
+  const auto head = test::mannequinHeadModel();
+  const HairCurve curl = test::wavyCurve(test::fallingCurve(*head, 0, 30, 0.16), 0.006, 0.036);
+  Pipeline pipeline;
+  const auto r = pipeline.run(test::documentWith({curl}, 100, 2), ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const Census c = census(*r, 0, r->curves->at(0).points);
+  // Before: all 100 curled.
+  EXPECT_GE(c.curled, 1u);
+  EXPECT_LT(c.curled, c.wisps / 2) << c.curled << " of " << c.wisps << " curled";
+  EXPECT_EQ(c.curledAlong, c.curled) << "every curled master runs along the curl";
+  // Curling drops no hair over the face: no curled master node is further in front (+z) of
+  // the scalp centroid than its grown path was, by more than twice the amplitude.
+  const double A = r->curves->front().curl.amplitude;
+  for (std::size_t w = 0; w < c.wisps; ++w) {
+    if ((*r->curlOwner)[w] < 0) {
+      ASSERT_EQ(r->masters->size(w), r->grownMasters->size(w));
+      for (std::size_t k = 0; k < r->masters->size(w); ++k) EXPECT_EQ(r->masters->begin(w)[k], r->grownMasters->begin(w)[k]);
+      continue;
+    }
+    double grownFront = -1e9, curledFront = -1e9;
+    for (std::size_t k = 0; k < r->grownMasters->size(w); ++k) grownFront = std::max(grownFront, r->grownMasters->begin(w)[k].z());
+    for (std::size_t k = 0; k < r->masters->size(w); ++k) curledFront = std::max(curledFront, r->masters->begin(w)[k].z());
+    EXPECT_LE(curledFront, grownFront + 2.0 * A + 1e-3) << "wisp " << w;
+  }
+}
+
+}  // namespace
+}  // namespace hf
