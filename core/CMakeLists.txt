@@ -18,6 +18,7 @@ add_library(hf_core STATIC
   src/strands/growth.cpp
   src/strands/members.cpp
   src/strands/curl.cpp
+  src/strands/ponytail.cpp
   src/strands/edits.cpp
   src/io/mesh_io.cpp
   src/io/document_io.cpp

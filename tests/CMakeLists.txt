@@ -22,6 +22,7 @@ add_executable(hf_core_tests
   core/strands/growth_test.cpp
   core/strands/members_test.cpp
   core/strands/curl_test.cpp
+  core/strands/ponytail_test.cpp
   core/strands/edits_test.cpp
   core/pipeline_test.cpp
 )

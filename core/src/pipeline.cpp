@@ -12,6 +12,7 @@
 #include "hf/strands/growth.h"
 #include "hf/strands/edits.h"
 #include "hf/strands/members.h"
+#include "hf/strands/ponytail.h"
 
 namespace hf {
 namespace {
@@ -295,8 +296,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       grow.sampling = doc.field.sampling;
       std::vector<std::int32_t> wispIds(c.regions->centres.size());
       for (std::size_t w = 0; w < wispIds.size(); ++w) wispIds[w] = static_cast<std::int32_t>(w);
-      auto grownSet = std::make_shared<const StrandSet>(
-          growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress));
+      // Masters that pass a ponytail's tie are gathered into a round bundle (§2.1.2).
+      auto grownSet = std::make_shared<const StrandSet>(gatherPonytailMasters(
+          growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress), *c.curves, *c.samples));
       c.grownMasters = grownSet;
       StrandSet masters = *grownSet;
       auto owner = std::make_shared<std::vector<std::int32_t>>(wispIds.size(), -1);
@@ -341,8 +343,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
     timed(Stage::Members, [&] {
       const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, {});
-      c.baseMembers = std::make_shared<const StrandSet>(
-          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides));
+      c.baseMembers = std::make_shared<const StrandSet>(gatherPonytailMembers(
+          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides), *c.masters,
+          *c.curves, *c.samples));
     });
     c.wisps = doc.wisps;
     c.seed = doc.seed;
@@ -373,8 +376,9 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       EditResult edited = applyEdits(*c.masters, doc.edits, context);
       auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
       const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, doc.edits);
-      const StrandSet rebuilt =
-          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &guides);
+      const StrandSet rebuilt = gatherPonytailMembers(
+          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &guides), *masters,
+          *c.curves, *c.samples);
       c.members = std::make_shared<const StrandSet>(
           spliceMembers(*c.baseMembers, rebuilt, edited.touched, masters->strandCount()));
       c.editedMasters = std::move(masters);
