@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "hf/io/document_io.h"
 #include "hf/pipeline.h"
@@ -61,28 +64,14 @@ TEST(Ponytail, ShareThroughTieCountsCrossingsWithinTheRadius) {
   EXPECT_DOUBLE_EQ(shareThroughTie(set, tail), 0.0);
 }
 
-struct Example {
-  const char* name;
-  std::size_t ponytails;
-};
-
-/// The Fig. 11 and Fig. 15 examples on the built-in head: every tail past its tie is a round
-/// bundle of about the tie's radius, which the hair passes, without entering the head or
-/// stretching a segment.
-class PonytailExample : public ::testing::TestWithParam<Example> {};
-
-TEST_P(PonytailExample, TailIsARoundBundleThroughTheTie) {
-  auto document = readDocument(test::dataPath(std::string("styles/") + GetParam().name + ".json"));
-  ASSERT_TRUE(document.has_value()) << document.error().message;
-  Pipeline pipeline;
-  const auto result = pipeline.run(*document, test::dataPath("styles"));
-  ASSERT_TRUE(result.has_value()) << result.error().message;
-  const PipelineResult& r = *result;
+/// Every tail of `r` past its tie is a round bundle of about the tie's radius, which the hair
+/// passes, without entering the head or stretching a segment; `ponytails` tails.
+void expectRoundBundles(const PipelineResult& r, double step, std::size_t ponytails, const std::string& name) {
   std::vector<const CurveGeometry*> tails;
   for (const CurveGeometry& g : *r.curves) {
     if (g.type == CurveType::Ponytail) tails.push_back(&g);
   }
-  ASSERT_EQ(tails.size(), GetParam().ponytails);
+  ASSERT_EQ(tails.size(), ponytails);
   const StrandSet all = r.allStrands();
   double share = 0.0;
   for (const CurveGeometry* tail : tails) {
@@ -95,7 +84,7 @@ TEST_P(PonytailExample, TailIsARoundBundleThroughTheTie) {
         const TailSection s = measureTailSection(*set, tail->points, distance);
         const char* which = set == &all ? "all strands" : "masters";
         std::printf("%s %s at %.2f m: %zu crossings, width %.4f depth %.4f (2 sd), %.4f x %.4f (90%%)\n",
-                    GetParam().name, which, distance, s.crossings, s.width, s.depth, s.width90, s.depth90);
+                    name.c_str(), which, distance, s.crossings, s.width, s.depth, s.width90, s.depth90);
         EXPECT_GE(static_cast<double>(s.crossings), 0.9 * own * static_cast<double>(set->strandCount()))
             << which << " at " << distance;
         EXPECT_GT(s.depth, 0.5 * s.width) << which << " at " << distance << ": a flat ribbon";
@@ -109,19 +98,55 @@ TEST_P(PonytailExample, TailIsARoundBundleThroughTheTie) {
   }
   EXPECT_GT(share, 0.9) << "most masters pass a tie";
   // Roots on the scalp, no node inside the head, no segment longer than 2 l.
-  const double l = document->growth.step;
   std::size_t inside = 0, stretched = 0, lifted = 0;
   for (std::size_t s = 0; s < all.strandCount(); ++s) {
     const Eigen::Vector3d* p = all.begin(s);
     lifted += r.head->closestScalpPoint(p[0]).distance > 1e-6 ? 1 : 0;
     for (std::size_t k = 1; k < all.size(s); ++k) {
       if (s % 7 == 0 || s < r.masters->strandCount()) inside += r.head->inside(p[k]) ? 1 : 0;
-      stretched += (p[k] - p[k - 1]).norm() > 2.0 * l ? 1 : 0;
+      stretched += (p[k] - p[k - 1]).norm() > 2.0 * step ? 1 : 0;
     }
   }
   EXPECT_EQ(inside, 0u);
   EXPECT_EQ(stretched, 0u);
   EXPECT_EQ(lifted, 0u);
+}
+
+struct Example {
+  const char* name;
+  std::size_t ponytails;
+};
+
+/// The Fig. 11 and Fig. 15 examples on the built-in head.
+class PonytailExample : public ::testing::TestWithParam<Example> {};
+
+TEST_P(PonytailExample, TailIsARoundBundleThroughTheTie) {
+  auto document = readDocument(test::dataPath(std::string("styles/") + GetParam().name + ".json"));
+  ASSERT_TRUE(document.has_value()) << document.error().message;
+  Pipeline pipeline;
+  const auto result = pipeline.run(*document, test::dataPath("styles"));
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  expectRoundBundles(*result, document->growth.step, GetParam().ponytails, GetParam().name);
+}
+
+TEST(Ponytail, RealHeadTailIsARoundBundleThroughTheTie) {
+  HF_REQUIRE_SHARED_HEADS();
+  const auto head = test::sharedHeadModel("ponytail_head.obj");
+  // A ponytail at the back of the head: a 1.7 cm circle on the scalp, the tail falling 18 cm.
+  HairCurve tail = test::fallingCurve(*head, 0, 45, 0.18);
+  tail.type = CurveType::Ponytail;
+  const ClosestPoint centre = head->closestScalpPoint(tail.points.front());
+  const Eigen::Vector3d e1 = centre.normal.unitOrthogonal(), e2 = centre.normal.cross(e1);
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 16.0;
+    tail.circle.push_back(head->closestScalpPoint(centre.point + 0.017 * (std::cos(a) * e1 + std::sin(a) * e2)).point);
+  }
+  HairstyleDocument doc = test::documentWith({tail}, 100, 20);
+  doc.head.mesh = test::sharedHead("ponytail_head.obj").string();
+  Pipeline pipeline;
+  const auto result = pipeline.run(doc, ".");
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  expectRoundBundles(*result, doc.growth.step, 1, "ponytail_head");
 }
 
 INSTANTIATE_TEST_SUITE_P(Styles, PonytailExample,
