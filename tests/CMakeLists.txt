@@ -24,6 +24,7 @@ add_executable(hf_core_tests
   core/strands/curl_test.cpp
   core/strands/curl_owner_test.cpp
   core/strands/curl_realised_test.cpp
+  core/strands/ponytail_test.cpp
   core/strands/edits_test.cpp
   core/strands/curve_fidelity_test.cpp
   core/pipeline_test.cpp
