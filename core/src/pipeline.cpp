@@ -227,6 +227,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     std::optional<Error> failure;
     CurveOptions curveOptions;
     curveOptions.spacing = std::min(0.004, 0.5 * doc.grid.cell);
+    curveOptions.minLength = doc.grid.cell;  // a shorter curve restyles a region it never crossed
     timed(Stage::Curves, [&] {
       for (std::size_t i = 0; i < doc.curves.size() && !failure; ++i) {
         auto g = buildCurveGeometry(doc.curves[i], i, *c.head, doc.field, curveOptions);

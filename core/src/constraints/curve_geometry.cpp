@@ -80,6 +80,37 @@ Unexpected prefixed(const std::string& prefix, const Error& error) {
   return Unexpected{Error{error.code, prefix + ": " + error.message}};
 }
 
+/// Metres as millimetres with one decimal ("2.1").
+std::string millimetres(double metres) { return shortText(std::round(metres * 1.0e4) / 10.0); }
+
+/// What a stroke of `type` draws, for messages.
+std::string strokeName(CurveType type) {
+  switch (type) {
+    case CurveType::Straight: return "straight stroke";
+    case CurveType::Curl: return "curl stroke";
+    case CurveType::Ponytail: return "ponytail tail";
+  }
+  return "stroke";
+}
+
+/// An error when the stroke runs fewer than kMinStrokePixels.
+Expected<void> checkPixelLength(const Stroke& stroke, const std::string& name) {
+  const double pixels = strokePixelLength(stroke);
+  if (pixels >= kMinStrokePixels) return {};
+  return makeError(ErrorCode::BadStroke, name + ": " + shortText(std::round(pixels * 10.0) / 10.0) +
+                                             " px long, draw at least " + shortText(kMinStrokePixels) + " px");
+}
+
+/// An error when `points` are shorter than `minLength` (one grid cell).
+Expected<void> checkHeadLength(const std::vector<Eigen::Vector3d>& points, double minLength,
+                               const std::string& name) {
+  const double length = polylineLength(points);
+  if (!(minLength > 0.0) || length >= minLength) return {};
+  return makeError(ErrorCode::BadStroke, name + ": " + millimetres(length) +
+                                             " mm long on the head, shorter than a grid cell (" +
+                                             millimetres(minLength) + " mm); draw it longer");
+}
+
 }  // namespace
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> pixelRay(const Camera& camera, const Eigen::Vector2d& px) {
@@ -150,6 +181,37 @@ Expected<std::vector<Eigen::Vector3d>> projectStrokeOnScalp(const Stroke& stroke
                                                " circle samples hit the scalp (at least 3 must)");
   }
   return points;
+}
+
+Expected<void> checkStroke(const Stroke& stroke, CurveType type, const HeadModel& head,
+                           const GridSpec& grid) {
+  const std::string name = strokeName(type);
+  if (auto ok = checkPixelLength(stroke, name); !ok) return ok;
+  const auto points = unprojectStroke(stroke, head);
+  if (!points) return prefixed(name, points.error());
+  return checkHeadLength(*points, grid.cell, name);
+}
+
+Expected<void> checkCircleStroke(const Stroke& circle, const HeadModel& head) {
+  const std::string name = "ponytail circle";
+  if (auto ok = checkCamera(circle.camera); !ok) return prefixed(name, ok.error());
+  if (auto ok = checkPixelLength(circle, name); !ok) return ok;
+  std::size_t onScalp = 0, onFace = 0;
+  for (const auto& px : circle.points) {
+    const auto [o, d] = pixelRay(circle.camera, px);
+    if (head.scalpRayHit(o, d)) {
+      ++onScalp;
+    } else if (head.headRayHit(o, d)) {
+      ++onFace;
+    }
+  }
+  const std::size_t n = circle.points.size();
+  if (onScalp >= 3 && 2 * onScalp >= n) return {};
+  return makeError(ErrorCode::BadStroke,
+                   name + ": only " + std::to_string(onScalp) + " of " + std::to_string(n) +
+                       " samples are on the scalp (" + std::to_string(onFace) + " on the face, " +
+                       std::to_string(n - onScalp - onFace) +
+                       " miss the head); draw the circle on the scalp");
 }
 
 std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& points,
@@ -305,6 +367,9 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
                        name + ".points[" + std::to_string(i) + "]: not a finite point");
     }
   }
+  if (auto ok = checkHeadLength(raw, options.minLength, curve.stroke ? name + ".stroke" : name); !ok) {
+    return Unexpected{ok.error()};
+  }
   // Smoothing happens in resampleCurve; the curl needs its wave intact, so it gets one pass.
   const double spacing = curve.type == CurveType::Curl ? 0.5 * options.spacing : options.spacing;
   if (auto ok = checkCurveLength(raw, spacing); !ok) return prefixed(name, ok.error());
@@ -324,6 +389,9 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
     case CurveType::Ponytail: {
       std::vector<Eigen::Vector3d> circle;
       if (curve.circleStroke) {
+        if (auto ok = checkCircleStroke(*curve.circleStroke, head); !ok) {
+          return prefixed(name + ".circle_stroke", ok.error());
+        }
         auto projected = projectStrokeOnScalp(*curve.circleStroke, head);
         if (!projected) return prefixed(name + ".circle_stroke", projected.error());
         circle = std::move(*projected);

@@ -53,19 +53,51 @@ Expected<void> checkStroke(const Stroke& stroke, const std::string& key) {
   return {};
 }
 
-Expected<void> checkCurve(const HairCurve& curve, const std::string& key) {
+/// A sketched stroke must run at least kMinStrokePixels (a click is not a curve).
+Expected<void> checkStrokeLength(const Stroke& stroke, const std::string& key) {
+  const double pixels = strokePixelLength(stroke);
+  if (pixels >= kMinStrokePixels) return {};
+  return bad(key, show(std::round(pixels * 10.0) / 10.0) + " px long, draw at least " +
+                      show(kMinStrokePixels) + " px");
+}
+
+Expected<void> checkCurve(const HairCurve& curve, const std::string& key, const GridSpec& grid) {
   if (auto ok = checkPoints(curve.points, key + ".points"); !ok) return ok;
   if (auto ok = checkPoints(curve.circle, key + ".circle"); !ok) return ok;
   if (curve.stroke) {
     if (auto ok = checkStroke(*curve.stroke, key + ".stroke"); !ok) return ok;
+    if (auto ok = checkStrokeLength(*curve.stroke, key + ".stroke"); !ok) return ok;
+  } else if (curve.points.size() >= 2 && std::isfinite(grid.cell)) {
+    // Shorter than a grid cell, a curve sets at most a node or two of the field.
+    const double length = polylineLength(curve.points);
+    if (!(length >= grid.cell)) {
+      return bad(key + ".points", show(std::round(length * 1.0e4) / 10.0) +
+                                      " mm long, shorter than a grid cell (grid.cell = " +
+                                      show(grid.cell * 1000.0) + " mm)");
+    }
   }
   if (curve.circleStroke) {
     if (auto ok = checkStroke(*curve.circleStroke, key + ".circle_stroke"); !ok) return ok;
+    if (auto ok = checkStrokeLength(*curve.circleStroke, key + ".circle_stroke"); !ok) return ok;
   }
   return {};
 }
 
 }  // namespace
+
+double strokePixelLength(const Stroke& stroke) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < stroke.points.size(); ++i) {
+    length += (stroke.points[i] - stroke.points[i - 1]).norm();
+  }
+  return length;
+}
+
+double polylineLength(const std::vector<Eigen::Vector3d>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
 
 const char* curveTypeName(CurveType type) {
   switch (type) {
@@ -151,7 +183,7 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     return bad("edits", "at most " + std::to_string(kMaxEdits) + " edits, got " + std::to_string(d.edits.size()));
   }
   for (std::size_t c = 0; c < d.curves.size(); ++c) {
-    if (auto ok = checkCurve(d.curves[c], "curves[" + std::to_string(c) + "]"); !ok) return ok;
+    if (auto ok = checkCurve(d.curves[c], "curves[" + std::to_string(c) + "]", d.grid); !ok) return ok;
   }
   for (std::size_t e = 0; e < d.edits.size(); ++e) {
     const WispEdit& edit = d.edits[e];
@@ -173,7 +205,7 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
       return bad(key + ".curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(edit.curves.size()));
     }
     for (std::size_t c = 0; c < edit.curves.size(); ++c) {
-      if (auto ok = checkCurve(edit.curves[c], key + ".curves[" + std::to_string(c) + "]"); !ok) return ok;
+      if (auto ok = checkCurve(edit.curves[c], key + ".curves[" + std::to_string(c) + "]", d.grid); !ok) return ok;
     }
   }
   return {};

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "hf/pipeline.h"
 #include "support/builders.h"
+#include "support/scalp_pixel.h"
 
 namespace hf {
 namespace {
@@ -160,6 +162,171 @@ TEST(CurveGeometry, HangCurlFitOfManyWavesMatchesTheFewWaveFit) {
   EXPECT_NEAR(many->curl.amplitude, few->curl.amplitude, kRelative * few->curl.amplitude);
   EXPECT_NEAR(many->curl.frequency, few->curl.frequency, kRelative * few->curl.frequency);
   EXPECT_NEAR(few->curl.amplitude, 0.004, 0.05 * 0.004);
+}
+
+// === Issue 9, item 9: strokes are checked when they are drawn (checkStroke,
+// checkCircleStroke); curves too short to shape the field are refused when read or run.
+
+/// A stroke of `count` samples from the pixel of `start` (head space), `step` pixels apart.
+Stroke strokeFrom(const Eigen::Vector3d& start, const Eigen::Vector2d& step, int count,
+                  const Camera& camera = frontCamera()) {
+  Stroke stroke{camera, {}};
+  const Eigen::Vector2d px = projectToPixel(camera, start);
+  for (int i = 0; i < count; ++i) stroke.points.push_back(px + static_cast<double>(i) * step);
+  return stroke;
+}
+
+/// A circle stroke of 24 samples (and the first again) around the pixel of `centre`.
+Stroke circleAround(const Eigen::Vector3d& centre, double radiusPx) {
+  Stroke stroke{frontCamera(), {}};
+  const Eigen::Vector2d c = projectToPixel(stroke.camera, centre);
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 2.0 * M_PI * i / 24.0;
+    stroke.points.push_back(c + radiusPx * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return stroke;
+}
+
+const Eigen::Vector3d kScalpPoint(0.03, 0.285, 0.05);  // on the sphere's scalp (y > 0.22)
+const Eigen::Vector3d kNose(0.0, 0.19, 0.1);            // the front of the sphere: face
+
+TEST(StrokeCheck, AStrokeOfAFewPixelsIsRefusedNamingItsType) {
+  // Today a 4-pixel drag became a 2 mm curve that restyled the whole front.
+  const auto head = test::sphereHead();
+  const Stroke click = strokeFrom(kScalpPoint, {1.0, 1.0}, 2);  // 1.4 px
+  const auto straight = checkStroke(click, CurveType::Straight, *head, GridSpec{});
+  ASSERT_FALSE(straight.has_value());
+  EXPECT_EQ(straight.error().code, ErrorCode::BadStroke);
+  EXPECT_EQ(straight.error().message, "straight stroke: 1.4 px long, draw at least 8 px");
+  const Stroke drag = strokeFrom(kScalpPoint, {0.0, 1.0}, 4);  // 3 px
+  const auto curl = checkStroke(drag, CurveType::Curl, *head, GridSpec{});
+  ASSERT_FALSE(curl.has_value());
+  EXPECT_EQ(curl.error().message, "curl stroke: 3 px long, draw at least 8 px");
+  const auto tail = checkStroke(drag, CurveType::Ponytail, *head, GridSpec{});
+  ASSERT_FALSE(tail.has_value());
+  EXPECT_EQ(tail.error().message, "ponytail tail: 3 px long, draw at least 8 px");
+}
+
+TEST(StrokeCheck, AStrokeShorterThanAGridCellOnTheHeadIsRefused) {
+  // 10 px at about 0.7 m through a 30 degree, 600 px view is about 6 mm: under the 8 mm cell.
+  const auto head = test::sphereHead();
+  const Stroke stroke = strokeFrom(kScalpPoint, {0.0, 1.0}, 11);
+  const auto refused = checkStroke(stroke, CurveType::Straight, *head, GridSpec{});
+  ASSERT_FALSE(refused.has_value());
+  const std::string& message = refused.error().message;
+  EXPECT_EQ(message.rfind("straight stroke: 6.", 0), 0u) << message;
+  EXPECT_NE(message.find(" mm long on the head, shorter than a grid cell (8 mm); draw it longer"),
+            std::string::npos)
+      << message;
+  // The same stroke is long enough for a 5 mm grid.
+  GridSpec fine;
+  fine.cell = 0.005;
+  EXPECT_TRUE(checkStroke(stroke, CurveType::Straight, *head, fine).has_value());
+}
+
+TEST(StrokeCheck, AStrokeMissingTheScalpIsRefusedAtOnce) {
+  const auto head = test::sphereHead();
+  Stroke offHead{frontCamera(), {{5, 5}, {20, 40}}};
+  const auto missed = checkStroke(offHead, CurveType::Straight, *head, GridSpec{});
+  ASSERT_FALSE(missed.has_value());
+  EXPECT_EQ(missed.error().message, "straight stroke: the stroke's first point misses the head");
+  const auto onFace = checkStroke(strokeFrom(kNose, {0.0, 4.0}, 20), CurveType::Curl, *head, GridSpec{});
+  ASSERT_FALSE(onFace.has_value());
+  EXPECT_EQ(onFace.error().message, "curl stroke: the stroke starts on the head but not on the scalp");
+}
+
+TEST(StrokeCheck, AStrokeOnTheScalpOfSomeLengthIsAccepted) {
+  const auto head = test::sphereHead();
+  const auto ok = checkStroke(strokeFrom(kScalpPoint, {4.0, 10.0}, 20), CurveType::Straight, *head, GridSpec{});
+  EXPECT_TRUE(ok.has_value()) << ok.error().message;
+}
+
+TEST(StrokeCheck, APonytailCircleOnTheFaceIsRefusedNamingTheCircle) {
+  const auto head = test::sphereHead();
+  const auto nose = checkCircleStroke(circleAround(kNose, 15.0), *head);
+  ASSERT_FALSE(nose.has_value());
+  EXPECT_EQ(nose.error().code, ErrorCode::BadStroke);
+  EXPECT_EQ(nose.error().message,
+            "ponytail circle: only 0 of 25 samples are on the scalp (25 on the face, 0 miss the head); "
+            "draw the circle on the scalp");
+  // Mostly beside the head: a third of it on the scalp is not enough.
+  const auto beside = checkCircleStroke(circleAround(Eigen::Vector3d(0.1, 0.27, 0.0), 60.0), *head);
+  ASSERT_FALSE(beside.has_value());
+  EXPECT_NE(beside.error().message.find("miss the head"), std::string::npos) << beside.error().message;
+  const auto scalp = checkCircleStroke(circleAround(Eigen::Vector3d(0.0, 0.27, 0.07), 10.0), *head);
+  EXPECT_TRUE(scalp.has_value()) << scalp.error().message;
+  const auto dot = checkCircleStroke(circleAround(Eigen::Vector3d(0.0, 0.27, 0.07), 0.2), *head);
+  ASSERT_FALSE(dot.has_value());
+  EXPECT_EQ(dot.error().message, "ponytail circle: 1.3 px long, draw at least 8 px");
+}
+
+TEST(StrokeCheck, BuildCurveGeometryRefusesACircleOnTheFaceAndCurvesUnderMinLength) {
+  const auto head = test::sphereHead();
+  HairCurve ponytail;
+  ponytail.type = CurveType::Ponytail;
+  ponytail.circleStroke = circleAround(kNose, 15.0);
+  ponytail.stroke = strokeFrom(kScalpPoint, {0.0, 10.0}, 20);
+  const auto g = buildCurveGeometry(ponytail, 2, *head, FieldSpec{});
+  ASSERT_FALSE(g.has_value());
+  EXPECT_EQ(g.error().message.rfind("curves[2].circle_stroke: ponytail circle: only 0 of 25", 0), 0u)
+      << g.error().message;
+
+  HairCurve shortCurve;
+  shortCurve.points = {{0.0, 0.3, 0.0}, {0.0, 0.3, 0.005}};
+  CurveOptions options;
+  options.minLength = 0.008;
+  const auto tooShort = buildCurveGeometry(shortCurve, 1, *head, FieldSpec{}, options);
+  ASSERT_FALSE(tooShort.has_value());
+  EXPECT_EQ(tooShort.error().message,
+            "curves[1]: 5 mm long on the head, shorter than a grid cell (8 mm); draw it longer");
+  EXPECT_TRUE(buildCurveGeometry(shortCurve, 1, *head, FieldSpec{}).has_value());  // no minimum
+}
+
+TEST(StrokeCheck, ValidateDocumentRefusesStrokesOfAFewPixelsAndCurvesUnderACell) {
+  HairstyleDocument doc;
+  HairCurve curve;
+  curve.points = {{0.0, 0.3, 0.0}, {0.0, 0.3, 0.005}};
+  doc.curves = {test::fallingCurve(*test::mannequinHeadModel(), 0), curve};
+  const auto points = validateDocument(doc);
+  ASSERT_FALSE(points.has_value());
+  EXPECT_EQ(points.error().message, "curves[1].points: 5 mm long, shorter than a grid cell (grid.cell = 8 mm)");
+  doc.grid.cell = 0.004;
+  EXPECT_TRUE(validateDocument(doc).has_value());
+
+  curve.stroke = strokeFrom(kScalpPoint, {0.0, 1.0}, 4);
+  doc.curves[1] = curve;
+  const auto stroke = validateDocument(doc);
+  ASSERT_FALSE(stroke.has_value());
+  EXPECT_EQ(stroke.error().message, "curves[1].stroke: 3 px long, draw at least 8 px");
+  curve.stroke.reset();
+  curve.points = {{0.0, 0.3, 0.0}, {0.0, 0.3, 0.05}};
+  curve.type = CurveType::Ponytail;
+  curve.circleStroke = circleAround(kNose, 0.2);
+  doc.curves[1] = curve;
+  const auto circle = validateDocument(doc);
+  ASSERT_FALSE(circle.has_value());
+  EXPECT_EQ(circle.error().message, "curves[1].circle_stroke: 1.3 px long, draw at least 8 px");
+}
+
+TEST(StrokeCheck, ARunRefusesAStrokeCurveShorterThanAGridCellNamingIt) {
+  // A stroke of 12 px drawn zoomed in (a 4 degree view) is about 1.5 mm on the head.
+  const auto head = test::mannequinHeadModel();
+  Camera zoomed;
+  zoomed.position = Eigen::Vector3d(0.0, 0.3, 1.2);
+  zoomed.focalPoint = Eigen::Vector3d(0.0, 0.25, 0.0);
+  zoomed.viewAngle = 4.0;
+  const auto px = test::scalpPixelNear(*head, zoomed, head->scalpCentroid() + Eigen::Vector3d(0, 0, 0.1));
+  ASSERT_TRUE(px.has_value());
+  HairCurve curve;
+  curve.stroke = Stroke{zoomed, {px->cast<double>(), px->cast<double>() + Eigen::Vector2d(0.0, 12.0)}};
+  ASSERT_TRUE(checkStroke(*curve.stroke, CurveType::Straight, *head, GridSpec{}).has_value() == false);
+  HairstyleDocument doc = test::documentWith({test::fallingCurve(*head, 0), curve}, 10, 2);
+  Pipeline pipeline;
+  const auto run = pipeline.run(doc, ".");
+  ASSERT_FALSE(run.has_value());
+  EXPECT_EQ(run.error().message.rfind("curves[1].stroke: 1.", 0), 0u) << run.error().message;
+  EXPECT_NE(run.error().message.find("mm long on the head, shorter than a grid cell (8 mm)"), std::string::npos)
+      << run.error().message;
 }
 
 }  // namespace

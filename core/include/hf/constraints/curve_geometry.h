@@ -15,6 +15,10 @@ namespace hf {
 struct CurveOptions {
   double spacing = 0.004;    ///< resampling step along the curve, metres
   int smoothingPasses = 2;   ///< light Laplacian passes after resampling (end points kept)
+  /// Shortest curve accepted, metres, measured in head space before resampling (the pipeline
+  /// passes `grid.cell`: a shorter curve sets a node or two of the field and restyles a region
+  /// it was never drawn over). 0 accepts any length.
+  double minLength = 0.0;
 };
 
 // === Results
@@ -82,8 +86,24 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
 /// \returns an error when fewer than two inflexions are found.
 Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double spacing);
 
+/// \brief Checks a finished sketch stroke of a straight or curl curve, or a ponytail's tail,
+/// before it becomes a curve: it runs at least kMinStrokePixels, its first eye ray meets the
+/// scalp, and its unprojected curve is at least one grid cell (`grid.cell`) long.
+/// \returns ErrorCode::BadStroke with one line naming the stroke and the reason
+///   ("straight stroke: 3 px long, draw at least 8 px").
+Expected<void> checkStroke(const Stroke& stroke, CurveType type, const HeadModel& head,
+                           const GridSpec& grid);
+
+/// \brief Checks a finished ponytail circle stroke on the scalp: it runs at least
+/// kMinStrokePixels and at least half of its samples (and at least three) see the scalp first
+/// (not the face, not past the head), so the circle is where it was drawn.
+/// \returns ErrorCode::BadStroke naming the circle ("ponytail circle: only 0 of 25 samples are
+///   on the scalp (25 on the face, 0 miss the head); draw the circle on the scalp").
+Expected<void> checkCircleStroke(const Stroke& circle, const HeadModel& head);
+
 /// \brief Turns a document curve into head-space geometry (strokes replayed through the head).
-/// `index` is used in error messages ("curves[2]: ...").
+/// `index` is used in error messages ("curves[2]: ..."). A circle stroke must pass
+/// checkCircleStroke; a curve shorter than `options.minLength` is refused.
 /// \returns BadStroke / BadDocument errors naming the curve.
 Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t index,
                                            const HeadModel& head, const FieldSpec& field,

@@ -149,6 +149,13 @@ namespace hf {
 constexpr double kMaxCoordinate = 1000.0;
 /// \brief Largest |u| or |v| of a stroke sample, pixels.
 constexpr double kMaxStrokePixel = 1.0e7;
+/// \brief Shortest path a sketched stroke may run, pixels: a shorter one is a click or a slip,
+/// not a curve (a 4-pixel drag unprojects to a 2 mm curve that restyles a whole region).
+constexpr double kMinStrokePixels = 8.0;
+/// \brief A stroke's path length in pixels (the sum of its segments).
+double strokePixelLength(const Stroke& stroke);
+/// \brief Length of a polyline, in its units.
+double polylineLength(const std::vector<Eigen::Vector3d>& points);
 /// \brief Shortest `growth.step`, metres: below it successive nodes are no longer distinct.
 constexpr double kMinGrowthStep = 1.0e-5;
 /// \brief Largest `field.tie_offset`, metres.
@@ -169,7 +176,10 @@ constexpr std::size_t kMaxEdits = 1000;
 constexpr std::size_t kMaxPoints = 100000;
 
 /// \brief Checks every parameter's range; the error names the key path at fault
-/// ("grid.cell: must be positive, got -1").
+/// ("grid.cell: must be positive, got -1"). Curve strokes shorter than kMinStrokePixels and
+/// curves given as points shorter than `grid.cell` are refused ("curves[2].stroke: 3 px long,
+/// draw at least 8 px"); curves given as strokes are measured in head space when they run
+/// (buildCurveGeometry).
 Expected<void> validateDocument(const HairstyleDocument& document);
 
 }  // namespace hf
