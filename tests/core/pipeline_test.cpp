@@ -121,7 +121,7 @@ TEST(Pipeline, BadInputsNameTheirKey) {
 
   doc = fourCurves();
   HairCurve missing;
-  missing.stroke = Stroke{Camera{}, {{1, 1}, {5, 5}}};
+  missing.stroke = Stroke{Camera{}, {{1, 1}, {20, 20}}};
   doc.curves.push_back(missing);
   r = pipeline.run(doc, ".");
   ASSERT_FALSE(r.has_value());
