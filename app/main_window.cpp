@@ -42,6 +42,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
+#include "hf/io/head_io.h"
 #include "hf/io/strand_export.h"
 #include "hf/widgets/curves_panel.h"
 #include "hf/widgets/edits_panel.h"
@@ -787,6 +788,10 @@ void MainWindow::connectPanels() {
   using widgets::Layer;
   // Viewport intents and reports.
   connect(viewport_, &widgets::HairViewport::strokeDrawn, this, &MainWindow::onStrokeDrawn);
+  viewport_->setStrokeCheck([this](CurveType type, bool circle, const Stroke& stroke) {
+    return strokeRefusal(type, circle, stroke);
+  });
+  connect(viewport_, &widgets::HairViewport::strokeRefused, this, &MainWindow::showError);
   connect(viewport_, &widgets::HairViewport::probed, this, [this](const FieldProbe& probe) {
     inspectorPanel_->showProbe(probe, probe.curve >= 0 ? curveName(probe.curve) : QString());
     inspectorDock_->show();
@@ -988,8 +993,12 @@ void MainWindow::replaceDocument(const HairstyleDocument& document, const fs::pa
 
 bool MainWindow::openPath(const QString& path) {
   if (isDocumentFile(path)) return openDocument(path);
+  // A head mesh on a new document: read and checked before the current document is replaced.
+  const auto next = withLoadedHead(HairstyleDocument{}, path, {});
+  if (!next) return false;
   newDocument();
-  setHeadMesh(path);
+  pushDocument(*next, tr("Set head %1").arg(QFileInfo(path).fileName()));
+  frameNextResult_ = true;
   return true;
 }
 
@@ -1057,15 +1066,36 @@ bool MainWindow::saveDocumentAs(const QString& path) {
   }
 }
 
-void MainWindow::setHeadMesh(const QString& meshFile) {
+std::optional<HairstyleDocument> MainWindow::withLoadedHead(const HairstyleDocument& document,
+                                                            const QString& meshFile,
+                                                            const fs::path& folder) {
   try {
-    const fs::path folder = documentPath_.empty() ? fs::path() : baseDir_;
     const QString absolute = QFileInfo(meshFile).absoluteFilePath();
-    pushDocument(withHead(document_, toPath(absolute), folder),
-                 tr("Set head %1").arg(QFileInfo(meshFile).fileName()));
-    frameNextResult_ = true;
+    HairstyleDocument next = withHead(document, toPath(absolute), folder);
+    // Read and checked first (core's head loading: the mesh, its scalp): a head that fails to
+    // load never becomes the document's.
+    if (const auto head = loadHead(next.head, folder); !head) {
+      showError(tr("Open head: %1").arg(QString::fromStdString(head.error().message)));
+      return std::nullopt;
+    }
+    return next;
   } catch (const std::exception& e) {
     showError(tr("Open head: %1").arg(QString::fromUtf8(e.what())));
+    return std::nullopt;
+  }
+}
+
+bool MainWindow::setHeadMesh(const QString& meshFile) {
+  try {
+    const fs::path folder = documentPath_.empty() ? fs::path() : baseDir_;
+    const auto next = withLoadedHead(document_, meshFile, folder);
+    if (!next) return false;
+    pushDocument(*next, tr("Set head %1").arg(QFileInfo(meshFile).fileName()));
+    frameNextResult_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Open head: %1").arg(QString::fromUtf8(e.what())));
+    return false;
   }
 }
 
@@ -1129,8 +1159,38 @@ QString MainWindow::documentPath() const { return fromPath(documentPath_); }
 
 // --- Pipeline and viewport
 
+QString MainWindow::strokeRefusal(CurveType type, bool circle, const Stroke& stroke) const {
+  try {
+    Expected<void> ok;
+    if (lastResult_ && lastResult_->head && resultDocument_.head == document_.head) {
+      ok = circle ? checkCircleStroke(stroke, *lastResult_->head)
+                  : checkStroke(stroke, type, *lastResult_->head, document_.grid);
+    } else if (strokePixelLength(stroke) < kMinStrokePixels) {
+      // No head to check against yet (its first run is pending): at least refuse a click.
+      const QString name = circle ? tr("ponytail circle")
+                                  : tr("%1 stroke").arg(QString::fromUtf8(curveTypeName(type)));
+      return tr("Stroke not added: %1: %2 px long, draw at least %3 px")
+          .arg(name)
+          .arg(std::round(strokePixelLength(stroke) * 10.0) / 10.0)
+          .arg(kMinStrokePixels);
+    }
+    if (ok) return {};
+    return tr("Stroke not added: %1").arg(QString::fromStdString(ok.error().message));
+  } catch (const std::exception& e) {
+    return tr("Stroke not added: %1").arg(QString::fromUtf8(e.what()));
+  }
+}
+
 void MainWindow::onStrokeDrawn(CurveType type, const Stroke& stroke,
                                const std::optional<Stroke>& circle) {
+  // The viewport checked both strokes when they ended; a stroke from elsewhere is checked here.
+  for (const auto& [part, isCircle] : {std::pair{&stroke, false}, std::pair{circle ? &*circle : nullptr, true}}) {
+    if (part == nullptr) continue;
+    if (const QString refusal = strokeRefusal(type, isCircle, *part); !refusal.isEmpty()) {
+      showError(refusal);
+      return;
+    }
+  }
   HairCurve curve;
   curve.type = type;
   curve.stroke = stroke;
@@ -1192,6 +1252,10 @@ void MainWindow::onRegenerateStrokeDrawn(const Stroke& stroke) {
     HairCurve curve;
     curve.type = CurveType::Straight;
     curve.stroke = stroke;
+    if (const QString refusal = strokeRefusal(CurveType::Straight, false, stroke); !refusal.isEmpty()) {
+      showError(tr("Re-generate not added: %1").arg(refusal));
+      return;
+    }
     // As for a sketched curve: a stroke core cannot turn into a curve is refused with its reason.
     if (lastResult_ && lastResult_->head && resultDocument_.head == document_.head) {
       const auto geometry =

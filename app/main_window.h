@@ -78,8 +78,10 @@ class MainWindow : public QMainWindow {
   /// folder. On success `path` becomes the document's file and the undo stack is marked clean.
   bool saveDocumentAs(const QString& path);
   /// \brief Makes `meshFile` the head (undoable): relative to the document's folder when it has
-  /// been saved, else absolute.
-  void setHeadMesh(const QString& meshFile);
+  /// been saved, else absolute. The head is read and checked first: when it fails to load the
+  /// error is shown and the document, its modified flag and the undo stack stay as they were.
+  /// \returns whether the head was set.
+  bool setHeadMesh(const QString& meshFile);
   /// \brief Writes the last result's strands (.vtp, .obj, .hair or .usda by extension).
   bool exportStrands(const QString& path);
   /// \brief Writes the last result's field as .vti.
@@ -137,6 +139,14 @@ class MainWindow : public QMainWindow {
                        const QString& path);
 
   void onStrokeDrawn(CurveType type, const Stroke& stroke, const std::optional<Stroke>& circle);
+  /// Why a finished sketch stroke is refused (core's checkStroke / checkCircleStroke on the
+  /// head on screen and the document's grid), or empty.
+  QString strokeRefusal(CurveType type, bool circle, const Stroke& stroke) const;
+  /// `document` with head `meshFile` once that head has loaded; nullopt, the error shown, when
+  /// it does not.
+  std::optional<HairstyleDocument> withLoadedHead(const HairstyleDocument& document,
+                                                  const QString& meshFile,
+                                                  const std::filesystem::path& folder);
   // Wisp edits (§2.2): each becomes a command; `pushEdit` remembers it until its run reports.
   void onEditStrokeDrawn(EditType type, const Stroke& stroke);
   void onRegenerateStrokeDrawn(const Stroke& stroke);

@@ -24,6 +24,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QMessageBox>
@@ -100,6 +101,10 @@ class MainWindowTest : public QObject {
   void ponytailCircleThenTailAddsACurve();
   void curlStrokeAddsACurveWithFittedWaves();
   void strokeOffTheScalpIsRefusedWithCoresReason();
+  void strokeOfAFewPixelsIsRefusedAndNothingChanges();
+  void ponytailCircleOnTheFaceIsRefusedAtOnce();
+  void refusedTailKeepsTheCircle();
+  void headThatFailsToLoadLeavesTheDocumentUntouched();
   void undoAndRedoRegenerate();
   void deletingACurveFromThePanelIsUndoable();
   void parameterEditsAreMergedUndoableCommands();
@@ -132,6 +137,11 @@ class MainWindowTest : public QObject {
   /// A pixel whose eye ray meets the scalp, nearest the projection of `target` (head space).
   std::optional<QPoint> scalpPixel(const Eigen::Vector3d& target) const;
   std::optional<QPoint> scalpPixel() const;
+  /// The pixel, on a 4-pixel lattice, whose eye ray meets the face (head, not scalp) at the
+  /// point nearest the eye: the tip of the nose seen from the front.
+  std::optional<QPoint> nosePixel() const;
+  /// A closed ring of 25 points around `centre`, half-axes `rx` and `ry` pixels.
+  static std::vector<QPoint> ring(QPoint centre, int rx, int ry);
   /// Draws `strokes` with `tool` and waits for the run; true when a run finished.
   bool sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes);
   QPoint pixelOf(const Eigen::Vector3d& p) const;
@@ -214,6 +224,35 @@ std::optional<QPoint> MainWindowTest::scalpPixel(const Eigen::Vector3d& target) 
 
 std::optional<QPoint> MainWindowTest::scalpPixel() const {
   return scalpPixel(window_->lastResult()->head->scalpCentroid());
+}
+
+std::optional<QPoint> MainWindowTest::nosePixel() const {
+  const hf::HeadModel& head = *window_->lastResult()->head;
+  const hf::Camera camera = window_->viewport()->camera();
+  std::optional<QPoint> best;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int y = 20; y < camera.height - 20; y += 4) {
+    for (int x = 20; x < camera.width - 20; x += 4) {
+      const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(x, y));
+      const auto hit = head.headRayHit(origin, direction);
+      if (!hit || head.scalpRayHit(origin, direction)) continue;
+      if (hit->t < nearest) {
+        nearest = hit->t;
+        best = QPoint(x, y);
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<QPoint> MainWindowTest::ring(QPoint centre, int rx, int ry) {
+  std::vector<QPoint> points;
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 2.0 * M_PI * i / 24.0;
+    points.push_back(centre + QPoint(static_cast<int>(std::lround(rx * std::cos(a))),
+                                     static_cast<int>(std::lround(ry * std::sin(a)))));
+  }
+  return points;
 }
 
 bool MainWindowTest::sketch(Tool tool, const std::vector<std::vector<QPoint>>& strokes) {
@@ -418,6 +457,93 @@ void MainWindowTest::strokeOffTheScalpIsRefusedWithCoresReason() {
   QVERIFY(!window_->lastError().isEmpty());
   QVERIFY(!window_->runner()->busy());
   shoot("07_refused");
+}
+
+// Issue 9, item 9: a 4-pixel drag became a 2 mm curve that restyled the whole front.
+void MainWindowTest::strokeOfAFewPixelsIsRefusedAndNothingChanges() {
+  const hf::HairstyleDocument before = window_->document();
+  const auto start = scalpPixel();
+  QVERIFY(start);
+  QTest::keyClick(window_->viewport(), Qt::Key_S);
+  QCOMPARE(window_->viewport()->tool(), Tool::Straight);
+  drag(line(*start, QPoint(0, 1), 5));  // 4 px
+  QCOMPARE(window_->lastError(), QStringLiteral("Stroke not added: straight stroke: 4 px long, draw at least 8 px"));
+  QCOMPARE(window_->document() == before, true);
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->isWindowModified());
+  QVERIFY(!window_->runner()->busy());
+  QVERIFY(!window_->viewport()->strokePending());
+  // A curl stroke of a few pixels too, named as a curl.
+  QTest::keyClick(window_->viewport(), Qt::Key_C);
+  QCOMPARE(window_->viewport()->tool(), Tool::Curl);
+  drag(line(*start, QPoint(1, 1), 4));
+  QVERIFY2(window_->lastError().startsWith(QStringLiteral("Stroke not added: curl stroke: ")),
+           qPrintable(window_->lastError()));
+  QCOMPARE(window_->undoStack()->count(), 0);
+  shoot("08_short_refused");
+}
+
+// Issue 9, item 9: a ponytail circle on the nose was accepted and failed only after the tail.
+void MainWindowTest::ponytailCircleOnTheFaceIsRefusedAtOnce() {
+  const hf::HairstyleDocument before = window_->document();
+  const auto nose = nosePixel();
+  QVERIFY(nose);
+  QTest::keyClick(window_->viewport(), Qt::Key_T);
+  QCOMPARE(window_->viewport()->tool(), Tool::Ponytail);
+  drag(ring(*nose, 8, 8));
+  QVERIFY2(window_->lastError().startsWith(QStringLiteral("Stroke not added: ponytail circle: only ")),
+           qPrintable(window_->lastError()));
+  QVERIFY2(window_->lastError().contains(QStringLiteral("draw the circle on the scalp")),
+           qPrintable(window_->lastError()));
+  QVERIFY(!window_->viewport()->ponytailPending());  // the tail is not asked for
+  QCOMPARE(window_->document() == before, true);
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->isWindowModified());
+  shoot("09_circle_refused");
+}
+
+void MainWindowTest::refusedTailKeepsTheCircle() {
+  const auto centre = scalpPixel();
+  QVERIFY(centre);
+  QTest::keyClick(window_->viewport(), Qt::Key_T);
+  drag(ring(*centre, 14, 8));  // as ponytailCircleThenTailAddsACurve
+  QVERIFY2(window_->viewport()->ponytailPending(), qPrintable(window_->lastError()));
+  drag(line(QPoint(12, 12), QPoint(4, 4), 12));  // a tail from the background
+  QCOMPARE(window_->lastError(),
+           QStringLiteral("Stroke not added: ponytail tail: the stroke's first point misses the head"));
+  QVERIFY(window_->viewport()->ponytailPending());  // only the tail is drawn again
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  drag(line(*centre, QPoint(2, 10), 20));
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->undoStack()->count(), 1);
+  QCOMPARE(window_->document().curves.back().type, hf::CurveType::Ponytail);
+}
+
+// Issue 9, item 9: a head that failed to load became the document's head (document modified,
+// edits "not run yet").
+void MainWindowTest::headThatFailsToLoadLeavesTheDocumentUntouched() {
+  const hf::HairstyleDocument before = window_->document();
+  const QString bad = QDir(folder_.path()).filePath("not_a_head.obj");
+  {
+    QFile file(bad);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("this is not a mesh\n");
+  }
+  window_->setHeadMesh(bad);
+  QVERIFY2(window_->lastError().startsWith(QStringLiteral("Open head: ")), qPrintable(window_->lastError()));
+  QVERIFY(!window_->lastError().contains('\n'));
+  QCOMPARE(window_->document() == before, true);
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->isWindowModified());
+  QVERIFY(!window_->runner()->busy());
+  // Opened as a file (File > Open of a mesh), it does not replace the document either.
+  QVERIFY(!window_->openPath(QDir(folder_.path()).filePath("missing_head.obj")));
+  QVERIFY2(window_->lastError().startsWith(QStringLiteral("Open head: ")), qPrintable(window_->lastError()));
+  QCOMPARE(window_->document() == before, true);
+  QCOMPARE(window_->documentPath(), QFileInfo(smallDocument_).absoluteFilePath());
+  QCOMPARE(window_->undoStack()->count(), 0);
+  QVERIFY(!window_->isWindowModified());
 }
 
 // === Undo and redo

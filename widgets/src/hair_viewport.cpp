@@ -238,6 +238,7 @@ struct HairViewport::Impl {
   bool drawing = false;                 ///< the left button is down in a sketch tool
   std::vector<Eigen::Vector2d> points;  ///< the stroke being drawn, Qt pixels (y down)
   std::optional<Stroke> circle;         ///< a ponytail's circle, waiting for the tail
+  HairViewport::StrokeCheck strokeCheck;  ///< refuses finished sketch strokes; may be empty
   StrokeOverlay strokeOverlay;
   StrokeOverlay circleOverlay;
   /// A finished stroke stays on screen, paler, until the result it asked for is shown: the
@@ -573,6 +574,8 @@ void HairViewport::clearPendingStroke() {
 bool HairViewport::strokePending() const { return impl_->pending; }
 
 bool HairViewport::ponytailPending() const { return impl_->circle.has_value(); }
+
+void HairViewport::setStrokeCheck(StrokeCheck check) { impl_->strokeCheck = std::move(check); }
 
 // === View state
 
@@ -931,6 +934,21 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
       emit statusMessage(QStringLiteral("%1 wisps selected").arg(impl.selection.size()));
       return;
     }
+    const bool isSketch = impl.tool == Tool::Straight || impl.tool == Tool::Curl ||
+                          impl.tool == Tool::Ponytail;
+    const CurveType type = impl.tool == Tool::Curl       ? CurveType::Curl
+                           : impl.tool == Tool::Ponytail ? CurveType::Ponytail
+                                                         : CurveType::Straight;
+    if (isSketch && impl.strokeCheck) {
+      // Checked now, where it was drawn: a refused circle is not kept waiting for its tail.
+      const QString refusal = impl.strokeCheck(type, isCircle, stroke);
+      if (!refusal.isEmpty()) {
+        impl.strokeOverlay.hide();
+        renderNow();
+        emit strokeRefused(refusal);
+        return;
+      }
+    }
     if (isCircle) {
       impl.strokeOverlay.hide();
       impl.circleOverlay.show(impl.toDisplay(stroke.points), true);
@@ -951,9 +969,7 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
       return;
     }
     std::optional<Stroke> circle;
-    CurveType type = impl.tool == Tool::Curl ? CurveType::Curl : CurveType::Straight;
     if (impl.tool == Tool::Ponytail) {
-      type = CurveType::Ponytail;
       circle = std::move(impl.circle);
       impl.circle.reset();
     }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -95,6 +96,15 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   bool sketching() const;
   /// \brief Whether a ponytail circle has been drawn and the tail is awaited.
   bool ponytailPending() const;
+  /// \brief Why a finished sketch stroke is refused, or an empty string to accept it. `circle`
+  /// is true for a ponytail's circle (type Ponytail), false for a curve stroke or a tail.
+  using StrokeCheck =
+      std::function<QString(hf::CurveType type, bool circle, const hf::Stroke& stroke)>;
+  /// \brief Checks every finished straight, curl, circle and tail stroke before it is used:
+  /// a refused stroke is erased and reported with `strokeRefused` instead of `strokeDrawn`
+  /// (a refused circle asks for the circle again; a refused tail keeps the circle and asks for
+  /// the tail again). No check (the default) accepts every stroke.
+  void setStrokeCheck(StrokeCheck check);
 
   // === View state (never the document)
 
@@ -157,6 +167,8 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   /// A ponytail emits once with both parts: `circle` is the circle stroke, `stroke` the tail.
   void strokeDrawn(hf::CurveType type, const hf::Stroke& stroke,
                    const std::optional<hf::Stroke>& circle);
+  /// \brief A finished sketch stroke the stroke check refused, with its reason.
+  void strokeRefused(const QString& message);
   /// \brief The Probe tool's reading where the user clicked (and dragged).
   void probed(const hf::FieldProbe& probe);
   /// \brief The strand the Pick tool's click hit.
