@@ -62,12 +62,6 @@ QString typeLabel(CurveType type) {
   return {};
 }
 
-double polylineLength(const std::vector<Eigen::Vector3d>& points) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
-}
-
 /// What was fitted to a curve, in the units a user reads (cm, mm, cycles per metre).
 QString describeFit(const CurveGeometry& g) {
   switch (g.type) {

@@ -61,12 +61,6 @@ class DirectedNodes {
   std::unordered_map<std::uint64_t, std::vector<Node>> buckets_;
 };
 
-double polylineLength(const std::vector<Eigen::Vector3d>& curve) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
-  return length;
-}
-
 /// The wisp whose master root is nearest `p`, or -1 when there are no masters.
 std::int32_t nearestRoot(const StrandSet& paths, const Eigen::Vector3d& p) {
   std::int32_t best = -1;
