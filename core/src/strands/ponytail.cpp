@@ -79,7 +79,7 @@ Eigen::Vector2d squareToDisc(double a, double b) {
 }
 
 /// How each master passes a tie: the tie's index (-1 for none), the node index (fractional)
-/// where its approach ends, that point, and the crossing's position in the tie plane.
+/// where its approach ends, that point, and the arc length from the root to it.
 struct Passage {
   int tie = -1;
   double index = 0.0;
@@ -153,7 +153,7 @@ std::vector<Eigen::Vector3d> resampleEvery(std::vector<Eigen::Vector3d> points, 
                                             : Eigen::Vector3d::UnitY();
     if (!(dir.norm() > 1e-12)) dir = Eigen::Vector3d::UnitY();
     points.push_back(points.back() + (need - arc.back() + step) * dir.normalized());
-    arc.push_back(arc.back() + need - arc.back() + step);
+    arc.push_back(need + step);
   }
   std::vector<Eigen::Vector3d> out;
   out.reserve(count);
