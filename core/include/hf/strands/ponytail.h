@@ -59,14 +59,17 @@ std::optional<PlaneCrossing> crossPlane(const Eigen::Vector3d* strand, std::size
 /// their positions across it: they hang as a flat ribbon as wide as the head's spread of roots
 /// and a few millimetres deep. The paper says nothing of the tie's width; a tied ponytail is a
 /// round bundle. This post-growth step takes the masters that pass the tie (see
-/// PonytailOptions::captureRadius) and lays their crossings of the tie plane out over a disc of
-/// radius fullHeadRadius * sqrt(share) around O, in order: in columns left to right along the
-/// ribbon's width, and in each column along its depth (equal counts per column and row), mapped
-/// from the square onto the disc by Shirley and Chiu's concentric map (equal area). Each master
-/// is moved by the offset from its crossing to its place in the disc, drawn in with a smoothstep
-/// over `fadeIn` of arc length before the crossing (its root never moves) and held along the
-/// rest of it (the tail hangs as a round bundle along its curve). Nodes moved inside the head
-/// are pushed out. Masters that do not pass a tie are unchanged; with no ponytail the set is
+/// PonytailOptions::captureRadius and joinLength) and lays the ends of their approaches (the tie
+/// plane crossing, or for a master that joins the tail below the tie its node nearest O) out
+/// over a disc of radius fullHeadRadius * sqrt(share) around O, in order: in columns left to
+/// right along the ribbon's width, and in each column along its depth (equal counts per column
+/// and row), mapped from the square onto the disc by Shirley and Chiu's concentric map (equal
+/// area). Each approach is drawn into its place with a smoothstep over `fadeIn` of arc length
+/// before it (the root never moves); from there the master follows the tail curve at its place
+/// in the disc, carried along the curve by the rotation from each tail segment to the next, so
+/// the tail hangs as a round bundle along the sketched curve. The new path is resampled at the
+/// master's own step with its own node count (its length is kept) and nodes inside the head are
+/// pushed out. Masters that do not pass a tie are unchanged; with no ponytail the set is
 /// returned as is. Each master goes to the first tie it passes, in curve order.
 /// \param masters one master per wisp, in wisp order.
 StrandSet gatherPonytailMasters(const StrandSet& masters, const std::vector<CurveGeometry>& curves,
