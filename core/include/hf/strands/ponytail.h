@@ -79,8 +79,12 @@ StrandSet gatherPonytailMasters(const StrandSet& masters, const std::vector<Curv
 /// around a §2.1.2 tied master): a member node's offset from its master's nearest point is
 /// scaled, along the same fade as gatherPonytailMasters, down to the size of the master's share
 /// of the bundle (an RMS offset of the bundle radius / sqrt(masters through the tie) at the
-/// tie), and held so along the tail. Roots never move; nodes moved inside the head are pushed
-/// out. Call it with the gathered masters the members were built from.
+/// tie), and held so along the tail. A member node's master point is its node index plus the
+/// shift along the master measured where the narrowing starts, and the narrowing also grows in
+/// over `fadeIn` from the member's own root. Where buildMembers swung a member round the turn at
+/// the tie, no segment of a narrowed member is left longer than 1.5 of its master's steps.
+/// Roots never move; nodes moved inside the head are pushed out. Call it with the gathered
+/// masters the members were built from.
 /// \param members members in wisp order (as buildMembers returns them), any subset of wisps.
 /// \param masters one master per wisp, in wisp order.
 StrandSet gatherPonytailMembers(const StrandSet& members, const StrandSet& masters,
