@@ -84,6 +84,9 @@ hf_cli_error(missing_subcommand_is_a_user_error "subcommand")
 hf_cli_error(over_the_memory_budget_is_a_user_error
   "wisps.count: 20000 wisps x 100 strands x 120 nodes need up to about [0-9.]+ GB, over the 4.0 GB limit"
   generate ${PROJECT_SOURCE_DIR}/data/styles/fig10_straight.json --wisps 20000 --strands 100)
+# Issue 9 item 9: a stroke of a few pixels is refused when the document is read, naming it.
+hf_cli_error(short_stroke_is_refused_naming_the_curve "^hairflow: .*curves\\[1\\]\\.stroke: 3 px long, draw at least 8 px$"
+  generate ${CMAKE_CURRENT_SOURCE_DIR}/cli/short_stroke.json --out ${hf_cli_out}/short.vtp)
 add_test(NAME cli.unknown_format_names_the_extension
   COMMAND hairflow generate ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json --out x.xyz)
 set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cli
