@@ -159,6 +159,7 @@ struct Pipeline::Cache {
   std::shared_ptr<const StrandSet> masters;
   std::shared_ptr<const StrandSet> curlBases;  // grown masters, resampled where curled
   std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
+  std::shared_ptr<const std::vector<CurveCurl>> curls;
 
   WispSpec wisps;
   std::uint64_t seed = 0;
@@ -319,6 +320,17 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
         bases.add(pts, grownSet->wisp[w], true, grownSet->stop[w]);
       }
       c.curlBases = std::make_shared<const StrandSet>(std::move(bases));
+      auto curls = std::make_shared<std::vector<CurveCurl>>();
+      for (std::size_t k = 0; k < c.curves->size(); ++k) {
+        const CurveGeometry& g = (*c.curves)[k];
+        if (g.type != CurveType::Curl) continue;
+        std::vector<std::vector<Eigen::Vector3d>> curled;
+        for (std::size_t w = 0; w < wispIds.size(); ++w) {
+          if ((*owner)[w] == static_cast<std::int32_t>(k)) curled.emplace_back(masters.begin(w), masters.begin(w) + masters.size(w));
+        }
+        curls->push_back({k, summariseCurl(CurlParams{g.curl.amplitude, g.curl.frequency}, curled)});
+      }
+      c.curls = std::move(curls);
       c.masters = std::make_shared<const StrandSet>(std::move(masters));
       c.curlOwner = owner;
     });
@@ -328,6 +340,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   }
   r.grownMasters = c.grownMasters;
   r.curlOwner = c.curlOwner;
+  r.curls = c.curls;
   checkCancel();
 
   MemberOptions memberOptions;

@@ -175,3 +175,14 @@ def test_ctrl_c_stops_a_run_and_the_module_still_works(fig10_doc):
     finally:
         timer.cancel()
     assert len(hairflow.generate(fig10_doc, wisps=3, strands=2).strands) == 6
+
+
+def test_report_gives_fitted_and_realised_curls():
+    # Fig. 12's five curl curves: A and P fitted to each stroke and those its masters realised.
+    r = hairflow.generate(FIG10.parent / "fig12_curly.json", wisps=100, strands=2)
+    curls = r.report["curls"]
+    assert [c["curve"] for c in curls] == [0, 1, 2, 3, 4]
+    for c in curls:
+        assert c["wisps"] >= c["measured"] > 0
+        for key in ("amplitude", "frequency"):
+            assert c["realised"][key] == pytest.approx(c["fitted"][key], rel=0.1)

@@ -30,6 +30,12 @@ inline constexpr int kStageCount = static_cast<int>(Stage::Count);
 /// \brief Lower-case stage name ("head", "samples", ...).
 const char* stageName(Stage stage);
 
+/// \brief The curl of one curl curve: `curve` indexes PipelineResult::curves.
+struct CurveCurl {
+  std::size_t curve = 0;
+  CurlSummary summary;
+};
+
 /// \brief Everything one run produced; every member is immutable and may outlive the pipeline.
 struct PipelineResult {
   std::shared_ptr<const HeadModel> head;
@@ -48,8 +54,11 @@ struct PipelineResult {
   std::shared_ptr<const std::vector<EditReport>> editReports;
   /// Per wisp: whether an edit changed its master.
   std::shared_ptr<const std::vector<bool>> edited;
-  /// For each wisp, the index of the curl curve that governs it, or -1.
+  /// For each wisp, the index of the curl curve that curls it (curlOwners), or -1.
   std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
+  /// One per curl curve, in curve order: A and P fitted to it and those its masters realised
+  /// (measured on the curled masters before the edit list; a curl edit's are in its report).
+  std::shared_ptr<const std::vector<CurveCurl>> curls;
 
   /// Seconds spent in each stage by this run (0 when the stage came from the cache).
   std::array<double, kStageCount> seconds{};

@@ -26,6 +26,18 @@ Json stopHistogram(const StrandSet* strands) {
   return out;
 }
 
+/// Fitted and realised A (metres) and P (1/metre) of a curl; `realised` is null when no
+/// curled master was long enough to measure.
+Json curlFigures(const CurlSummary& s) {
+  Json out = Json::object();
+  out["fitted"] = {{"amplitude", s.fittedAmplitude}, {"frequency", s.fittedFrequency}};
+  out["wisps"] = s.wisps;
+  out["measured"] = s.measured;
+  out["realised"] = s.measured > 0 ? Json{{"amplitude", s.realisedAmplitude}, {"frequency", s.realisedFrequency}}
+                                   : Json(nullptr);
+  return out;
+}
+
 }  // namespace
 
 std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
@@ -74,6 +86,26 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
   grid["reached"] = reached;
   grid["blocked"] = blocked;
   report["grid"] = grid;
+
+  // Every curl curve, then every applied curl edit: what was sketched and what the hair has.
+  Json curls = Json::array();
+  if (result.curls) {
+    for (const CurveCurl& c : *result.curls) {
+      Json entry = {{"curve", c.curve}};
+      entry.update(curlFigures(c.summary));
+      curls.push_back(entry);
+    }
+  }
+  if (result.editReports) {
+    for (std::size_t e = 0; e < result.editReports->size(); ++e) {
+      const EditReport& edit = (*result.editReports)[e];
+      if (!edit.applied || !edit.curl) continue;
+      Json entry = {{"edit", e}};
+      entry.update(curlFigures(*edit.curl));
+      curls.push_back(entry);
+    }
+  }
+  report["curls"] = curls;
 
   report["stop"] = {{"masters", stopHistogram(result.masters.get())},
                     {"members", stopHistogram(result.members.get())}};

@@ -111,6 +111,7 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
 
     // Work on copies so an edit that fails half way changes nothing.
     std::vector<std::pair<std::size_t, std::vector<Eigen::Vector3d>>> changed;
+    std::optional<CurlSummary> curlSummary;  // an applied curl's figures
     switch (edit.type) {
       case EditType::Cut: {
         const auto plane = cutPlaneOf(edit.stroke);
@@ -153,12 +154,19 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
           refuse("stroke: " + fit.error().message);
           break;
         }
+        // As a curl curve does (item 2 of issue 9): resampled to 8 segments a period first, so
+        // the waves are smooth and have the stroke's period; the figures go in the report.
         const CurlParams params{fit->curl.amplitude, fit->curl.frequency};
+        std::vector<std::vector<Eigen::Vector3d>> measured;
         for (const auto w : edit.wisps) {
-          auto curled = curlStrand(strands[static_cast<std::size_t>(w)], params, context.upTarget);
+          auto curled = curlStrand(resampleForCurl(strands[static_cast<std::size_t>(w)], params.frequency), params,
+                                   context.upTarget);
           keepOutside(curled, context);
+          curled.front() = strands[static_cast<std::size_t>(w)].front();
+          measured.push_back(curled);
           changed.emplace_back(static_cast<std::size_t>(w), std::move(curled));
         }
+        curlSummary = summariseCurl(params, measured);
         break;
       }
       case EditType::Drag: {
@@ -216,6 +224,10 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
       result.touched[w] = true;
     }
     report.applied = true;
+    if (curlSummary) {
+      report.message = describeCurl(*curlSummary);
+      report.curl = curlSummary;
+    }
   }
   for (std::size_t w = 0; w < wisps; ++w) result.masters.add(strands[w], masters.wisp[w], true, stops[w]);
   return result;

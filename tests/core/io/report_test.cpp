@@ -107,7 +107,7 @@ TEST(Report, KeysKeepTheirOrder) {
   std::vector<std::size_t> at;
   for (const char* key :
        {"\"hairflow_report\"", "\"wisps\"", "\"masters\"", "\"members\"", "\"strands\"",
-        "\"nodes\"", "\"curves\"", "\"grid\"", "\"stop\"", "\"seconds\""}) {
+        "\"nodes\"", "\"curves\"", "\"grid\"", "\"curls\"", "\"stop\"", "\"seconds\""}) {
     at.push_back(text.find(key));
     ASSERT_NE(at.back(), std::string::npos) << key;
   }

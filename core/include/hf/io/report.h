@@ -20,8 +20,12 @@ namespace hf {
 /// document's curves); `grid` with `dims` (node counts along x, y, z), `cell` (metres), `origin`
 /// (position of node (0, 0, 0) in head space, metres) and the `constrained`, `reached` (hops ≥ 0)
 /// and `blocked` (inside the head) node counts; `stop` with one histogram of stop reasons for
-/// `masters` and one for `members`, keyed by `stopReasonName`; `seconds` per stage, keyed by
-/// `stageName`, and their `total`.
+/// `masters` and one for `members`, keyed by `stopReasonName`; `curls`, one object per curl
+/// curve (`curve`: its index in the document) and then per applied curl edit (`edit`: its
+/// index), each with `fitted` {`amplitude` (A, metres), `frequency` (P, 1/metre)} from the
+/// stroke, `wisps` (masters curled), `measured` (of those, long enough for measureCurl) and
+/// `realised` {`amplitude`, `frequency`}, the means over the measured masters, or null when
+/// none was measured; `seconds` per stage, keyed by `stageName`, and their `total`.
 /// \param result a successful `Pipeline::run` result; stages it lacks count as empty.
 /// \param document the document that was run (with any overrides applied).
 /// \returns pretty-printed JSON text ending in a newline.

@@ -9,6 +9,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/document/hairstyle_document.h"
 #include "hf/geometry/head_samples.h"
+#include "hf/strands/curl.h"
 #include "hf/strands/growth.h"
 #include "hf/strands/strand_set.h"
 #include "hf/strands/wisp_regions.h"
@@ -45,7 +46,11 @@ std::vector<Eigen::Vector3d> dragStrand(const std::vector<Eigen::Vector3d>& stra
 /// \brief The outcome of one edit of the list.
 struct EditReport {
   bool applied = false;
-  std::string message;  ///< why it was not applied ("edits[2]: ..."), empty when applied
+  /// Why it was not applied ("edits[2]: ..."); for an applied curl its figures
+  /// (describeCurl: "curl A 6.0 mm, P 40 /m; 3 wisps now A 5.8 mm, P 41 /m"); else empty.
+  std::string message;
+  /// An applied curl: A and P fitted to its stroke and what its wisps' masters realised.
+  std::optional<CurlSummary> curl;
 };
 
 /// \brief Masters after the edit list, and which wisps the edits touched.
