@@ -176,7 +176,9 @@ void EditsPanel::setEdits(const std::vector<WispEdit>& edits,
       report = tr("not run yet");
       item->setForeground(kColumnReport, palette().brush(QPalette::Disabled, QPalette::Text));
     } else if (reports[index].applied) {
-      report = tr("applied");
+      // A curl says what it fitted and what its wisps now have (EditReport::message).
+      report = reports[index].message.empty() ? tr("applied")
+                                              : tr("applied: %1").arg(QString::fromStdString(reports[index].message));
       item->setForeground(kColumnReport, kAppliedColour);
     } else {
       report = reports[index].message.empty() ? tr("skipped")

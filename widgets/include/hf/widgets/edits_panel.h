@@ -19,8 +19,8 @@ namespace hf::widgets {
 
 /// \brief The wisp selection and the document's list of wisp edits (§2.2): one row per edit
 /// with its index, type, wisps (abbreviated), an enabled box, and the last run's report
-/// ("applied", or why it was skipped, in red); Remove, Up and Down buttons act on the current
-/// row.
+/// ("applied", "applied: " and a curl's figures, or why it was skipped, in red); Remove, Up and
+/// Down buttons act on the current row.
 ///
 /// It owns no document and no selection: every change only emits an intent signal.
 class EditsPanel : public QWidget {
