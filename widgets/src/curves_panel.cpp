@@ -110,9 +110,15 @@ QString describeFidelity(const CurveFidelity& f) {
   if (f.type == CurveType::Ponytail) {
     return CurvesPanel::tr("%1% through the tie").arg(std::round(100.0 * f.throughTie) + 0.0);
   }
-  return CurvesPanel::tr("%1 mm off · %2% followed")
-      .arg(1000.0 * f.meanDistance, 0, 'f', 1)
-      .arg(std::round(100.0 * f.followedShare) + 0.0);
+  QString text = CurvesPanel::tr("%1 mm off · %2% followed")
+                     .arg(1000.0 * f.meanDistance, 0, 'f', 1)
+                     .arg(std::round(100.0 * f.followedShare) + 0.0);
+  if (f.curl && f.curl->measured > 0) {
+    text += CurvesPanel::tr(" · now A %1 mm · P %2/m")
+                .arg(1000.0 * f.curl->realisedAmplitude, 0, 'f', 1)
+                .arg(f.curl->realisedFrequency, 0, 'f', 0);
+  }
+  return text;
 }
 
 QString describeFidelityInFull(const CurveFidelity& f) {
@@ -125,7 +131,8 @@ QString describeFidelityInFull(const CurveFidelity& f) {
                          "hair runs within 5 mm in the same direction along %3% of it")
       .arg(f.wisp)
       .arg(1000.0 * f.meanDistance, 0, 'f', 2)
-      .arg(100.0 * f.followedShare, 0, 'f', 1);
+      .arg(100.0 * f.followedShare, 0, 'f', 1) +
+         (f.curl ? QStringLiteral("\n") + QString::fromStdString(describeCurl(*f.curl)) : QString());
 }
 
 QString describeSource(const HairCurve& curve) {

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "hf/constraints/curve_geometry.h"
+#include "hf/strands/curl.h"
 #include "hf/strands/strand_set.h"
 
 namespace hf {
@@ -33,6 +35,8 @@ struct CurveFidelity {
   /// pulls), and the share of them passing within `tieRadius` of the tie point O.
   std::size_t tieMasters = 0;
   double throughTie = 0.0;
+  /// Curl curves: fitted and realised A and P (hf/strands/curl.h), when the run measured them.
+  std::optional<CurlSummary> curl;
 };
 
 /// \brief Distance from `p` to the polyline `curve` (a single point when it has one node).
