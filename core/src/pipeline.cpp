@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "hf/document/size_budget.h"
@@ -98,9 +99,27 @@ Expected<void> checkFinite(const PipelineResult& r) {
   return {};
 }
 
-/// Roots of the curves, for deciding which curl curve governs a wisp.
+/// Roots of the curves, for deciding which curl curve governs a wisp, and the seeds of their
+/// own wisps: a straight or curl curve's first point; a ponytail's tie O, the centre of its
+/// circle moved out along the normal, which partitionScalp projects back onto the scalp.
 Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
   return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
+}
+
+/// One line naming the curve that makes the grid over `covered` too big, e.g. "curves[3]: reaches
+/// 2.1 m below the scalp; the grid at cell 5 mm would need 1.2e+09 nodes (limit 8388608): ...".
+std::string curveReachMessage(const Box3& scalp, const Box3& covered, const std::vector<CurveGeometry>& curves,
+                              const GridSpec& spec) {
+  const CurveReach reach = farthestCurveReach(scalp, curves, spec.padding);
+  double nodes = 1.0;
+  for (int a = 0; a < 3; ++a) nodes *= std::max(2.0, std::ceil((covered.size()[a] + 2.0 * spec.padding) / spec.cell) + 1.0);
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "curves[%lld]: reaches %.2g m %s the scalp; the grid at cell %.3g mm would need %.3g nodes (limit %lld):"
+                " shorten the curve or use a larger grid.cell",
+                static_cast<long long>(reach.curve), reach.distance, reach.direction, spec.cell * 1000.0, nodes,
+                static_cast<long long>(kMaxGridNodes));
+  return text;
 }
 
 }  // namespace
@@ -134,12 +153,12 @@ struct Pipeline::Cache {
   std::filesystem::path baseDir;
   std::shared_ptr<const HeadModel> head;
 
-  GridSpec gridSpec;
-  std::shared_ptr<const HeadSamples> samples;
-
   std::vector<HairCurve> curveInput;
   double tieOffset = -1.0;
+  double curveSpacing = -1.0;
   std::shared_ptr<const std::vector<CurveGeometry>> curves;
+
+  std::shared_ptr<const HeadSamples> samples;  // over its grid()
 
   double endMagnitude = -1.0;
   std::shared_ptr<const ConstraintSet> constraints;
@@ -199,34 +218,23 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   }
   r.head = c.head;
   checkCancel();
-  if (auto fits = checkSizeBudget(doc, *c.head); !fits) return Unexpected{fits.error()};  // with the real grid
-  if (!c.samples || !(c.gridSpec == doc.grid)) {
-    Grid grid;
-    try {
-      grid = Grid::covering(c.head->scalpBounds(), doc.grid.cell, doc.grid.padding, kMaxGridNodes);
-    } catch (const InvalidInput& e) {
-      const std::string key = gridKeyAtFault(c.head->scalpBounds(), doc.grid);
-      return makeError(ErrorCode::BadParameter, key + ": " + e.what() +
-                                                    (key == "grid.cell" ? ": use a larger cell" : ": use a smaller padding"));
-    }
-    timed(Stage::Samples, [&] {
-      CachedSamples cached = cachedHeadSamples(c.head, grid, options_.samplesCacheDir);
-      c.samples = std::move(cached.samples);
-      r.samplesCache = cached.outcome;
-    });
-    c.gridSpec = doc.grid;
-    c.constraints.reset();
-    c.curves.reset();
+  // The grid over the scalp alone must fit before the curves are built (its keys are blamed
+  // first); then the grid over the scalp and every curve, and its precomputed head samples
+  // (once per head and grid box). Curves need only the head.
+  const Box3& scalpBox = c.head->scalpBounds();
+  try {
+    (void)Grid::covering(scalpBox, doc.grid.cell, doc.grid.padding, kMaxGridNodes);
+  } catch (const InvalidInput& e) {
+    const std::string key = gridKeyAtFault(scalpBox, doc.grid);
+    return makeError(ErrorCode::BadParameter, key + ": " + e.what() +
+                                                  (key == "grid.cell" ? ": use a larger cell" : ": use a smaller padding"));
   }
-  r.samples = c.samples;
-  checkCancel();
-
-  // Curves -> constraints -> field.
-  if (!c.curves || c.curveInput != doc.curves || c.tieOffset != doc.field.tieOffset) {
+  const double curveSpacing = std::min(0.004, 0.5 * doc.grid.cell);
+  if (!c.curves || c.curveInput != doc.curves || c.tieOffset != doc.field.tieOffset || c.curveSpacing != curveSpacing) {
     std::vector<CurveGeometry> curves;
     std::optional<Error> failure;
     CurveOptions curveOptions;
-    curveOptions.spacing = std::min(0.004, 0.5 * doc.grid.cell);
+    curveOptions.spacing = curveSpacing;
     timed(Stage::Curves, [&] {
       for (std::size_t i = 0; i < doc.curves.size() && !failure; ++i) {
         auto g = buildCurveGeometry(doc.curves[i], i, *c.head, doc.field, curveOptions);
@@ -241,8 +249,30 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     c.curves = std::make_shared<const std::vector<CurveGeometry>>(std::move(curves));
     c.curveInput = doc.curves;
     c.tieOffset = doc.field.tieOffset;
+    c.curveSpacing = curveSpacing;
     c.constraints.reset();
   }
+  checkCancel();
+  const Box3 covered = fieldGridBox(scalpBox, *c.curves, doc.grid.cell, doc.grid.padding);
+  if (auto fits = checkSizeBudget(doc, covered); !fits) return Unexpected{fits.error()};  // with the real grid
+  Grid grid;
+  try {
+    grid = Grid::covering(covered, doc.grid.cell, doc.grid.padding, kMaxGridNodes);
+  } catch (const InvalidInput&) {
+    return makeError(ErrorCode::BadDocument, curveReachMessage(scalpBox, covered, *c.curves, doc.grid));
+  }
+  if (!c.samples || !(c.samples->grid() == grid)) {
+    timed(Stage::Samples, [&] {
+      CachedSamples cached = cachedHeadSamples(c.head, grid, options_.samplesCacheDir);
+      c.samples = std::move(cached.samples);
+      r.samplesCache = cached.outcome;
+    });
+    c.constraints.reset();
+  }
+  r.samples = c.samples;
+  checkCancel();
+
+  // Constraints -> field.
   r.curves = c.curves;
   const double endMagnitude = doc.growth.stop;
   if (!c.constraints || c.endMagnitude != endMagnitude) {
@@ -274,11 +304,22 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   const long grown = std::max(1L, std::lround(doc.wisps.density * doc.wisps.strands));
   regionOptions.membersPerWisp = static_cast<int>(grown - 1);
   regionOptions.seed = doc.seed;
+  for (const auto& g : *c.curves) regionOptions.curveRoots.push_back(curveRoot(g));
   if (!c.regions || c.regionOptions.count != regionOptions.count ||
-      c.regionOptions.membersPerWisp != regionOptions.membersPerWisp || c.regionOptions.seed != regionOptions.seed) {
+      c.regionOptions.membersPerWisp != regionOptions.membersPerWisp || c.regionOptions.seed != regionOptions.seed ||
+      c.regionOptions.curveRoots != regionOptions.curveRoots) {
+    std::optional<Error> failure;
     timed(Stage::Regions, [&] {
-      c.regions = std::make_shared<const WispRegions>(partitionScalp(*c.head, regionOptions));
+      try {
+        c.regions = std::make_shared<const WispRegions>(partitionScalp(*c.head, regionOptions));
+      } catch (const InvalidInput& e) {
+        failure = Error{ErrorCode::BadParameter, e.what()};
+      }
     });
+    if (failure) {
+      c.regions.reset();
+      return Unexpected{*failure};
+    }
     c.regionOptions = regionOptions;
     c.masters.reset();
   }

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "hf/constraints/curve_geometry.h"
+#include "hf/io/document_io.h"
 #include "hf/strands/curl.h"
 #include "support/builders.h"
 
@@ -342,6 +343,157 @@ TEST(Pipeline, NonFiniteTinyGrowthStepWithCurlsIsRefusedAndTheSmallestAllowedIsF
   const auto r = pipeline.run(doc, ".");
   ASSERT_TRUE(r.has_value()) << r.error().message;
   for (const auto& p : r->allStrands().points) ASSERT_TRUE(p.allFinite());
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+/// The distance from p to the polyline `line`.
+double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double t = std::clamp(d.squaredNorm() > 0.0 ? (p - line[i]).dot(d) / d.squaredNorm() : 0.0, 0.0, 1.0);
+    best = std::min(best, (line[i] + t * d - p).norm());
+  }
+  return line.size() == 1 ? (p - line[0]).norm() : best;
+}
+
+/// The mean distance of `master`'s nodes from `line`, over the master's length up to the line's.
+double meanDistanceAlong(const Eigen::Vector3d* master, std::size_t nodes, const std::vector<Eigen::Vector3d>& line) {
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) length += (line[i + 1] - line[i]).norm();
+  double sum = 0.0, walked = 0.0;
+  std::size_t counted = 0;
+  for (std::size_t k = 0; k < nodes && walked <= length; ++k) {
+    if (k > 0) walked += (master[k] - master[k - 1]).norm();
+    sum += distanceToPolyline(master[k], line);
+    ++counted;
+  }
+  return counted > 0 ? sum / static_cast<double>(counted) : 0.0;
+}
+
+/// For every straight and curl curve of `doc`: its wisp (curveWisp), whose master starts at the
+/// curve's root, and the mean distance of its grown master (before curling and edits) from the
+/// curve (a curl's centre curve). A curve with more than 5 % of its points inside the head
+/// (§2.1.1 puts a stroke on the plane through its root facing the camera, which can cut the
+/// head) cannot be followed by hair, which stays outside: it is returned, not measured.
+std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc, const std::filesystem::path& base,
+                                                    double limit) {
+  std::vector<std::size_t> insideHead;
+  Pipeline pipeline;
+  const auto r = pipeline.run(doc, base);
+  EXPECT_TRUE(r.has_value()) << r.error().message;
+  if (!r) return insideHead;
+  EXPECT_EQ(r->regions->curveWisp.size(), r->curves->size());
+  for (std::size_t k = 0; k < r->curves->size() && k < r->regions->curveWisp.size(); ++k) {
+    const CurveGeometry& curve = (*r->curves)[k];
+    const std::int32_t w = r->regions->curveWisp[k];
+    EXPECT_GE(w, 0) << "curves[" << k << "]";
+    if (curve.type == CurveType::Ponytail || w < 0) continue;
+    const auto wisp = static_cast<std::size_t>(w);
+    EXPECT_EQ(r->grownMasters->begin(wisp)[0], r->head->closestScalpPoint(curve.points.front()).point) << "curves[" << k << "]";
+    std::size_t inside = 0;
+    for (const auto& p : curve.points) inside += r->head->inside(p) ? 1 : 0;
+    if (inside * 20 > curve.points.size()) {
+      insideHead.push_back(k);
+      continue;
+    }
+    const double mean = meanDistanceAlong(r->grownMasters->begin(wisp), r->grownMasters->size(wisp), curve.points);
+    EXPECT_LT(mean, limit) << "curves[" << k << "]: its master (wisp " << w << ") is " << mean * 1000.0
+                           << " mm from it on average";
+  }
+  return insideHead;
+}
+
+// Issue 9 item 3: every straight and curl curve of every example style seeds a wisp whose
+// master starts at the curve's root and stays within 5 mm of it (mean).
+TEST(CurveWisps, EveryExampleCurveHasAMasterThatFollowsIt) {
+  for (const char* name : {"fig10_straight", "fig11_ponytail", "fig12_curly", "fig13_curl", "fig13_cut", "fig13_drag",
+                           "fig13_regenerate", "fig14_five_straight", "fig15_two_ponytails"}) {
+    SCOPED_TRACE(name);
+    const auto doc = readDocument(test::dataPath(std::string("styles/") + name + ".json"));
+    ASSERT_TRUE(doc.has_value()) << doc.error().message;
+    const auto inside = expectEveryCurveHasItsHair(*doc, test::dataPath("styles"), 0.005);
+    // Fig. 10's (and its Fig. 13 copies') back and side curves run inside the head.
+    const bool fig10 = std::string(name) == "fig10_straight" || std::string(name).rfind("fig13_", 0) == 0;
+    const std::vector<std::size_t> expected = fig10 ? std::vector<std::size_t>{0, 3, 4, 7, 8} : std::vector<std::size_t>{};
+    EXPECT_EQ(inside, expected);
+  }
+}
+
+// Item 1 (second half): a straight curve beside a ponytail keeps its own hair: the scalp band
+// near it takes no ponytail constraint, so its master follows it instead of the tie.
+TEST(CurveWisps, AStraightCurveBesideAPonytailKeepsItsHair) {
+  auto doc = readDocument(test::dataPath("styles/fig11_ponytail.json"));
+  ASSERT_TRUE(doc.has_value()) << doc.error().message;
+  const auto head = test::mannequinHeadModel();
+  doc->curves.push_back(test::fallingCurve(*head, 90, 0, 0.12));
+  doc->curves.push_back(test::fallingCurve(*head, -90, 0, 0.12));
+  EXPECT_TRUE(expectEveryCurveHasItsHair(*doc, test::dataPath("styles"), 0.005).empty());
+}
+
+// Item 4: the grid covers every curve: in the Fig. 10 example no master stops at the grid's edge
+// (76 of 100 did), and each curve's master ends within 3 cm of the curve's end; 5 cm for the
+// three curves that run mostly inside the head (curves 0, 3, 4: the hair stays outside).
+TEST(CurveWisps, Fig10HairReachesItsCurvesEnds) {
+  const auto doc = readDocument(test::dataPath("styles/fig10_straight.json"));
+  ASSERT_TRUE(doc.has_value()) << doc.error().message;
+  Pipeline pipeline;
+  const auto r = pipeline.run(*doc, test::dataPath("styles"));
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  std::size_t leftGrid = 0;
+  for (const auto stop : r->grownMasters->stop) leftGrid += stop == StopReason::LeftGrid ? 1 : 0;
+  EXPECT_EQ(leftGrid, 0u);
+  for (std::size_t k = 0; k < r->curves->size(); ++k) {
+    const auto w = static_cast<std::size_t>(r->regions->curveWisp[k]);
+    const Eigen::Vector3d end = r->grownMasters->begin(w)[r->grownMasters->size(w) - 1];
+    std::size_t inside = 0;
+    for (const auto& p : (*r->curves)[k].points) inside += r->head->inside(p) ? 1 : 0;
+    const bool throughHead = 2 * inside > (*r->curves)[k].points.size();
+    EXPECT_EQ(throughHead, k == 0 || k == 3 || k == 4) << "curves[" << k << "]";
+    EXPECT_LT((end - (*r->curves)[k].points.back()).norm(), throughHead ? 0.05 : 0.03) << "curves[" << k << "]";
+  }
+}
+
+// The regions follow the curves: moving a curve's root moves its wisp's centre (the regions
+// cache keyed only on count, members and seed, and kept the old centres).
+TEST(CurveWisps, MovingACurveMovesItsWisp) {
+  const auto head = test::mannequinHeadModel();
+  HairstyleDocument doc = fourCurves(30, 2);
+  Pipeline pipeline;
+  const auto first = pipeline.run(doc, ".");
+  ASSERT_TRUE(first.has_value()) << first.error().message;
+  doc.curves[1] = test::fallingCurve(*head, 100);
+  const auto second = pipeline.run(doc, ".");
+  ASSERT_TRUE(second.has_value()) << second.error().message;
+  EXPECT_TRUE(second->recomputed[static_cast<std::size_t>(Stage::Regions)]);
+  const auto w = static_cast<std::size_t>(second->regions->curveWisp[1]);
+  EXPECT_EQ(second->regions->centres[w], head->closestScalpPoint((*second->curves)[1].points.front()).point);
+  EXPECT_NE(second->regions->centres[w], first->regions->centres[static_cast<std::size_t>(first->regions->curveWisp[1])]);
+  EXPECT_EQ(second->masters->begin(w)[0], second->regions->centres[w]);
+}
+
+// A curve rooted on the scalp that reaches so far that the grid over it would pass the node
+// limit is one line naming it, how far it reaches, and the limit.
+TEST(CurveWisps, ACurveReachingTooFarIsAnErrorNamingIt) {
+  const auto head = test::mannequinHeadModel();
+  HairstyleDocument doc = fourCurves(10, 2);
+  doc.grid.cell = 0.005;
+  HairCurve far = test::fallingCurve(*head, 45);
+  far.points.push_back(far.points.back() - 6.0 * Eigen::Vector3d::UnitY());
+  doc.curves.insert(doc.curves.begin() + 2, far);
+  Pipeline pipeline;
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_FALSE(r.has_value());
+  const std::string& m = r.error().message;
+  EXPECT_EQ(m.rfind("curves[2]: reaches 6.", 0), 0u) << m;
+  EXPECT_NE(m.find(" m below the scalp; the grid at cell 5 mm would need "), std::string::npos) << m;
+  EXPECT_NE(m.find(" nodes (limit 8388608): shorten the curve or use a larger grid.cell"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos);
 }
 
 }  // namespace

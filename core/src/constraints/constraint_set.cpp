@@ -117,9 +117,19 @@ ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const H
   }
   if (!ties.empty()) {
     const double band = options.scalpBand > 0.0 ? options.scalpBand : grid.cell;
+    // The points of the sketched (straight and curl) curves, whose neighbourhood they keep.
+    std::vector<Eigen::Vector3d> sketched;
+    for (const auto& curve : curves) {
+      if (curve.type != CurveType::Ponytail) sketched.insert(sketched.end(), curve.points.begin(), curve.points.end());
+    }
+    const double clearance2 = options.curveClearance * options.curveClearance;
+    auto nearSketched = [&](const Eigen::Vector3d& g) {
+      return std::any_of(sketched.begin(), sketched.end(), [&](const Eigen::Vector3d& p) { return (p - g).squaredNorm() < clearance2; });
+    };
     for (std::int64_t index = 0; index < grid.nodeCount(); ++index) {
       if (samples.blocked(index) || samples.scalpDistance(index) > band) continue;
       const Eigen::Vector3d g = grid.position(index);
+      if (nearSketched(g)) continue;
       std::size_t nearest = 0;
       for (std::size_t t = 1; t < ties.size(); ++t) {
         if ((ties[t].first - g).squaredNorm() < (ties[nearest].first - g).squaredNorm()) nearest = t;

@@ -354,4 +354,53 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
   return geometry;
 }
 
+namespace {
+
+/// Calls visit(p) for every point of `g` the field grid must cover: none when `g` starts
+/// outside the scalp's box plus `padding`.
+template <class Visit>
+void forEachCoveredPoint(const CurveGeometry& g, const Box3& scalp, double padding, Visit&& visit) {
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(padding);
+  if (g.points.empty() || !Box3{scalp.min - pad, scalp.max + pad}.contains(g.points.front())) return;
+  for (const auto& p : g.points) visit(p);
+  for (const auto& p : g.wavy) visit(p);
+  for (const auto& p : g.circle) visit(p);
+  if (g.type == CurveType::Ponytail) visit(g.tiePoint);
+}
+
+}  // namespace
+
+Box3 fieldGridBox(const Box3& scalp, const std::vector<CurveGeometry>& curves, double cell, double padding) {
+  Box3 reach;
+  for (const auto& g : curves) forEachCoveredPoint(g, scalp, padding, [&](const Eigen::Vector3d& p) { reach.extend(p); });
+  if (scalp.empty() || reach.empty() || !(cell > 0.0)) return scalp;
+  Box3 box = scalp;
+  const double step = kGridGrowthCells * cell;
+  for (int a = 0; a < 3; ++a) {
+    if (reach.min[a] < box.min[a]) box.min[a] -= step * std::ceil((box.min[a] - reach.min[a]) / step);
+    if (reach.max[a] > box.max[a]) box.max[a] += step * std::ceil((reach.max[a] - box.max[a]) / step);
+  }
+  return box;
+}
+
+CurveReach farthestCurveReach(const Box3& scalp, const std::vector<CurveGeometry>& curves, double padding) {
+  // Per axis and side: {below, above} on y, {behind, in front of} on z, beside on x.
+  static constexpr const char* kWords[3][2] = {{"beside", "beside"}, {"below", "above"}, {"behind", "in front of"}};
+  CurveReach out;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    forEachCoveredPoint(curves[k], scalp, padding, [&](const Eigen::Vector3d& p) {
+      for (int a = 0; a < 3; ++a) {
+        const double under = scalp.min[a] - p[a], over = p[a] - scalp.max[a];
+        const double d = std::max(under, over);
+        if (d > out.distance) {
+          out.curve = static_cast<std::int64_t>(k);
+          out.distance = d;
+          out.direction = kWords[a][over >= under ? 1 : 0];
+        }
+      }
+    });
+  }
+  return out;
+}
+
 }  // namespace hf

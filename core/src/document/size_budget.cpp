@@ -48,8 +48,11 @@ MemoryEstimate estimateMemory(const HairstyleDocument& d, std::int64_t gridNodes
 }
 
 std::int64_t gridNodesFor(const HairstyleDocument& d, const HeadModel& head) {
+  return gridNodesFor(d, head.scalpBounds());
+}
+
+std::int64_t gridNodesFor(const HairstyleDocument& d, const Box3& box) {
   const double cell = d.grid.cell, padding = d.grid.padding;
-  const Box3 box = head.scalpBounds();
   if (!(cell > 0.0 && std::isfinite(cell) && padding >= 0.0 && std::isfinite(padding)) || box.empty()) return 0;
   // As Grid::covering: ceil(size / cell) + 1 nodes along each axis, at least 2.
   std::int64_t nodes = 1;
@@ -83,7 +86,11 @@ Expected<void> checkSizeBudget(const HairstyleDocument& d, std::int64_t gridNode
 }
 
 Expected<void> checkSizeBudget(const HairstyleDocument& d, const HeadModel& head) {
-  const std::int64_t nodes = gridNodesFor(d, head);
+  return checkSizeBudget(d, head.scalpBounds());
+}
+
+Expected<void> checkSizeBudget(const HairstyleDocument& d, const Box3& covered) {
+  const std::int64_t nodes = gridNodesFor(d, covered);
   // A grid over its own cap is refused by that check, which names grid.cell.
   return checkSizeBudget(d, nodes <= kMaxGridNodes ? nodes : 0);
 }

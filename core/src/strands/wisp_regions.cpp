@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "hf/exception.h"
 
@@ -188,14 +189,15 @@ class PointGrid {
   std::vector<std::size_t> occupied_;  ///< cells holding at least one point, ascending
 };
 
-/// Farthest-point sampling of the first `count` points, starting from point 0: each pick is the
-/// point farthest from all earlier picks (of equally far ones, the lowest index). The same picks
+/// Farthest-point sampling of the first `count` points, starting from points 0 .. fixed - 1
+/// (from point 0 when fixed is 0): each further pick is the point farthest from all earlier
+/// picks (of equally far ones, the lowest index). The same picks
 /// as the plain picks x count scan, in about count log(picks): a pick can only lower the gaps
 /// (squared distances to the nearest pick) of points nearer to it than the largest gap, which
 /// lie in few cells of a grid; each cell keeps its largest gap, and a max-heap over cells gives
 /// the next pick (an entry is stale once its cell's largest gap changed: gaps only shrink).
 std::vector<std::size_t> farthestPoints(const std::vector<Eigen::Vector3d>& points, std::size_t count,
-                                        std::size_t picks, double cell) {
+                                        std::size_t picks, double cell, std::size_t fixed = 0) {
   const PointGrid grid(points, count, cell);
   const auto& at = grid.sortedPoints();
   const auto& id = grid.sortedIds();
@@ -211,9 +213,12 @@ std::vector<std::size_t> farthestPoints(const std::vector<Eigen::Vector3d>& poin
   std::vector<Best> cellBest(grid.cellCount(), Best{-1.0, 0, 0});
   std::vector<Best> heap;
   std::vector<std::size_t> chosen{0};
+  for (std::size_t i = 1; i < fixed; ++i) chosen.push_back(i);
   double largest = kInf;
-  while (chosen.size() < picks) {
-    const Eigen::Vector3d last = points[chosen.back()];
+  // Gaps are first lowered by every fixed pick, then by each new pick in turn.
+  for (std::size_t absorbed = 0; chosen.size() < picks || absorbed < chosen.size();) {
+    if (absorbed == chosen.size()) chosen.push_back(heap.front().id);
+    const Eigen::Vector3d last = points[chosen[absorbed++]];
     // Gaps are at most `largest`, so only points within its root (and rounding) can shrink.
     const double reach = largest < kInf ? largest * (1.0 + 1e-9) + 1e-24 : kInf;
     grid.forEachCellWithin(last, reach, [&](std::size_t c) {
@@ -242,8 +247,8 @@ std::vector<std::size_t> farthestPoints(const std::vector<Eigen::Vector3d>& poin
       heap.pop_back();
     }
     largest = heap.front().gap;
-    chosen.push_back(heap.front().id);
   }
+  chosen.resize(std::min(chosen.size(), picks));
   return chosen;
 }
 
@@ -282,10 +287,30 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
   // of about equal area. Grids are sized in region diameters, about sqrt(area / K); their cell
   // sizes change only the time, never a result.
   const double cell = std::max(1e-4, std::sqrt(head.scalpArea() / static_cast<double>(K)));
+  // The curves' roots, on the scalp, are the first centres and stay where they are.
   std::vector<Eigen::Vector3d> centres;
   centres.reserve(K);
-  for (const std::size_t i : farthestPoints(regions.samples, std::min(poolSize, 4 * K), K, 2.0 * cell)) {
-    centres.push_back(regions.samples[i]);
+  regions.curveWisp.assign(options.curveRoots.size(), -1);
+  const double shared2 = (kSharedSeedRadius * cell) * (kSharedSeedRadius * cell);
+  for (std::size_t k = 0; k < options.curveRoots.size(); ++k) {
+    if (!options.curveRoots[k].allFinite()) continue;
+    const Eigen::Vector3d root = head.closestScalpPoint(options.curveRoots[k]).point;
+    std::size_t at = 0;
+    while (at < centres.size() && (centres[at] - root).squaredNorm() >= shared2) ++at;
+    if (at == centres.size()) centres.push_back(root);
+    regions.curveWisp[k] = static_cast<std::int32_t>(at);
+  }
+  const std::size_t fixed = centres.size();
+  if (fixed > K) {
+    throw InvalidInput("wisps.count: " + std::to_string(K) + " wisps are fewer than the " + std::to_string(fixed) +
+                       " curve roots that each seed one (raise wisps.count to at least " + std::to_string(fixed) + ")");
+  }
+  {
+    const std::size_t candidates = std::min(poolSize, 4 * K);
+    std::vector<Eigen::Vector3d> points(centres);
+    points.insert(points.end(), regions.samples.begin(), regions.samples.begin() + static_cast<std::ptrdiff_t>(candidates));
+    const std::vector<std::size_t> picks = farthestPoints(points, points.size(), K, 2.0 * cell, fixed);
+    for (std::size_t i = fixed; i < picks.size(); ++i) centres.push_back(points[picks[i]]);
   }
   const PointGrid poolOrder(regions.samples, poolSize, 2.0 * cell);
   for (int iteration = 0; iteration <= options.lloydIterations; ++iteration) {
@@ -300,7 +325,7 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, K, 64), [&](const auto& range) {
       for (std::size_t c = range.begin(); c != range.end(); ++c) {
-        if (count[c] > 0) centres[c] = head.closestScalpPoint(sum[c] / count[c]).point;
+        if (c >= fixed && count[c] > 0) centres[c] = head.closestScalpPoint(sum[c] / count[c]).point;
       }
     });
   }

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <utility>
+
 #include "support/builders.h"
 
 namespace hf {
@@ -30,13 +33,19 @@ TEST(ConstraintSet, StraightCurveSetsTangentsWithFallingMagnitude) {
   EXPECT_LT(lastMag, 0.2);
 }
 
-TEST(ConstraintSet, PonytailPointsAlongTheScalpTowardO) {
-  const auto head = test::sphereHead();
-  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+/// A ponytail tied behind the sphere head, its tail falling from the tie.
+CurveGeometry ponytailBehind() {
   CurveGeometry pony;
   pony.type = CurveType::Ponytail;
   pony.tiePoint = Eigen::Vector3d(0.0, 0.2, -0.13);
   pony.points = {pony.tiePoint, Eigen::Vector3d(0.0, 0.05, -0.14)};
+  return pony;
+}
+
+TEST(ConstraintSet, PonytailPointsAlongTheScalpTowardO) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  const CurveGeometry pony = ponytailBehind();
   const ConstraintSet set = buildConstraints({pony}, samples);
   std::size_t scalpNodes = 0;
   for (std::size_t i = 0; i < set.nodes.size(); ++i) {
@@ -51,6 +60,34 @@ TEST(ConstraintSet, PonytailPointsAlongTheScalpTowardO) {
     EXPECT_GT(v.dot(toO), 0.0);   // toward the tie point
   }
   EXPECT_GT(scalpNodes, 50u);
+}
+
+// Issue 9 item 1: near a sketched straight curve the ponytail sets no scalp constraint (there
+// the curve wins), farther off it still does; with the clearance off, it reaches the curve's root.
+TEST(ConstraintSet, PonytailLeavesTheScalpNearAStraightCurveToIt) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  const CurveGeometry pony = ponytailBehind();
+  CurveGeometry straight;
+  const Eigen::Vector3d root = head->closestScalpPoint(Eigen::Vector3d(0.15, 0.1, 0.05)).point;
+  straight.points = resampleCurve({root, root + Eigen::Vector3d(0.04, -0.02, 0.0), root + Eigen::Vector3d(0.06, -0.12, 0.0)}, 0.004, 0);
+  ConstraintOptions options;
+  auto ponytailNodesNear = [&](const ConstraintSet& set, double radius) {
+    std::size_t near = 0, far = 0;
+    for (std::size_t i = 0; i < set.nodes.size(); ++i) {
+      if (set.curves[i] != 0) continue;
+      const Eigen::Vector3d g = samples.grid().position(set.nodes[i]);
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& p : straight.points) d = std::min(d, (p - g).norm());
+      (d < radius ? near : far) += 1;
+    }
+    return std::pair{near, far};
+  };
+  const auto [near, far] = ponytailNodesNear(buildConstraints({pony, straight}, samples, options), options.curveClearance);
+  EXPECT_EQ(near, 0u);
+  EXPECT_GT(far, 50u);
+  options.curveClearance = 0.0;
+  EXPECT_GT(ponytailNodesNear(buildConstraints({pony, straight}, samples, options), 0.02).first, 0u);
 }
 
 // === Issue 8, section 6

@@ -88,18 +88,25 @@ TEST(SizeBudget, EstimateBoundsWhatASmallDocumentHolds) {
 }
 
 // The pipeline checks again with the real grid before it samples the head: a grid near its
-// node cap plus strands that fit alone go over together, and the message names the grid.
+// node cap plus strands that fit alone go over together, and the message names the grid, over
+// the box the pipeline covers (the scalp's grown to hold the curves: this one, 7 cm beside it).
 TEST(SizeBudget, TheGridCountsOnceTheHeadIsKnown) {
   const auto head = test::mannequinHeadModel();
   HairstyleDocument doc = sized(20000, 100, 1);
-  doc.grid.cell = 0.0022;
-  const std::int64_t nodes = gridNodesFor(doc, *head);
-  EXPECT_EQ(nodes, Grid::covering(head->scalpBounds(), doc.grid.cell, doc.grid.padding, kMaxGridNodes).nodeCount());
+  doc.grid.cell = 0.0024;
+  std::vector<CurveGeometry> curves;
+  CurveOptions curveOptions;
+  curveOptions.spacing = 0.5 * doc.grid.cell;
+  for (std::size_t i = 0; i < doc.curves.size(); ++i) curves.push_back(*buildCurveGeometry(doc.curves[i], i, *head, doc.field, curveOptions));
+  const Box3 covered = fieldGridBox(head->scalpBounds(), curves, doc.grid.cell, doc.grid.padding);
+  const std::int64_t nodes = gridNodesFor(doc, covered);
+  EXPECT_GT(nodes, gridNodesFor(doc, *head));
+  EXPECT_EQ(nodes, Grid::covering(covered, doc.grid.cell, doc.grid.padding, kMaxGridNodes).nodeCount());
   EXPECT_GT(nodes, kMaxGridNodes / 2);
   const int alone = largestMaxNodes(20000, 100);
   doc.growth.maxNodes = alone;
   ASSERT_TRUE(Pipeline::validate(doc).has_value());
-  const auto together = checkSizeBudget(doc, *head);
+  const auto together = checkSizeBudget(doc, covered);
   ASSERT_FALSE(together.has_value());
   EXPECT_NE(together.error().message.find(" and a field grid of " + std::to_string(nodes) + " nodes need up to about "),
             std::string::npos) << together.error().message;

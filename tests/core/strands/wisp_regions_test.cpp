@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/strands/wisp_regions.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "hf/exception.h"
 #include "support/builders.h"
 
 namespace hf {
@@ -158,6 +161,83 @@ TEST(WispRegions, SameRegionsOnOneThreadAsOnMany) {
   EXPECT_EQ(single.centres, many.centres);
   EXPECT_EQ(single.sampleRegion, many.sampleRegion);
   EXPECT_EQ(single.memberRoots, many.memberRoots);
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+/// Points spread over the built-in head's scalp: the centres of a coarse partition.
+std::vector<Eigen::Vector3d> scalpPoints(const HeadModel& head, int count) {
+  RegionOptions coarse;
+  coarse.count = count;
+  coarse.membersPerWisp = 0;
+  coarse.seed = 7;
+  return partitionScalp(head, coarse).centres;
+}
+
+// Issue 9 item 3: curve roots are fixed centres (a master starts exactly at each, after the
+// Lloyd iterations), curveWisp names them, and the regions stay about equal in area.
+TEST(WispRegions, CurveRootsAreFixedCentresAndRegionsStayEqual) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 100;
+  options.membersPerWisp = 0;
+  options.samplesPerRegion = 200;
+  for (const auto& p : scalpPoints(*head, 9)) options.curveRoots.push_back(p + 0.003 * head->closestScalpPoint(p).normal);
+  const WispRegions regions = partitionScalp(*head, options);
+  ASSERT_EQ(regions.curveWisp.size(), 9u);
+  for (std::size_t k = 0; k < 9; ++k) {
+    ASSERT_EQ(regions.curveWisp[k], static_cast<std::int32_t>(k));  // nine roots far apart: one seed each
+    EXPECT_EQ(regions.centres[k], head->closestScalpPoint(options.curveRoots[k]).point);
+  }
+  const std::vector<double> ratio = areaRatios(regions);
+  EXPECT_GT(ratio.front(), 0.5);
+  EXPECT_LT(ratio.back(), 1.6);
+  // Without roots the partition is the one of before, and curveWisp is empty.
+  options.curveRoots.clear();
+  const WispRegions plain = partitionScalp(*head, options);
+  EXPECT_TRUE(plain.curveWisp.empty());
+  EXPECT_NE(plain.centres, regions.centres);
+}
+
+// Two roots nearer than a fifth of a region diameter share one seed (the first curve's root); roots
+// farther apart, as on both sides of a parting, seed a wisp each.
+TEST(WispRegions, CloseCurveRootsShareOneSeed) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 100;
+  options.membersPerWisp = 4;
+  const double diameter = std::sqrt(head->scalpArea() / 100.0);
+  const Eigen::Vector3d a = scalpPoints(*head, 3)[1];
+  const ClosestPoint at = head->closestScalpPoint(a);
+  const Eigen::Vector3d side = at.normal.unitOrthogonal();
+  auto onScalp = [&](double offset) { return head->closestScalpPoint(a + offset * diameter * side).point; };
+  options.curveRoots = {a, onScalp(0.1), onScalp(-0.3)};
+  const WispRegions regions = partitionScalp(*head, options);
+  ASSERT_EQ(regions.curveWisp.size(), 3u);
+  EXPECT_EQ(regions.curveWisp[0], regions.curveWisp[1]);
+  EXPECT_NE(regions.curveWisp[0], regions.curveWisp[2]);
+  EXPECT_EQ(regions.centres[static_cast<std::size_t>(regions.curveWisp[0])], at.point);
+  EXPECT_EQ(regions.centres[static_cast<std::size_t>(regions.curveWisp[2])], head->closestScalpPoint(options.curveRoots[2]).point);
+  EXPECT_EQ(regions.memberOffsets.back(), 400u);
+}
+
+TEST(WispRegions, MoreCurveRootsThanWispsNamesWispsCount) {
+  const auto head = test::mannequinHeadModel();
+  RegionOptions options;
+  options.count = 3;
+  options.curveRoots = scalpPoints(*head, 5);
+  try {
+    (void)partitionScalp(*head, options);
+    FAIL() << "five far curve roots in three wisps";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "wisps.count: 3 wisps are fewer than the 5 curve roots that each seed one (raise wisps.count to at least 5)");
+  }
+  options.count = 5;
+  EXPECT_EQ(partitionScalp(*head, options).centres.size(), 5u);
 }
 
 }  // namespace

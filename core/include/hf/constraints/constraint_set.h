@@ -27,6 +27,10 @@ struct ConstraintOptions {
   /// Nodes within this distance of the scalp (metres) are the ponytail's "neighbouring grid
   /// points of the scalp"; 0 means one cell.
   double scalpBand = 0.0;
+  /// Scalp nodes nearer than this (metres) to a point of a straight or curl curve take no
+  /// ponytail constraint: there the sketched curve wins, so hair rooted at it follows it and is
+  /// not pulled to a tie (about one region diameter at the default 100 wisps). 0 turns it off.
+  double curveClearance = 0.02;
 };
 
 // === Result

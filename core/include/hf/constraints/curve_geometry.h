@@ -82,6 +82,27 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
 /// \returns an error when fewer than two inflexions are found.
 Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double spacing);
 
+/// Whole cells a curve grows the field grid's box by at a time (see fieldGridBox).
+inline constexpr int kGridGrowthCells = 4;
+
+/// \brief The box the field grid covers (before grid.padding): the scalp's box, grown to hold
+/// every point (a curl's wavy curve too, a ponytail's circle and tie) of every curve that starts
+/// within the scalp's box plus `padding` (a curve starting farther off cannot carry hair from
+/// the scalp, and is left to "sets no constraint"). Each side moves out in whole steps of
+/// kGridGrowthCells x `cell`, so a curve edited a little keeps the grid (and its head samples);
+/// a document whose curves lie within the scalp's box keeps that box.
+Box3 fieldGridBox(const Box3& scalp, const std::vector<CurveGeometry>& curves, double cell, double padding);
+
+/// \brief Of the curves that fieldGridBox covers, the one (its index) that reaches farthest out
+/// of `scalp`, how far, and the direction in words ("below", "above", "in front of", "behind",
+/// "beside"); curve -1 when none reaches out.
+struct CurveReach {
+  std::int64_t curve = -1;
+  double distance = 0.0;
+  const char* direction = "beside";
+};
+CurveReach farthestCurveReach(const Box3& scalp, const std::vector<CurveGeometry>& curves, double padding);
+
 /// \brief Turns a document curve into head-space geometry (strokes replayed through the head).
 /// `index` is used in error messages ("curves[2]: ...").
 /// \returns BadStroke / BadDocument errors naming the curve.

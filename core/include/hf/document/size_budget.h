@@ -39,8 +39,11 @@ struct MemoryEstimate {
 /// \pre the document's sizes are in range (validateDocument checks them first).
 MemoryEstimate estimateMemory(const HairstyleDocument& document, std::int64_t gridNodes = 0);
 
-/// \brief Nodes of the field grid that `document` asks for over `head`'s scalp, as
+/// \brief Nodes of the field grid that `document` asks for over `covered` (the pipeline's
+/// fieldGridBox: the scalp's box grown to hold the curves) plus grid.padding, as
 /// Grid::covering lays it out; 0 when the grid keys are out of range (their own check reports it).
+std::int64_t gridNodesFor(const HairstyleDocument& document, const Box3& covered);
+/// \brief The same over `head`'s scalp box alone (a document whose curves lie within it).
 std::int64_t gridNodesFor(const HairstyleDocument& document, const HeadModel& head);
 
 /// \brief Refuses a document whose estimated peak memory is over kMemoryBudgetBytes, with one
@@ -50,8 +53,11 @@ std::int64_t gridNodesFor(const HairstyleDocument& document, const HeadModel& he
 /// it is counted (the grid alone stays under the budget: kMaxGridNodes caps it). Costs a few
 /// multiplications, allocates nothing.
 Expected<void> checkSizeBudget(const HairstyleDocument& document, std::int64_t gridNodes = 0);
-/// \brief The same with the real grid over `head` (the pipeline calls this before sampling); a
-/// grid over kMaxGridNodes is left to the grid's own check, which names `grid.cell`.
+/// \brief The same with the real grid over `covered` (the pipeline calls this before sampling,
+/// with the box its grid covers); a grid over kMaxGridNodes is left to the grid's own check,
+/// which names `grid.cell`, `grid.padding` or the curve that reaches too far.
+Expected<void> checkSizeBudget(const HairstyleDocument& document, const Box3& covered);
+/// \brief The same over `head`'s scalp box alone.
 Expected<void> checkSizeBudget(const HairstyleDocument& document, const HeadModel& head);
 
 }  // namespace hf

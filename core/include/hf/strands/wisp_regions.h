@@ -20,6 +20,9 @@ struct WispRegions {
   /// Scalp samples used to shape the regions, with the region of each (for display).
   std::vector<Eigen::Vector3d> samples;
   std::vector<std::int32_t> sampleRegion;
+  /// Per entry of RegionOptions::curveRoots (the document's curves, in order): the wisp whose
+  /// centre is that curve's root, or -1 when it seeded none.
+  std::vector<std::int32_t> curveWisp;
 };
 
 struct RegionOptions {
@@ -28,17 +31,30 @@ struct RegionOptions {
   std::uint64_t seed = 1;
   int lloydIterations = 6;
   int samplesPerRegion = 24;   ///< area-uniform scalp samples per region for the partition
+  /// The curves' roots, one per document curve (for a ponytail, its circle's centre): each,
+  /// projected on the scalp, is a fixed region centre that the Lloyd iterations do not move, so
+  /// a master starts exactly there. A root nearer than kSharedSeedRadius region diameters to an
+  /// earlier curve's seed shares that seed (both curves then map to the one wisp).
+  std::vector<Eigen::Vector3d> curveRoots;
 };
+
+/// Two curve roots nearer than this many region diameters (sqrt(scalp area / K), 3 cm at the
+/// built-in head's K = 100) share one seed: two centres that close would leave both regions a
+/// small fraction of the others' area. Roots farther apart (a parting's two sides, Fig. 10's
+/// two crown curves 8 mm apart) seed a wisp each.
+inline constexpr double kSharedSeedRadius = 0.2;
 
 /// \brief Partitions the scalp by Lloyd's algorithm on area-uniform samples (a centroidal
 /// Voronoi tessellation, so regions have roughly equal area); each region's centre, projected on
 /// the scalp, is its master root. Member roots are area-uniform scalp samples that fall in the
 /// region (rejection by nearest centre). Deterministic for a given seed (std::mt19937_64), and
-/// independent of the number of threads.
+/// independent of the number of threads. The curve roots are fixed centres (see RegionOptions);
+/// the free centres start farthest from them and from each other, and relax around them.
 ///
 /// Complexity: about K log K for the farthest-point seeds and linear in the samples for each
 /// Lloyd iteration and the member roots (nearest centres through a grid of buckets).
-/// \throws InvalidInput when count < 1 or membersPerWisp < 0.
+/// \throws InvalidInput when count < 1 or membersPerWisp < 0, or when the curves need more
+///   seeds than count (the message names wisps.count).
 WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options);
 
 }  // namespace hf
