@@ -27,7 +27,8 @@ if "$src/scripts/generate-many.sh" "$work/docs" "$work/out2" --hairflow "$hairfl
   echo "a broken document did not fail the batch"
   exit 1
 fi
-[[ $(wc -l < "$work/out2/failed.log") -eq 1 ]] || { echo "failed.log is not one line"; exit 1; }
+# One error line; a good document may add notes ("hairflow: note: ...") to the shared stderr.
+[[ $(grep -vc '^hairflow: note: ' "$work/out2/failed.log") -eq 1 ]] || { echo "failed.log is not one error line"; exit 1; }
 grep -q 'broken.json: grid.cell' "$work/out2/failed.log" || { cat "$work/out2/failed.log"; exit 1; }
 [[ -s "$work/out2/fig10_straight.obj" ]] || { echo "the good documents stopped with the broken one"; exit 1; }
 echo "generate_many_test: 3 documents grown, the broken one failed alone"

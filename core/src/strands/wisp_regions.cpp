@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <string>
 
 #include "hf/exception.h"
 
@@ -297,14 +296,13 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
     const Eigen::Vector3d root = head.closestScalpPoint(options.curveRoots[k]).point;
     std::size_t at = 0;
     while (at < centres.size() && (centres[at] - root).squaredNorm() >= shared2) ++at;
-    if (at == centres.size()) centres.push_back(root);
+    if (at == centres.size()) {
+      if (centres.size() == K) continue;  // no wisp left: this curve has none of its own
+      centres.push_back(root);
+    }
     regions.curveWisp[k] = static_cast<std::int32_t>(at);
   }
   const std::size_t fixed = centres.size();
-  if (fixed > K) {
-    throw InvalidInput("wisps.count: " + std::to_string(K) + " wisps are fewer than the " + std::to_string(fixed) +
-                       " curve roots that each seed one (raise wisps.count to at least " + std::to_string(fixed) + ")");
-  }
   {
     const std::size_t candidates = std::min(poolSize, 4 * K);
     std::vector<Eigen::Vector3d> points(centres);

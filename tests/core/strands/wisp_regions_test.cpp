@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hf/exception.h"
 #include "support/builders.h"
 
 namespace hf {
@@ -225,19 +224,17 @@ TEST(WispRegions, CloseCurveRootsShareOneSeed) {
   EXPECT_EQ(regions.memberOffsets.back(), 400u);
 }
 
-TEST(WispRegions, MoreCurveRootsThanWispsNamesWispsCount) {
+// More curve roots than wisps (a preview with few wisps): the first K seed a wisp each, the
+// later ones have none.
+TEST(WispRegions, MoreCurveRootsThanWispsSeedTheFirstOnes) {
   const auto head = test::mannequinHeadModel();
   RegionOptions options;
   options.count = 3;
   options.curveRoots = scalpPoints(*head, 5);
-  try {
-    (void)partitionScalp(*head, options);
-    FAIL() << "five far curve roots in three wisps";
-  } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(), "wisps.count: 3 wisps are fewer than the 5 curve roots that each seed one (raise wisps.count to at least 5)");
-  }
-  options.count = 5;
-  EXPECT_EQ(partitionScalp(*head, options).centres.size(), 5u);
+  const WispRegions regions = partitionScalp(*head, options);
+  ASSERT_EQ(regions.centres.size(), 3u);
+  EXPECT_EQ(regions.curveWisp, (std::vector<std::int32_t>{0, 1, 2, -1, -1}));
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(regions.centres[k], head->closestScalpPoint(options.curveRoots[k]).point);
 }
 
 }  // namespace

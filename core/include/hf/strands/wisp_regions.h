@@ -34,7 +34,9 @@ struct RegionOptions {
   /// The curves' roots, one per document curve (for a ponytail, its circle's centre): each,
   /// projected on the scalp, is a fixed region centre that the Lloyd iterations do not move, so
   /// a master starts exactly there. A root nearer than kSharedSeedRadius region diameters to an
-  /// earlier curve's seed shares that seed (both curves then map to the one wisp).
+  /// earlier curve's seed shares that seed (both curves then map to the one wisp). With more
+  /// seeds than count (a quick preview with few wisps), the first count seed a wisp each, in
+  /// document order, and the later curves have none (curveWisp -1).
   std::vector<Eigen::Vector3d> curveRoots;
 };
 
@@ -53,8 +55,7 @@ inline constexpr double kSharedSeedRadius = 0.2;
 ///
 /// Complexity: about K log K for the farthest-point seeds and linear in the samples for each
 /// Lloyd iteration and the member roots (nearest centres through a grid of buckets).
-/// \throws InvalidInput when count < 1 or membersPerWisp < 0, or when the curves need more
-///   seeds than count (the message names wisps.count).
+/// \throws InvalidInput when count < 1 or membersPerWisp < 0.
 WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options);
 
 }  // namespace hf
