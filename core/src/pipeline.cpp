@@ -23,40 +23,14 @@ double since(Clock::time_point start) {
 }
 
 /// The masters' paths before curling, as frame guides for their members (see buildMembers):
-/// for every wisp that a curl curve or a curl edit curls, its grown master with the wisp's drags
-/// applied in turn (a drag moves nodes by index, so it moves the path before curling as it
-/// moves the curled one); a cut only shortens a master, so it keeps its guide. A lone root,
-/// which guides nothing, for every other wisp, and for a wisp regenerated (a new path) or
-/// dragged after a cut (the drag's weights then follow the shorter master).
-StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner,
-                     const std::vector<WispEdit>& edits) {
-  const std::size_t wisps = grown.strandCount();
-  std::vector<std::vector<Eigen::Vector3d>> path(wisps);
-  std::vector<std::uint8_t> curled(wisps, 0), cut(wisps, 0), lost(wisps, 0);
-  for (std::size_t w = 0; w < wisps; ++w) {
-    path[w].assign(grown.begin(w), grown.begin(w) + grown.size(w));
-    curled[w] = w < curlOwner.size() && curlOwner[w] >= 0;
-  }
-  for (const WispEdit& edit : edits) {
-    if (!edit.enabled) continue;
-    for (const std::int32_t id : edit.wisps) {
-      if (id < 0 || static_cast<std::size_t>(id) >= wisps) continue;
-      const auto w = static_cast<std::size_t>(id);
-      switch (edit.type) {
-        case EditType::Curl: curled[w] = 1; break;
-        case EditType::Cut: cut[w] = 1; break;
-        case EditType::Regenerate: lost[w] = 1; break;
-        case EditType::Drag:
-          if (cut[w]) lost[w] = 1;
-          else path[w] = dragStrand(path[w], static_cast<std::size_t>(std::max(0, edit.node)), edit.translation);
-          break;
-      }
-    }
-  }
+/// the grown master of every wisp a curl curve curls, a lone root (the master is its own guide)
+/// for every other wisp. applyEdits carries them through the edit list (EditResult::guides).
+StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner) {
   StrandSet guides;
-  for (std::size_t w = 0; w < wisps; ++w) {
-    if (!curled[w] || lost[w]) path[w].resize(1);
-    guides.add(path[w], grown.wisp[w], true, grown.stop[w]);
+  for (std::size_t w = 0; w < grown.strandCount(); ++w) {
+    const bool curled = w < curlOwner.size() && curlOwner[w] >= 0;
+    std::vector<Eigen::Vector3d> path(grown.begin(w), grown.begin(w) + (curled ? grown.size(w) : 1));
+    guides.add(path, grown.wisp[w], true, grown.stop[w]);
   }
   return guides;
 }
@@ -119,6 +93,15 @@ const char* stageName(Stage stage) {
     case Stage::Count: break;
   }
   return "unknown";
+}
+
+EditContext PipelineResult::editContext() const {
+  EditContext context;
+  context.samples = samples.get();
+  context.regions = regions.get();
+  context.grow = grow;
+  if (head) context.upTarget = head->scalpCentroid();
+  return context;
 }
 
 StrandSet PipelineResult::allStrands() const {
@@ -340,7 +323,7 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   memberOptions.seed = doc.seed;
   if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
     timed(Stage::Members, [&] {
-      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, {});
+      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner);
       c.baseMembers = std::make_shared<const StrandSet>(
           buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides));
     });
@@ -370,11 +353,12 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
       context.field = doc.field;
       context.sigma = doc.field.sigma;
       context.upTarget = c.head->scalpCentroid();
+      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner);
+      context.guides = &guides;
       EditResult edited = applyEdits(*c.masters, doc.edits, context);
       auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
-      const StrandSet guides = curlGuides(*c.grownMasters, *c.curlOwner, doc.edits);
       const StrandSet rebuilt =
-          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &guides);
+          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &edited.guides);
       c.members = std::make_shared<const StrandSet>(
           spliceMembers(*c.baseMembers, rebuilt, edited.touched, masters->strandCount()));
       c.editedMasters = std::move(masters);
@@ -383,12 +367,30 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
     });
     c.edits = doc.edits;
   }
+  r.grow.step = doc.growth.step;
+  r.grow.stop = doc.growth.stop;
+  r.grow.maxNodes = doc.growth.maxNodes;
+  r.grow.sampling = doc.field.sampling;
   r.masters = c.editedMasters;
   r.editReports = c.editReports;
   r.edited = c.edited;
   r.members = c.members;
   if (auto ok = checkFinite(r); !ok) return Unexpected{ok.error()};
   return r;
+}
+
+Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,
+                                          const std::filesystem::path& baseDir) {
+  HairstyleDocument out = document;
+  out.wisps.count = count;
+  if (count == document.wisps.count) return out;
+  bool unpinned = false;
+  for (const WispEdit& edit : document.edits) unpinned = unpinned || (edit.roots.empty() && !edit.wisps.empty());
+  if (!unpinned) return out;
+  auto as = pipeline.run(document, baseDir);
+  if (!as) return Unexpected{as.error()};
+  out.edits = withRoots(document.edits, *as->masters);
+  return out;
 }
 
 }  // namespace hf

@@ -59,8 +59,13 @@ struct PipelineResult {
   /// pipeline's own cache or no cache folder was set).
   SamplesCacheOutcome samplesCache = SamplesCacheOutcome::Off;
 
+  /// The growth options of the document's `growth` and `field.sampling` (l, s, node limit).
+  GrowOptions grow;
   /// \brief Masters followed by members, as the exports write them.
   StrandSet allStrands() const;
+  /// \brief What an edit appended to this result's document sees (samples, regions, `grow`,
+  /// the scalp centroid), for previewDrag; the field settings keep their defaults.
+  EditContext editContext() const;
 };
 
 // === Pipeline
@@ -100,5 +105,13 @@ class Pipeline {
   PipelineOptions options_;
   std::shared_ptr<Cache> cache_;
 };
+
+/// \brief `document` with `wisps.count` = `count`, its edits kept on their hair: an edit
+/// without roots (a document from before issue 9) first gets the roots of the wisps it names,
+/// from a run of `document` as it is (with `pipeline`, so the run at `count` reuses its head,
+/// field and samples). Used by `--wisps` and Python's `wisps=`.
+/// \returns the first run's error when `document` itself does not run.
+Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,
+                                          const std::filesystem::path& baseDir);
 
 }  // namespace hf

@@ -25,7 +25,8 @@ Expected<void> checkPoints(const std::vector<Eigen::Vector3d>& points, const std
     return bad(key, "at most " + std::to_string(kMaxPoints) + " points, got " + std::to_string(points.size()));
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!(points[i].cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+    // allFinite first: Eigen's maxCoeff skips a NaN coefficient.
+    if (!points[i].allFinite() || !(points[i].cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
       return bad(key + "[" + std::to_string(i) + "]", "coordinates must be in [-" + show(kMaxCoordinate) + ", " +
                                                           show(kMaxCoordinate) + "] m");
     }
@@ -159,8 +160,16 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     for (std::size_t w = 0; w < edit.wisps.size(); ++w) {
       if (edit.wisps[w] < 0) return bad(key + ".wisps[" + std::to_string(w) + "]", "must not be negative");
     }
+    if (!edit.roots.empty()) {
+      if (auto ok = checkPoints(edit.roots, key + ".roots"); !ok) return ok;
+      if (edit.roots.size() != edit.wisps.size()) {
+        return bad(key + ".roots", "needs one root per wisp (" + std::to_string(edit.wisps.size()) + " wisps, " +
+                                       std::to_string(edit.roots.size()) + " roots)");
+      }
+    }
     if (edit.type == EditType::Drag) {
       if (edit.node < 0) return bad(key + ".node", "must not be negative");
+      if (!(edit.grab <= 1.0)) return bad(key + ".grab", "must be a fraction in [0, 1], got " + show(edit.grab));
       if (!(edit.translation.norm() <= kMaxDragLength)) {
         return bad(key + ".translation", "must be at most " + show(kMaxDragLength) + " m long, got " +
                                              show(edit.translation.norm()) + " m");

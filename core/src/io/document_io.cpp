@@ -506,7 +506,7 @@ bool readCurve(Reader& reader, const Json& value, const std::string& path, HairC
 }
 
 bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEdit& edit) {
-  if (!reader.object(value, path, {"type", "wisps", "enabled", "stroke", "node", "translation", "curves"})) {
+  if (!reader.object(value, path, {"type", "wisps", "roots", "enabled", "stroke", "node", "grab", "translation", "curves"})) {
     return false;
   }
   const Json* type = member(value, "type");
@@ -533,6 +533,14 @@ bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEd
     if (!reader.integer((*wisps)[i], indexPath(childPath(path, "wisps"), i), 0, 100000, w)) return false;
     edit.wisps.push_back(static_cast<std::int32_t>(w));
   }
+  if (const Json* roots = member(value, "roots")) {
+    // Where the chosen hair is (issue 9): one scalp root per wisp, in the order of "wisps".
+    if (!reader.vectors<3>(*roots, childPath(path, "roots"), 0, edit.roots)) return false;
+    if (edit.roots.size() != edit.wisps.size()) {
+      return reader.fail(childPath(path, "roots"), "needs one [x, y, z] root per wisp (" + std::to_string(edit.wisps.size()) +
+                                                       " wisps, " + std::to_string(edit.roots.size()) + " roots)");
+    }
+  }
   if (const Json* enabled = member(value, "enabled")) {
     if (!enabled->is_boolean()) return reader.fail(childPath(path, "enabled"), "expected true or false");
     edit.enabled = enabled->get<bool>();
@@ -547,21 +555,26 @@ bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEd
   }
   if (edit.type == EditType::Drag) {
     const Json* node = member(value, "node");
+    const Json* grab = member(value, "grab");
     const Json* translation = member(value, "translation");
-    if (node == nullptr || translation == nullptr) {
+    if ((node == nullptr && grab == nullptr) || translation == nullptr) {
       return reader.fail(path, "a drag edit needs \"node\" and \"translation\"");
     }
-    std::int64_t k = 0;
-    if (!reader.integer(*node, childPath(path, "node"), 0, 100000, k)) return false;
-    edit.node = static_cast<std::int32_t>(k);
+    if (node != nullptr) {
+      std::int64_t k = 0;
+      if (!reader.integer(*node, childPath(path, "node"), 0, 100000, k)) return false;
+      edit.node = static_cast<std::int32_t>(k);
+    }
+    if (grab != nullptr && !reader.number(*grab, childPath(path, "grab"), kUnitClosed, edit.grab)) return false;
     if (!reader.vector<3>(*translation, childPath(path, "translation"), edit.translation)) return false;
     if (!(edit.translation.norm() <= kMaxDragLength)) {
       return reader.fail(childPath(path, "translation"),
                          "must be at most " + shortNumber(kMaxDragLength) + " m long, got " +
                              shortNumber(edit.translation.norm()) + " m");
     }
-  } else if (member(value, "node") != nullptr || member(value, "translation") != nullptr) {
-    return reader.fail(path, "only a drag edit takes \"node\" and \"translation\"");
+  } else if (member(value, "node") != nullptr || member(value, "translation") != nullptr ||
+             member(value, "grab") != nullptr) {
+    return reader.fail(path, "only a drag edit takes \"node\", \"grab\" and \"translation\"");
   }
   if (const Json* curves = member(value, "curves")) {
     if (edit.type != EditType::Regenerate) return reader.fail(childPath(path, "curves"), what + " takes no curves");
@@ -748,10 +761,12 @@ Json documentJson(const HairstyleDocument& document) {
     Json e = Json::object();
     e["type"] = editTypeName(edit.type);
     e["wisps"] = edit.wisps;
+    if (!edit.roots.empty()) e["roots"] = vectorsJson(edit.roots);
     e["enabled"] = edit.enabled;
     if (edit.type == EditType::Cut || edit.type == EditType::Curl) e["stroke"] = strokeJson(edit.stroke);
     if (edit.type == EditType::Drag) {
       e["node"] = edit.node;
+      if (edit.grab >= 0.0) e["grab"] = edit.grab;
       e["translation"] = vectorJson(edit.translation);
     }
     if (edit.type == EditType::Regenerate) {

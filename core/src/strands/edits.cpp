@@ -2,8 +2,11 @@
 #include "hf/strands/edits.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <unordered_map>
 
 #include "hf/constraints/constraint_set.h"
 #include "hf/field/vector_field.h"
@@ -23,7 +26,275 @@ void keepOutside(std::vector<Eigen::Vector3d>& strand, const EditContext& contex
 
 std::string editName(std::size_t index) { return "edits[" + std::to_string(index) + "]"; }
 
+/// `path` read at fractional node indices (linear between nodes, clamped to its ends).
+std::vector<Eigen::Vector3d> sampleAt(const std::vector<Eigen::Vector3d>& path, const std::vector<double>& at) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(at.size());
+  const double last = static_cast<double>(path.size() - 1);
+  for (const double u : at) {
+    const double c = std::clamp(u, 0.0, last);
+    const auto j = std::min(static_cast<std::size_t>(c), path.size() - 1);
+    const double f = c - static_cast<double>(j);
+    out.push_back(j + 1 < path.size() ? Eigen::Vector3d((1.0 - f) * path[j] + f * path[j + 1]) : path[j]);
+  }
+  return out;
+}
+
+std::string centimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f cm", 100.0 * metres);
+  return text;
+}
+
+std::string pointText(const Eigen::Vector3d& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "[%.4g, %.4g, %.4g]", p.x(), p.y(), p.z());
+  return text;
+}
+
+/// Finds the wisp whose region holds a stored root: the nearest region centre, through buckets
+/// of the largest accepted reach, so a root costs the centres near it, not all of them.
+class RootResolver {
+ public:
+  RootResolver(const WispRegions& regions, const HeadModel& head) : regions_(regions), head_(head) {
+    const std::size_t count = regions.centres.size();
+    radius_.assign(count, 0.0);
+    for (std::size_t i = 0; i < regions.samples.size() && i < regions.sampleRegion.size(); ++i) {
+      const auto w = regions.sampleRegion[i];
+      if (w < 0 || static_cast<std::size_t>(w) >= count) continue;
+      const auto k = static_cast<std::size_t>(w);
+      radius_[k] = std::max(radius_[k], (regions.samples[i] - regions.centres[k]).norm());
+    }
+    for (std::size_t w = 0; w < count && w + 1 < regions.memberOffsets.size(); ++w) {
+      for (std::uint32_t m = regions.memberOffsets[w]; m < regions.memberOffsets[w + 1]; ++m) {
+        radius_[w] = std::max(radius_[w], (regions.memberRoots[m] - regions.centres[w]).norm());
+      }
+    }
+    // A region with neither samples nor members: the radius of an equal share of the scalp.
+    const double share = std::sqrt(head.scalpArea() / (3.14159265358979 * static_cast<double>(std::max<std::size_t>(1, count))));
+    for (double& r : radius_) {
+      if (!(r > 0.0)) r = share;
+    }
+    const double largest = radius_.empty() ? share : *std::max_element(radius_.begin(), radius_.end());
+    cell_ = std::max(1e-6, kRootReach * largest);
+    for (std::size_t w = 0; w < count; ++w) buckets_[key(bucket(regions.centres[w]))].push_back(static_cast<std::int32_t>(w));
+  }
+
+  /// The wisp of `root`, or an empty string and -1 with `why` set.
+  std::int32_t resolve(const Eigen::Vector3d& root, std::size_t index, std::string& why) const {
+    const std::string name = "root " + std::to_string(index) + " " + pointText(root);
+    const double off = head_.closestScalpPoint(root).distance;
+    if (!(off <= kMaxRootOffScalp)) {
+      why = name + " is " + centimetres(off) + " off the scalp (another head?)";
+      return -1;
+    }
+    const Eigen::Vector3i b = bucket(root);
+    std::int32_t best = -1;
+    double bestDistance = 0.0;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = buckets_.find(key(b + Eigen::Vector3i(dx, dy, dz)));
+          if (it == buckets_.end()) continue;
+          for (const std::int32_t w : it->second) {
+            const double d = (regions_.centres[static_cast<std::size_t>(w)] - root).norm();
+            if (best < 0 || d < bestDistance || (d == bestDistance && w < best)) {
+              best = w;
+              bestDistance = d;
+            }
+          }
+        }
+      }
+    }
+    if (best < 0 || !(bestDistance <= kRootReach * radius_[static_cast<std::size_t>(best)])) {
+      why = name + " is " + (best < 0 ? "over " + centimetres(cell_) : centimetres(bestDistance)) +
+            " from the nearest wisp root, outside every wisp's region (the regions changed too much)";
+      return -1;
+    }
+    return best;
+  }
+
+ private:
+  Eigen::Vector3i bucket(const Eigen::Vector3d& p) const {
+    // Clamped: a stored root is within the document's coordinate limit, a centre on the scalp.
+    const Eigen::Vector3d q = (p / cell_).array().floor().cwiseMax(-1e9).cwiseMin(1e9);
+    return q.cast<int>();
+  }
+  static std::int64_t key(const Eigen::Vector3i& b) {
+    return (static_cast<std::int64_t>(b.x()) * 73856093) ^ (static_cast<std::int64_t>(b.y()) * 19349663) ^
+           (static_cast<std::int64_t>(b.z()) * 83492791);
+  }
+
+  const WispRegions& regions_;
+  const HeadModel& head_;
+  std::vector<double> radius_;
+  double cell_ = 1.0;
+  std::unordered_map<std::int64_t, std::vector<std::int32_t>> buckets_;
+};
+
+ResolvedWisps resolveWith(const WispEdit& edit, const RootResolver* resolver) {
+  ResolvedWisps out;
+  if (edit.roots.empty() || resolver == nullptr) {
+    out.wisps = edit.wisps;
+    std::sort(out.wisps.begin(), out.wisps.end());
+    out.wisps.erase(std::unique(out.wisps.begin(), out.wisps.end()), out.wisps.end());
+    return out;
+  }
+  for (std::size_t i = 0; i < edit.roots.size(); ++i) {
+    const std::int32_t w = resolver->resolve(edit.roots[i], i, out.stale);
+    if (w < 0) {
+      out.wisps.clear();
+      return out;
+    }
+    out.wisps.push_back(w);
+  }
+  std::sort(out.wisps.begin(), out.wisps.end());
+  out.wisps.erase(std::unique(out.wisps.begin(), out.wisps.end()), out.wisps.end());
+  return out;
+}
+
+/// The index of wisp `w`'s master in `masters` (one per wisp in wisp order, as the pipeline
+/// makes them), or the strand count when it has none.
+std::size_t masterOf(const StrandSet& masters, std::int32_t w) {
+  const auto i = static_cast<std::size_t>(w);
+  if (w >= 0 && i < masters.strandCount() && masters.wisp[i] == w) return i;
+  const auto it = std::find(masters.wisp.begin(), masters.wisp.end(), w);
+  return static_cast<std::size_t>(it - masters.wisp.begin());
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector3d> wispRoots(const StrandSet& masters, const std::vector<std::int32_t>& wisps) {
+  std::vector<Eigen::Vector3d> roots;
+  for (const std::int32_t w : wisps) {
+    const std::size_t i = masterOf(masters, w);
+    if (i < masters.strandCount() && masters.size(i) > 0) roots.push_back(masters.begin(i)[0]);
+  }
+  return roots;
+}
+
+ResolvedWisps resolveEditWisps(const WispEdit& edit, const WispRegions& regions, const HeadModel& head) {
+  if (edit.roots.empty()) return resolveWith(edit, nullptr);
+  const RootResolver resolver(regions, head);
+  return resolveWith(edit, &resolver);
+}
+
+std::size_t dragNode(const WispEdit& drag, std::size_t nodes) {
+  if (nodes == 0) return 0;
+  const std::size_t last = nodes - 1;
+  if (drag.grab >= 0.0) {
+    const double at = std::min(1.0, drag.grab) * static_cast<double>(last);
+    return std::min(last, static_cast<std::size_t>(std::lround(at)));
+  }
+  return std::min(last, static_cast<std::size_t>(std::max(0, drag.node)));
+}
+
+std::vector<Eigen::Vector3d> dragMaster(const std::vector<Eigen::Vector3d>& strand, const WispEdit& drag,
+                                        const EditContext& context, std::vector<double>* source) {
+  std::vector<Eigen::Vector3d> out = dragStrand(strand, dragNode(drag, strand.size()), drag.translation);
+  if (context.samples != nullptr) keepOutside(out, context);
+  if (source != nullptr) {
+    source->resize(out.size());
+    for (std::size_t k = 0; k < out.size(); ++k) (*source)[k] = static_cast<double>(k);
+  }
+  if (out.size() < 2) return out;
+  const double l = context.grow.step;
+  if (out.size() < 2 || !(l > 0.0)) return out;
+  // §2.2.3 moves nodes by index, so a large drag near the root (or just before the end) stretches
+  // segments, and so can the push out of the head: a strand of equi-long segments (§1.3) is then
+  // resampled along its length and pushed out again, at most kRounds times.
+  constexpr int kRounds = 3;
+  const std::size_t most = std::max(out.size(), static_cast<std::size_t>(std::max(1, context.grow.maxNodes)));
+  std::vector<double> at(out.size());
+  for (std::size_t k = 0; k < at.size(); ++k) at[k] = static_cast<double>(k);
+  for (int round = 0; round < kRounds; ++round) {
+    bool stretched = false;
+    const std::size_t n = out.size();
+    std::vector<double> along(n, 0.0);
+    for (std::size_t k = 1; k < n; ++k) {
+      const double segment = (out[k] - out[k - 1]).norm();
+      along[k] = along[k - 1] + segment;
+      const double before = round == 0 ? (strand[k] - strand[k - 1]).norm() : l;
+      stretched = stretched || (segment > kDragResampleStretch * l && segment > before + 1e-12);
+    }
+    if (!stretched) break;
+    const double length = along.back();
+    const double wanted = std::ceil(length / l) + 1.0;
+    const std::size_t count =
+        std::clamp(wanted < static_cast<double>(most) ? static_cast<std::size_t>(wanted) : most, n, most);
+    std::vector<double> u(count);
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      const double s = length * static_cast<double>(j) / static_cast<double>(count - 1);
+      while (k + 2 < n && along[k + 1] < s) ++k;
+      const double span = along[k + 1] - along[k];
+      u[j] = static_cast<double>(k) + (span > 0.0 ? std::clamp((s - along[k]) / span, 0.0, 1.0) : 0.0);
+    }
+    u.back() = static_cast<double>(n - 1);
+    const Eigen::Vector3d root = out.front();
+    out = sampleAt(out, u);
+    out.front() = root;
+    if (context.samples != nullptr) keepOutside(out, context);
+    // Each node's index on the undragged strand, through this round's resampling.
+    std::vector<double> composed(count);
+    for (std::size_t j = 0; j < count; ++j) {
+      const double c = std::clamp(u[j], 0.0, static_cast<double>(n - 1));
+      const auto i0 = std::min(static_cast<std::size_t>(c), n - 1);
+      const double f = c - static_cast<double>(i0);
+      composed[j] = i0 + 1 < n ? (1.0 - f) * at[i0] + f * at[i0 + 1] : at[i0];
+    }
+    at = std::move(composed);
+  }
+  if (source != nullptr) *source = std::move(at);
+  return out;
+}
+
+WispEdit makeDragEdit(const StrandSet& masters, std::vector<std::int32_t> wisps, std::int32_t grabbed,
+                      std::size_t node, const Eigen::Vector3d& translation) {
+  WispEdit edit;
+  edit.type = EditType::Drag;
+  std::sort(wisps.begin(), wisps.end());
+  wisps.erase(std::unique(wisps.begin(), wisps.end()), wisps.end());
+  if (const std::size_t master = masterOf(masters, grabbed); master < masters.strandCount()) {
+    const auto at = std::lower_bound(wisps.begin(), wisps.end(), grabbed);
+    if (at == wisps.end() || *at != grabbed) wisps.insert(at, grabbed);
+    const std::size_t n = masters.size(master);
+    edit.grab = n > 1 ? std::min(1.0, static_cast<double>(node) / static_cast<double>(n - 1)) : 1.0;
+  }
+  edit.wisps = std::move(wisps);
+  edit.roots = wispRoots(masters, edit.wisps);
+  edit.node = static_cast<std::int32_t>(node);
+  edit.translation = translation;
+  return edit;
+}
+
+std::vector<WispEdit> withRoots(std::vector<WispEdit> edits, const StrandSet& masters) {
+  for (WispEdit& edit : edits) {
+    if (!edit.roots.empty() || edit.wisps.empty()) continue;
+    auto roots = wispRoots(masters, edit.wisps);
+    if (roots.size() == edit.wisps.size()) edit.roots = std::move(roots);
+  }
+  return edits;
+}
+
+StrandSet previewDrag(const StrandSet& masters, const WispEdit& drag, const EditContext& context) {
+  StrandSet out;
+  ResolvedWisps chosen;
+  if (context.regions != nullptr && context.samples != nullptr) {
+    chosen = resolveEditWisps(drag, *context.regions, context.samples->head());
+  } else {
+    chosen = resolveWith(drag, nullptr);
+  }
+  if (!chosen.stale.empty()) return out;
+  for (const std::int32_t w : chosen.wisps) {
+    const std::size_t i = masterOf(masters, w);
+    if (i >= masters.strandCount()) continue;
+    auto moved = dragMaster(strandPoints(masters, i), drag, context);
+    moved.front() = masters.begin(i)[0];
+    out.add(moved, w, true, masters.stop[i]);
+  }
+  return out;
+}
 
 Expected<CutPlane> cutPlaneOf(const Stroke& stroke) {
   if (stroke.points.size() < 2) return makeError(ErrorCode::BadStroke, "a cut stroke needs two samples");
@@ -82,19 +353,42 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
   EditResult result;
   const std::size_t wisps = masters.strandCount();
   std::vector<std::vector<Eigen::Vector3d>> strands(wisps);
+  // Per wisp the path its members take their frames from, node for node with its master
+  // (members of a dragged wisp keep their place in the undragged frames and move with their
+  // master, instead of turning with the drag's bend); empty: the master itself.
+  std::vector<std::vector<Eigen::Vector3d>> guides(wisps);
   std::vector<StopReason> stops = masters.stop;
-  for (std::size_t w = 0; w < wisps; ++w) strands[w] = strandPoints(masters, w);
+  for (std::size_t w = 0; w < wisps; ++w) {
+    strands[w] = strandPoints(masters, w);
+    if (context.guides != nullptr && w < context.guides->strandCount() && context.guides->size(w) >= strands[w].size() &&
+        context.guides->size(w) > 1) {
+      guides[w] = strandPoints(*context.guides, w);
+    }
+  }
   result.touched.assign(wisps, false);
   result.reports.resize(edits.size());
+  std::optional<RootResolver> resolver;  // built for the first edit with roots
 
   for (std::size_t e = 0; e < edits.size(); ++e) {
-    const WispEdit& edit = edits[e];
     EditReport& report = result.reports[e];
     auto refuse = [&](const std::string& why) { report.message = editName(e) + ": " + why; };
-    if (!edit.enabled) {
+    if (!edits[e].enabled) {
       report.message = editName(e) + ": disabled";
       continue;
     }
+    // An edit with roots applies to the wisps at its roots now (issue 9, item 6).
+    if (!edits[e].roots.empty() && !resolver && context.regions != nullptr && context.samples != nullptr) {
+      resolver.emplace(*context.regions, context.samples->head());
+    }
+    ResolvedWisps chosen = resolveWith(edits[e], resolver ? &*resolver : nullptr);
+    if (!chosen.stale.empty()) {
+      report.stale = true;
+      refuse("stale: " + chosen.stale + "; not applied");
+      continue;
+    }
+    WispEdit resolved = edits[e];
+    resolved.wisps = std::move(chosen.wisps);
+    const WispEdit& edit = resolved;
     if (edit.wisps.empty()) {
       refuse("selects no wisp");
       continue;
@@ -162,11 +456,16 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
         break;
       }
       case EditType::Drag: {
+        // The same function as previewDrag, on the same masters: the result is the preview.
         for (const auto w : edit.wisps) {
-          auto dragged = dragStrand(strands[static_cast<std::size_t>(w)], static_cast<std::size_t>(edit.node),
-                                    edit.translation);
-          keepOutside(dragged, context);
-          changed.emplace_back(static_cast<std::size_t>(w), std::move(dragged));
+          const auto wi = static_cast<std::size_t>(w);
+          std::vector<double> source;
+          auto dragged = dragMaster(strands[wi], edit, context, &source);
+          // The frame guide moves along: the path before the drag, resampled where the master was.
+          auto& guide = guides[wi];
+          if (guide.empty()) guide = strands[wi];
+          guide = sampleAt(guide, source);
+          changed.emplace_back(wi, std::move(dragged));
         }
         break;
       }
@@ -212,12 +511,21 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
     for (auto& [w, points] : changed) {
       points.front() = strands[w].front();  // roots never move
       if (edit.type == EditType::Cut) stops[w] = StopReason::Cut;
+      // A curl keeps the path before it as the guide (members coil with the master, in the
+      // frames of its axis); a regrown master is a new path, its own guide.
+      if (edit.type == EditType::Curl && guides[w].empty()) guides[w] = strands[w];
+      if (edit.type == EditType::Regenerate) guides[w].clear();
       strands[w] = std::move(points);
       result.touched[w] = true;
     }
     report.applied = true;
   }
-  for (std::size_t w = 0; w < wisps; ++w) result.masters.add(strands[w], masters.wisp[w], true, stops[w]);
+  for (std::size_t w = 0; w < wisps; ++w) {
+    result.masters.add(strands[w], masters.wisp[w], true, stops[w]);
+    const bool guided = guides[w].size() >= strands[w].size() && guides[w].size() > 1;
+    result.guides.add(guided ? guides[w] : std::vector<Eigen::Vector3d>{strands[w].front()}, masters.wisp[w], true,
+                      stops[w]);
+  }
   return result;
 }
 

@@ -241,6 +241,57 @@ TEST(DocumentIo, EditsRoundTripAndBadEditsNameTheirKey) {
                       "edits[0].wisps[0]: must be in [0, 100000], got -1");
 }
 
+TEST(DocumentIo, EditRootsAndGrabRoundTripAndBadOnesNameTheirKey) {
+  const auto doc = parseDocument(withVersion(
+      R"("edits": [{"type": "drag", "wisps": [3, 4], "roots": [[0.01, 0.2, -0.05], [0.02, 0.21, -0.04]],
+                    "node": 5, "grab": 0.25, "translation": [0.01, 0, 0]},
+                   {"type": "cut", "wisps": [1], "stroke": {"points": [[10, 10], [200, 20]]}}])"));
+  ASSERT_TRUE(doc.has_value()) << doc.error().message;
+  const std::vector<Eigen::Vector3d> roots{{0.01, 0.2, -0.05}, {0.02, 0.21, -0.04}};
+  EXPECT_EQ(doc->edits[0].roots, roots);
+  EXPECT_EQ(doc->edits[0].grab, 0.25);
+  EXPECT_TRUE(doc->edits[1].roots.empty());  // an old edit: indices alone
+  EXPECT_LT(doc->edits[1].grab, 0.0);
+  const std::string text = formatDocument(*doc);
+  EXPECT_NE(text.find("\"roots\":[[0.01,0.2,-0.05],[0.02,0.21,-0.04]]"), std::string::npos) << text;
+  const auto again = parseDocument(text);
+  ASSERT_TRUE(again.has_value()) << again.error().message;
+  EXPECT_EQ(again->edits, doc->edits);
+  // A drag with a fraction and no node index reads.
+  EXPECT_TRUE(parseDocument(withVersion(R"("edits": [{"type": "drag", "wisps": [1], "grab": 1, "translation": [0, 0, 0]}])"))
+                  .has_value());
+
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1, 2], "roots": [[0, 0.2, 0]],
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "edits[0].roots: needs one [x, y, z] root per wisp (2 wisps, 1 roots)");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1], "roots": [[0, 0.2]],
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "edits[0].roots[0]: expected [x, y, z], got an array of 2");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1], "roots": [[0, 1e999, 0]],
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "document: JSON parse error: number overflow parsing '1e999'");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1], "roots": [[0, 5000, 0]],
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "edits[0].roots[0][1]: must be in [-1000, 1000], got 5000");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1], "roots": {"x": 1},
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "edits[0].roots: expected an array, got object");
+  expectDocumentError(withVersion(R"("edits": [{"type": "drag", "wisps": [1], "grab": 2, "translation": [0, 0, 0]}])"),
+                      "edits[0].grab: must be in [0, 1], got 2");
+  expectDocumentError(withVersion(R"("edits": [{"type": "cut", "wisps": [1], "grab": 0.5,
+                                                "stroke": {"points": [[10, 10], [200, 20]]}}])"),
+                      "edits[0]: only a drag edit takes \"node\", \"grab\" and \"translation\"");
+  // A NaN root built in code is refused by validation, naming it.
+  HairstyleDocument bad;
+  WispEdit edit;
+  edit.wisps = {0};
+  edit.roots = {Eigen::Vector3d(0.0, std::nan(""), 0.0)};
+  bad.edits = {edit};
+  const auto valid = validateDocument(bad);
+  ASSERT_FALSE(valid.has_value());
+  EXPECT_EQ(valid.error().message, "edits[0].roots[0]: coordinates must be in [-1000, 1000] m");
+}
+
 // === Errors name the key path
 
 TEST(DocumentIo, UnknownKeyIsAnError) {

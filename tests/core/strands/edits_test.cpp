@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -418,6 +419,323 @@ TEST(Edits, HangVeryWideCurlStrokeIsRefusedNotResampled) {
   EXPECT_NE(result.reports[0].message.find("a curve may be at most 100 m"), std::string::npos) << result.reports[0].message;
   EXPECT_EQ(std::vector<Eigen::Vector3d>(result.masters.begin(0), result.masters.begin(0) + result.masters.size(0)),
             straightDown(40));
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+// === Drags of many wisps (issue 9, item 5) and edits that keep their hair (item 6)
+
+/// Shortest segment whose direction counts for a turn, metres (a tenth of the default l): a
+/// member pushed out of the head crumples into sub-millimetre zig-zags there, dragged or not.
+constexpr double kVisibleSegment = 0.0005;
+
+/// The longest segment and the sharpest turn (radians, between successive segments at least
+/// kVisibleSegment long) of a strand.
+struct Smoothness {
+  double longest = 0.0;
+  double sharpest = 0.0;
+};
+
+Smoothness smoothnessOf(const Eigen::Vector3d* p, std::size_t n) {
+  Smoothness s;
+  for (std::size_t k = 1; k < n; ++k) {
+    s.longest = std::max(s.longest, (p[k] - p[k - 1]).norm());
+    if (k + 1 < n) {
+      const Eigen::Vector3d a = p[k] - p[k - 1], b = p[k + 1] - p[k];
+      if (a.norm() > kVisibleSegment && b.norm() > kVisibleSegment) {
+        s.sharpest = std::max(s.sharpest, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)));
+      }
+    }
+  }
+  return s;
+}
+
+Smoothness smoothnessOf(const StrandSet& set, std::size_t s) { return smoothnessOf(set.begin(s), set.size(s)); }
+
+std::vector<Eigen::Vector3d> pointsOf(const StrandSet& set, std::size_t s) {
+  return {set.begin(s), set.begin(s) + set.size(s)};
+}
+
+/// The `count` wisps whose roots are nearest wisp `w`'s root, as a lasso around it selects.
+std::vector<std::int32_t> wispsAround(const StrandSet& masters, std::size_t w, std::size_t count) {
+  std::vector<std::pair<double, std::int32_t>> byDistance;
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    byDistance.emplace_back((masters.begin(i)[0] - masters.begin(w)[0]).norm(), masters.wisp[i]);
+  }
+  std::sort(byDistance.begin(), byDistance.end());
+  std::vector<std::int32_t> wisps;
+  for (std::size_t i = 0; i < count && i < byDistance.size(); ++i) wisps.push_back(byDistance[i].second);
+  std::sort(wisps.begin(), wisps.end());
+  return wisps;
+}
+
+constexpr double kDegree = M_PI / 180.0;
+/// A member may turn this much more sharply than the sharpest of its dragged master (the
+/// preview) and its own undragged path. Measured: at most 53 degrees on the built-in head and 65
+/// on Fig. 12's curls, where members pushed out of the scalp bend more than their master; with
+/// frames from the dragged master (before issue 9) members folded back, 112 to 125 degrees over.
+constexpr double kMemberTurnTolerance = 70.0 * kDegree;
+/// Longest member segment, in l: the master's 2 l plus what the push out adds (measured 2.35 l).
+constexpr double kMemberSegmentSegments = 2.5;
+
+/// Drags `count` wisps around the longest master at `fraction` of its length by `v`, and checks
+/// the issue's properties: the result's masters are the preview's, and no master or member of a
+/// dragged wisp has a segment over 2 l or a turn sharper than the preview's (its master's) or
+/// its undragged self's plus kMemberTurnTolerance.
+void expectSmoothDrag(HairstyleDocument doc, std::size_t count, double fraction, const Eigen::Vector3d& v,
+                      const std::filesystem::path& baseDir) {
+  Pipeline pipeline;
+  const auto base = pipeline.run(doc, baseDir);
+  ASSERT_TRUE(base.has_value()) << base.error().message;
+  const StrandSet& masters = *base->masters;
+  std::size_t longest = 0;
+  for (std::size_t w = 0; w < masters.strandCount(); ++w) {
+    if (masters.size(w) > masters.size(longest)) longest = w;
+  }
+  const std::vector<std::int32_t> wisps = wispsAround(masters, longest, count);
+  const auto node = static_cast<std::size_t>(std::lround(fraction * static_cast<double>(masters.size(longest) - 1)));
+  const WispEdit drag = makeDragEdit(masters, wisps, masters.wisp[longest], node, v);
+  ASSERT_EQ(drag.wisps, wisps);
+  ASSERT_EQ(drag.roots.size(), wisps.size());
+  const StrandSet preview = previewDrag(masters, drag, base->editContext());
+  ASSERT_EQ(preview.strandCount(), wisps.size());
+
+  doc.edits.push_back(drag);
+  const auto r = pipeline.run(doc, baseDir);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_TRUE(r->editReports->back().applied) << r->editReports->back().message;
+  const double l = doc.growth.step;
+  double sharpestMaster = 0.0, longestSegment = 0.0, worstExcess = -M_PI;
+  for (std::size_t i = 0; i < preview.strandCount(); ++i) {
+    const auto w = static_cast<std::size_t>(preview.wisp[i]);
+    EXPECT_EQ(pointsOf(*r->masters, w), pointsOf(preview, i)) << "wisp " << w << ": the result is the preview";
+    const Smoothness master = smoothnessOf(*r->masters, w);
+    EXPECT_LE(master.longest, 2.0 * l) << "master of wisp " << w;
+    sharpestMaster = std::max(sharpestMaster, master.sharpest);
+    longestSegment = std::max(longestSegment, master.longest);
+    // The grabbed node moved by v, up to the push out of the head and the resampling.
+    const Eigen::Vector3d dropped = masters.begin(longest)[node] + v;
+    if (masters.wisp[longest] == preview.wisp[i] && base->samples->distance(dropped) > 0.01) {
+      double nearest = 1e9;
+      for (std::size_t k = 0; k < r->masters->size(w); ++k) {
+        nearest = std::min(nearest, (r->masters->begin(w)[k] - dropped).norm());
+      }
+      EXPECT_LT(nearest, 0.6 * l) << "the grabbed node is where it was dropped";
+    }
+  }
+  // Members of the dragged wisps: as smooth as their master and their undragged selves.
+  ASSERT_EQ(r->members->strandCount(), base->members->strandCount());
+  std::size_t checked = 0;
+  for (std::size_t s = 0; s < r->members->strandCount(); ++s) {
+    const std::int32_t w = r->members->wisp[s];
+    if (!std::binary_search(wisps.begin(), wisps.end(), w)) continue;
+    ++checked;
+    const Smoothness member = smoothnessOf(*r->members, s);
+    const Smoothness master = smoothnessOf(*r->masters, static_cast<std::size_t>(w));
+    const Smoothness undragged = smoothnessOf(*base->members, s);
+    EXPECT_LE(member.longest, std::max(kMemberSegmentSegments * l, undragged.longest)) << "member " << s << " of wisp " << w;
+    const double allowed = std::max(master.sharpest, undragged.sharpest) + kMemberTurnTolerance;
+    EXPECT_LE(member.sharpest, allowed) << "member " << s << " of wisp " << w;
+    longestSegment = std::max(longestSegment, member.longest);
+    worstExcess = std::max(worstExcess, member.sharpest - std::max(master.sharpest, undragged.sharpest));
+  }
+  EXPECT_GT(checked, 0U);
+  std::cout << "[ figures  ] " << wisps.size() << " wisps dragged " << v.norm() * 100 << " cm at " << fraction
+            << ": longest segment " << longestSegment / l << " l, sharpest master turn " << sharpestMaster / kDegree
+            << " deg, worst member turn over its bound " << worstExcess / kDegree << " deg\n";
+}
+
+TEST(Edits, DraggingFortyWispsAtOnceLeavesTheSmoothFanThePreviewShowed) {
+  const auto head = test::mannequinHeadModel();
+  const HairstyleDocument doc = test::documentWith(
+      {test::fallingCurve(*head, 0), test::fallingCurve(*head, 90), test::fallingCurve(*head, -90)}, 100, 10);
+  // Sideways and out, grabbed in the middle and near the tip; then a long pull near the root.
+  expectSmoothDrag(doc, 40, 0.5, Eigen::Vector3d(0.06, 0.0, -0.03), ".");
+  expectSmoothDrag(doc, 40, 0.9, Eigen::Vector3d(0.05, 0.03, -0.02), ".");
+  expectSmoothDrag(doc, 40, 0.15, Eigen::Vector3d(0.0, 0.04, -0.08), ".");
+}
+
+TEST(Edits, DraggingFortyCurledWispsAtOnceStaysSmooth) {
+  auto doc = readDocument(test::dataPath("styles/fig12_curly.json"));
+  ASSERT_TRUE(doc.has_value()) << doc.error().message;
+  doc->wisps.strands = 10;
+  doc->edits.clear();
+  expectSmoothDrag(*doc, 40, 0.5, Eigen::Vector3d(0.05, 0.0, -0.03), test::dataPath("styles"));
+}
+
+TEST(Edits, EveryMasterIsGrabbedAtTheSameFractionOfItsLength) {
+  WispEdit drag;
+  drag.type = EditType::Drag;
+  drag.node = 49;
+  EXPECT_EQ(dragNode(drag, 60), 49U);  // documents before the fraction: one index for all
+  EXPECT_EQ(dragNode(drag, 30), 29U);
+  drag.grab = 0.5;
+  EXPECT_EQ(dragNode(drag, 61), 30U);
+  EXPECT_EQ(dragNode(drag, 21), 10U);
+  drag.grab = 1.0;
+  EXPECT_EQ(dragNode(drag, 21), 20U);
+  StrandSet masters;
+  masters.add(straightDown(41), 0, true, StopReason::MaxNodes);
+  masters.add(straightDown(11), 1, true, StopReason::MaxNodes);
+  const WispEdit made = makeDragEdit(masters, {1}, 0, 30, Eigen::Vector3d(0.01, 0.0, 0.0));
+  EXPECT_EQ(made.wisps, (std::vector<std::int32_t>{0, 1}));  // the grabbed wisp is added
+  EXPECT_NEAR(made.grab, 0.75, kTol);
+  EXPECT_EQ(dragNode(made, 11), 8U);  // round(0.75 * 10)
+  ASSERT_EQ(made.roots.size(), 2U);
+  EXPECT_EQ(made.roots[0], masters.begin(0)[0]);
+  EXPECT_EQ(made.roots[1], masters.begin(1)[0]);
+}
+
+TEST(Edits, ALargeDragResamplesTheMasterToEquiLongSegments) {
+  EditContext context;
+  context.grow.step = 0.005;
+  WispEdit drag;
+  drag.type = EditType::Drag;
+  drag.grab = 0.1;
+  drag.translation = Eigen::Vector3d(0.0, 0.0, 0.1);  // 10 cm at node 4 of 40: 2.5 cm segments
+  std::vector<double> source;
+  const auto strand = straightDown(41);
+  const auto moved = dragMaster(strand, drag, context, &source);
+  ASSERT_EQ(source.size(), moved.size());
+  EXPECT_GT(moved.size(), strand.size());
+  EXPECT_LE(smoothnessOf(moved.data(), moved.size()).longest, context.grow.step + kTol);
+  EXPECT_EQ(moved.front(), strand.front());
+  EXPECT_NEAR((moved.back() - strand.back()).norm(), 0.0, kTol);  // the tip stays (§2.2.3)
+  EXPECT_EQ(source.front(), 0.0);
+  EXPECT_EQ(source.back(), 40.0);
+  // A small drag is the paper's formula itself, node for node.
+  drag.translation = Eigen::Vector3d(0.0, 0.0, 0.005);
+  EXPECT_EQ(dragMaster(strand, drag, context), dragStrand(strand, 4, drag.translation));
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+/// Distance from `p` to the nearest of `points`.
+double nearestOf(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points) {
+  double best = 1e30;
+  for (const auto& q : points) best = std::min(best, (p - q).norm());
+  return best;
+}
+
+/// Roots of the masters an edit changed.
+std::vector<Eigen::Vector3d> editedRoots(const PipelineResult& r) {
+  std::vector<Eigen::Vector3d> roots;
+  for (std::size_t w = 0; w < r.edited->size(); ++w) {
+    if ((*r.edited)[w]) roots.push_back(r.masters->begin(w)[0]);
+  }
+  return roots;
+}
+
+struct RootedEdit {
+  std::shared_ptr<const HeadModel> head = test::mannequinHeadModel();
+  HairstyleDocument doc = test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90),
+                                              test::fallingCurve(*head, -90)},
+                                             100, 4);
+  Pipeline pipeline;
+  PipelineResult base = pipeline.run(doc, ".").value();
+  WispEdit drag;  ///< ten wisps around the longest master, dragged 3 cm, with their roots
+
+  RootedEdit() {
+    std::size_t longest = 0;
+    for (std::size_t w = 0; w < base.masters->strandCount(); ++w) {
+      if (base.masters->size(w) > base.masters->size(longest)) longest = w;
+    }
+    drag = makeDragEdit(*base.masters, wispsAround(*base.masters, longest, 10), base.masters->wisp[longest],
+                        base.masters->size(longest) / 2, Eigen::Vector3d(0.03, 0.0, -0.01));
+  }
+
+  /// The radius of an equal share of the scalp among `count` regions.
+  double regionRadius(int count) const { return std::sqrt(head->scalpArea() / (M_PI * count)); }
+};
+
+TEST(Edits, AnEditWithRootsKeepsItsHairWhenTheWispCountChanges) {
+  RootedEdit style;
+  style.doc.edits = {style.drag};
+  auto r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  EXPECT_EQ(editedRoots(*r).size(), 10U);
+  for (const auto& root : editedRoots(*r)) EXPECT_LT(nearestOf(root, style.drag.roots), 1e-12);
+
+  // 100 -> 1000 wisps: the wisp at each stored root, so the same scalp area.
+  style.doc.wisps.count = 1000;
+  r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  EXPECT_FALSE(r->editReports->at(0).stale);
+  const auto hit = editedRoots(*r);
+  EXPECT_EQ(hit.size(), 10U);
+  for (const auto& root : hit) EXPECT_LT(nearestOf(root, style.drag.roots), kRootReach * style.regionRadius(1000));
+  for (const auto& root : style.drag.roots) EXPECT_LT(nearestOf(root, hit), kRootReach * style.regionRadius(1000));
+
+  // The same edit by index alone (a document before issue 9) hits other hair at 1000 wisps.
+  WispEdit byIndex = style.drag;
+  byIndex.roots.clear();
+  style.doc.edits = {byIndex};
+  r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value() && r->editReports->at(0).applied);
+  std::size_t far = 0;
+  for (const auto& root : editedRoots(*r)) far += nearestOf(root, style.drag.roots) > style.regionRadius(100) ? 1 : 0;
+  EXPECT_GE(far, 5U) << "indices name other hair once the regions change";
+}
+
+TEST(Edits, RootsThatNameNoHairMakeTheEditStale) {
+  RootedEdit style;
+  WispEdit moved = style.drag;
+  // The scalp moved away from the roots (another head): 5 cm outward from the scalp centroid.
+  for (auto& root : moved.roots) root += 0.05 * (root - style.head->scalpCentroid()).normalized();
+  style.doc.edits = {moved};
+  const auto r = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const EditReport& report = r->editReports->at(0);
+  EXPECT_FALSE(report.applied);
+  EXPECT_TRUE(report.stale);
+  EXPECT_EQ(report.message.rfind("edits[0]: stale: root 0 [", 0), 0U) << report.message;
+  EXPECT_NE(report.message.find("off the scalp (another head?); not applied"), std::string::npos) << report.message;
+  EXPECT_EQ(report.message.find('\n'), std::string::npos);
+  EXPECT_EQ(r->masters->points, style.base.masters->points);
+  EXPECT_EQ(r->members->points, style.base.members->points);
+  // Resolving it directly says the same.
+  const ResolvedWisps resolved = resolveEditWisps(moved, *r->regions, *r->head);
+  EXPECT_TRUE(resolved.wisps.empty());
+  EXPECT_EQ(resolved.stale.rfind("root 0 [", 0), 0U) << resolved.stale;
+}
+
+TEST(Edits, AnOldDocumentsIndicesWorkAsBefore) {
+  RootedEdit style;
+  WispEdit byIndex = style.drag;
+  byIndex.roots.clear();
+  style.doc.edits = {byIndex};
+  const auto old = style.pipeline.run(style.doc, ".");
+  style.doc.edits = {style.drag};
+  const auto rooted = style.pipeline.run(style.doc, ".");
+  ASSERT_TRUE(old && rooted);
+  EXPECT_TRUE(old->editReports->at(0).applied);
+  EXPECT_EQ(old->allStrands().points, rooted->allStrands().points);  // same wisps, same result
+  EXPECT_EQ(resolveEditWisps(byIndex, *old->regions, *old->head).wisps, byIndex.wisps);
+}
+
+TEST(Edits, WispCountOverridePinsTheRootsOfOldEdits) {
+  RootedEdit style;
+  WispEdit byIndex = style.drag;
+  byIndex.roots.clear();
+  style.doc.edits = {byIndex};
+  const auto pinned = withWispCount(style.pipeline, style.doc, 1000, ".");
+  ASSERT_TRUE(pinned.has_value()) << pinned.error().message;
+  EXPECT_EQ(pinned->wisps.count, 1000);
+  ASSERT_EQ(pinned->edits.size(), 1U);
+  EXPECT_EQ(pinned->edits[0].roots, style.drag.roots);  // the roots of the wisps it named at 100
+  const auto r = style.pipeline.run(*pinned, ".");
+  ASSERT_TRUE(r.has_value() && r->editReports->at(0).applied);
+  for (const auto& root : editedRoots(*r)) EXPECT_LT(nearestOf(root, style.drag.roots), kRootReach * style.regionRadius(1000));
 }
 
 }  // namespace

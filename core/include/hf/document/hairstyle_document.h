@@ -57,10 +57,21 @@ enum class EditType { Cut, Curl, Drag, Regenerate };
 struct WispEdit {
   EditType type = EditType::Cut;
   std::vector<std::int32_t> wisps;  ///< the selected wisps (scalp region indices)
+  /// Where the chosen hair is: the scalp root of each wisp of `wisps` (same order) when the edit
+  /// was made, head space. When set, replay re-resolves the edit to the current wisp whose region
+  /// holds each root, so it keeps its hair when the regions change (another `wisps.count`);
+  /// empty (documents before issue 9): `wisps` alone.
+  std::vector<Eigen::Vector3d> roots;
   bool enabled = true;              ///< disabled edits are kept but not applied
   /// Cut (§2.2.1): the roughly straight cutting stroke; curl (§2.2.2): the wavy stroke.
   Stroke stroke;
-  std::int32_t node = 0;  ///< drag (§2.2.3): index of the grabbed node on each master
+  /// Drag (§2.2.3): index of the grabbed node on the grabbed master; without `grab` (documents
+  /// before issue 9), the grabbed node of every master.
+  std::int32_t node = 0;
+  /// Drag: where every master is grabbed, as a fraction of its length in nodes: node
+  /// round(grab * n) of a master whose last node is n, so masters of any length bend alike.
+  /// Negative: not set (use `node`).
+  double grab = -1.0;
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< drag: v = p' - p, metres
   std::vector<HairCurve> curves;  ///< regenerate (§2.2.4): the new straight curves
   bool operator==(const WispEdit&) const = default;

@@ -45,6 +45,9 @@ std::vector<Eigen::Vector3d> dragStrand(const std::vector<Eigen::Vector3d>& stra
 /// \brief The outcome of one edit of the list.
 struct EditReport {
   bool applied = false;
+  /// The edit's roots (WispEdit::roots) no longer name hair of this hairstyle (the regions or
+  /// the head changed too much): it was not applied, and `message` says which root and why.
+  bool stale = false;
   std::string message;  ///< why it was not applied ("edits[2]: ..."), empty when applied
 };
 
@@ -53,6 +56,10 @@ struct EditResult {
   StrandSet masters;
   std::vector<bool> touched;  ///< per wisp: its master changed, so its members are rebuilt
   std::vector<EditReport> reports;  ///< one per document edit
+  /// Per wisp, the path whose frames its members take (buildMembers' `frameGuides`): the
+  /// master before curls and drags, node for node with it; a lone root where that is the
+  /// master itself.
+  StrandSet guides;
 };
 
 /// \brief What re-generation needs: the head samples and the growth options of the document.
@@ -63,12 +70,76 @@ struct EditContext {
   FieldSpec field;
   double sigma = 0.985;
   Eigen::Vector3d upTarget = Eigen::Vector3d::Zero();  ///< the scalp centroid, for curling
+  /// Per wisp, the frame guide of its unedited master (the path before curl curves curled it,
+  /// or a lone root: the master itself); null: every master is its own guide.
+  const StrandSet* guides = nullptr;
 };
 
-/// \brief Replays `edits` in order on `masters` (one per wisp). An edit that cannot apply (no
-/// wisp selected, a wisp that does not exist, a cut stroke that crosses no selected master, a
-/// curl stroke without waves, curves that do not make a field) changes nothing and says why in
-/// its report; disabled edits are skipped. After every edit, nodes are pushed out of the head and
+// === Which hair an edit chooses (issue 9, item 6)
+
+/// \brief The scalp roots of `wisps`' masters (the first node of each), in that order, for
+/// WispEdit::roots; a wisp that `masters` does not have is skipped.
+std::vector<Eigen::Vector3d> wispRoots(const StrandSet& masters, const std::vector<std::int32_t>& wisps);
+
+/// \brief Most distance (metres) of a stored root from the current scalp: farther, the head
+/// changed and the edit is stale.
+constexpr double kMaxRootOffScalp = 0.002;
+/// \brief A stored root resolves to the region whose centre is nearest, when it is within this
+/// many times that region's radius (its farthest scalp sample) of the centre; farther, stale.
+constexpr double kRootReach = 1.5;
+
+/// \brief The wisps an edit applies to now, or why it cannot say.
+struct ResolvedWisps {
+  std::vector<std::int32_t> wisps;  ///< sorted, without repeats
+  std::string stale;                ///< empty when resolved; else one line (which root, why)
+};
+
+/// \brief The current wisps of `edit`: with roots, the wisp whose region holds each root (its
+/// nearest centre, within kRootReach region radii, the root within kMaxRootOffScalp of the
+/// scalp); without roots, `edit.wisps` as they are.
+/// Complexity: linear in the regions' samples plus the roots times the centres near each.
+ResolvedWisps resolveEditWisps(const WispEdit& edit, const WispRegions& regions, const HeadModel& head);
+
+// === Drags as the edit list applies them (§2.2.3)
+
+/// \brief The node of a master with `nodes` nodes that `drag` grabs: round(grab * (nodes - 1))
+/// when the edit has a fraction, else its `node`; never past the last node.
+std::size_t dragNode(const WispEdit& drag, std::size_t nodes);
+
+/// \brief A segment of a dragged master longer than this many l (growth.step) and longer than
+/// it was has the master resampled (see dragMaster).
+constexpr double kDragResampleStretch = 1.5;
+
+/// \brief One master as a drag edit leaves it: dragStrand at its own grabbed node (dragNode),
+/// nodes pushed out of the head, and, where the drag stretched a segment past
+/// kDragResampleStretch l, resampled along its length to equal segments of at most l (at most
+/// max(n, grow.maxNodes) nodes) and pushed out again. `source`, when given, receives each
+/// node's fractional index on `strand` (k for node k when not resampled), to move its frame
+/// guide alike.
+std::vector<Eigen::Vector3d> dragMaster(const std::vector<Eigen::Vector3d>& strand, const WispEdit& drag,
+                                        const EditContext& context, std::vector<double>* source = nullptr);
+
+/// \brief The drag edit of grabbing node `node` of wisp `grabbed`'s master in `masters` and
+/// moving it by `translation`: applied to `wisps` plus the grabbed wisp, grabbed at that node's
+/// fraction of each master's length, with the wisps' roots (wispRoots).
+WispEdit makeDragEdit(const StrandSet& masters, std::vector<std::int32_t> wisps, std::int32_t grabbed,
+                      std::size_t node, const Eigen::Vector3d& translation);
+
+/// \brief `edits` with roots (wispRoots of `masters`, the hairstyle their indices name) for
+/// every edit that has none, so that they keep their hair when the regions change next. An edit
+/// naming a wisp that `masters` lacks keeps its indices alone.
+std::vector<WispEdit> withRoots(std::vector<WispEdit> edits, const StrandSet& masters);
+
+/// \brief What appending `drag` to the edit list makes of `masters` (the masters after the
+/// earlier edits): the masters of the wisps it resolves to, in wisp order, exactly as
+/// applyEdits leaves them, for showing a drag while it is made. Empty when it resolves to none.
+StrandSet previewDrag(const StrandSet& masters, const WispEdit& drag, const EditContext& context);
+
+/// \brief Replays `edits` in order on `masters` (one per wisp). Each edit applies to the wisps
+/// resolveEditWisps gives it (stale roots: not applied, its report says "stale"). An edit that
+/// cannot apply (no wisp selected, a wisp that does not exist, a cut stroke that crosses no
+/// selected master, a curl stroke without waves, curves that do not make a field) changes
+/// nothing and says why in its report; disabled edits are skipped. After every edit, nodes are pushed out of the head and
 /// roots stay where they were.
 EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edits,
                       const EditContext& context);
