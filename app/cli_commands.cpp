@@ -79,11 +79,16 @@ Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
                                      const std::filesystem::path& cacheDir) {
   auto doc = readDocument(documentPath);
   if (!doc) return Unexpected{doc.error()};
-  if (overrides.wisps) doc->wisps.count = *overrides.wisps;
   if (overrides.strands) doc->wisps.strands = *overrides.strands;
   if (overrides.seed) doc->seed = *overrides.seed;
-  if (used) *used = *doc;
   Pipeline pipeline(PipelineOptions{cacheDir});
+  if (overrides.wisps) {
+    // Edits keep their hair at the new count: old edits get their roots from a run as saved.
+    auto counted = withWispCount(pipeline, *doc, *overrides.wisps, documentPath.parent_path());
+    if (!counted) return Unexpected{counted.error()};
+    *doc = std::move(*counted);
+  }
+  if (used) *used = *doc;
   return pipeline.run(*doc, documentPath.parent_path());
 }
 

@@ -345,7 +345,7 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
         "generate: doc must be a path (str or os.PathLike) or a dict in the document format, got " +
         std::string(py::str(py::type::handle_of(doc).attr("__name__"))));
   }
-  if (const auto k = intOverride(wisps, "wisps", "wisps.count")) document.wisps.count = *k;
+  const auto count = intOverride(wisps, "wisps", "wisps.count");
   if (const auto n = intOverride(strands, "strands", "wisps.strands")) document.wisps.strands = *n;
   if (const auto s = seedOverride(seed)) document.seed = *s;
 
@@ -356,6 +356,12 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
     auto run = guarded([&] {
       const py::gil_scoped_release nogil;
       Pipeline pipeline(options);
+      if (count) {
+        // As --wisps: edits by index alone first get their roots, so they keep their hair.
+        auto counted = withWispCount(pipeline, document, *count, baseDir);
+        if (!counted) return Expected<PipelineResult>(Unexpected{counted.error()});
+        document = std::move(*counted);
+      }
       return pipeline.run(document, baseDir, &sink);
     });
     if (!run) throw UserError(run.error().message);

@@ -308,8 +308,16 @@ def extreme_edit(rng, doc):
     kind = rng.choice(["drag", "curl", "cut", "regenerate"])
     big = rng.choice([1e50, 1e300, 1e6, -1e20, 1e-300, 100.0])
     edit = {"type": kind, "wisps": rng.choice([[0], [0, 1, 2], list(range(50)), [99999]])}
+    if rng.random() < 0.3:  # where the chosen hair is: bad shapes, counts and numbers
+        edit["roots"] = rng.choice([[[0.0, 0.2, -0.1]] * len(edit["wisps"]),
+                                    [[big, 0.0, 0.0]] * len(edit["wisps"]),
+                                    [[0.0, 0.2]], [[0.0, 0.2, 0.0, 1.0]], [[0.0, 0.2, 0.0]] * 3,
+                                    [[float("nan"), 0.0, 0.0]], {"x": 0.0}, "roots"])
     if kind == "drag":
-        edit["node"] = rng.choice([0, 1, 5, 100000])
+        if rng.random() < 0.5:
+            edit["node"] = rng.choice([0, 1, 5, 100000])
+        else:
+            edit["grab"] = rng.choice([0.0, 0.5, 1.0, 2.0, -1.0, big])
         edit["translation"] = [big, 0.0, rng.choice([0.0, big])]
     else:
         stroke = json.loads(json.dumps(STROKE))

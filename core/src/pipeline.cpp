@@ -387,8 +387,11 @@ Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDoc
   bool unpinned = false;
   for (const WispEdit& edit : document.edits) unpinned = unpinned || (edit.roots.empty() && !edit.wisps.empty());
   if (!unpinned) return out;
+  // A document that does not run as saved (say, over the memory budget at its own count) is
+  // run at `count` with its indices, as before roots existed.
+  if (!validateDocument(document)) return out;
   auto as = pipeline.run(document, baseDir);
-  if (!as) return Unexpected{as.error()};
+  if (!as) return out;
   out.edits = withRoots(document.edits, *as->masters);
   return out;
 }

@@ -109,8 +109,9 @@ class Pipeline {
 /// \brief `document` with `wisps.count` = `count`, its edits kept on their hair: an edit
 /// without roots (a document from before issue 9) first gets the roots of the wisps it names,
 /// from a run of `document` as it is (with `pipeline`, so the run at `count` reuses its head,
-/// field and samples). Used by `--wisps` and Python's `wisps=`.
-/// \returns the first run's error when `document` itself does not run.
+/// field and samples). When `document` does not run as it is, its edits keep their indices.
+/// Used by `--wisps` and Python's `wisps=`.
+/// \throws hf::Cancelled as Pipeline::run.
 Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,
                                           const std::filesystem::path& baseDir);
 

@@ -45,10 +45,10 @@ std::vector<Eigen::Vector3d> dragStrand(const std::vector<Eigen::Vector3d>& stra
 /// \brief The outcome of one edit of the list.
 struct EditReport {
   bool applied = false;
+  std::string message;  ///< why it was not applied ("edits[2]: ..."), empty when applied
   /// The edit's roots (WispEdit::roots) no longer name hair of this hairstyle (the regions or
   /// the head changed too much): it was not applied, and `message` says which root and why.
   bool stale = false;
-  std::string message;  ///< why it was not applied ("edits[2]: ..."), empty when applied
 };
 
 /// \brief Masters after the edit list, and which wisps the edits touched.
