@@ -878,8 +878,13 @@ void MainWindow::connectPanels() {
   // Parameters: every edit is a (merging) command.
   connect(
       parametersPanel_, &widgets::ParametersPanel::documentEdited, this,
-      [this](const HairstyleDocument& edited) {
+      [this](HairstyleDocument edited) {
         if (edited == document_) return;
+        // New regions: edits by index alone (older documents) first get their wisps' roots.
+        if (edited.wisps.count != document_.wisps.count && lastResult_ && lastResult_->masters &&
+            resultDocument_ == document_) {
+          edited.edits = withRoots(edited.edits, *lastResult_->masters);
+        }
         undoStack_->push(makeParameterCommand({document_, baseDir_}, {edited, baseDir_},
                                               [this](const DocumentState& s) { applyState(s); }));
       });
@@ -1216,13 +1221,19 @@ void MainWindow::onDragFinished(std::int32_t wisp, std::int32_t node,
                                 const Eigen::Vector3d& translation) {
   try {
     WispEdit edit;
-    edit.type = EditType::Drag;
-    edit.wisps = viewport_->selection();
-    if (std::find(edit.wisps.begin(), edit.wisps.end(), wisp) == edit.wisps.end()) {
-      edit.wisps.insert(std::lower_bound(edit.wisps.begin(), edit.wisps.end(), wisp), wisp);
+    if (lastResult_ && lastResult_->masters) {
+      // The edit the viewport previewed while dragging (the same core call on the same masters).
+      edit = makeDragEdit(*lastResult_->masters, viewport_->selection(), wisp, static_cast<std::size_t>(std::max(0, node)),
+                          translation);
+    } else {
+      edit.type = EditType::Drag;
+      edit.wisps = viewport_->selection();
+      if (std::find(edit.wisps.begin(), edit.wisps.end(), wisp) == edit.wisps.end()) {
+        edit.wisps.insert(std::lower_bound(edit.wisps.begin(), edit.wisps.end(), wisp), wisp);
+      }
+      edit.node = node;
+      edit.translation = translation;
     }
-    edit.node = node;
-    edit.translation = translation;
     pushEdit(std::move(edit), tr("Add %1 edit").arg(editLabel(EditType::Drag)));
   } catch (const std::exception& e) {
     showError(tr("Drag not added: %1").arg(QString::fromUtf8(e.what())));
@@ -1236,6 +1247,12 @@ void MainWindow::pushEdit(WispEdit edit, const QString& text) {
     return;
   }
   clearError();
+  // Where the chosen hair is, so the edit keeps it when the regions change (issue 9): the roots of
+  // the selected wisps in the hairstyle the selection was made on.
+  if (edit.roots.empty() && lastResult_ && lastResult_->masters) {
+    auto roots = wispRoots(*lastResult_->masters, edit.wisps);
+    if (roots.size() == edit.wisps.size()) edit.roots = std::move(roots);
+  }
   HairstyleDocument after = withEditAdded(document_, std::move(edit));
   auto* command = new DocumentCommand({document_, baseDir_}, {after, baseDir_}, text,
                                       [this](const DocumentState& s) { applyState(s); });

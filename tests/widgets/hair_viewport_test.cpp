@@ -791,12 +791,10 @@ TEST_F(HairViewport, RegenerateToolEmitsAStrokeFromTheScalp) {
   ASSERT_TRUE(curve.has_value()) << curve.error().message;
 }
 
-TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
-  EditLog log(*viewport_);
-  const hf::StrandSet& masters = *result_->masters;
-  const hf::Camera camera = viewport_->camera();
-  const Eigen::Vector3d forward = (camera.focalPoint - camera.position).normalized();
-  // The master nearest the eye at its middle node.
+namespace {
+
+/// The master whose middle node is nearest the eye.
+std::size_t masterNearestTheEye(const hf::StrandSet& masters, const hf::Camera& camera) {
   std::size_t m = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < masters.strandCount(); ++i) {
@@ -806,6 +804,17 @@ TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
       m = i;
     }
   }
+  return m;
+}
+
+}  // namespace
+
+TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
+  EditLog log(*viewport_);
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::Camera camera = viewport_->camera();
+  const Eigen::Vector3d forward = (camera.focalPoint - camera.position).normalized();
+  const std::size_t m = masterNearestTheEye(masters, camera);
   const std::int32_t wisp = masters.wisp[m];
   viewport_->setSelection({wisp});
   viewport_->setTool(Tool::Drag);
@@ -851,6 +860,54 @@ TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
   drag({QPoint(5, 5), QPoint(30, 30)});
   EXPECT_EQ(log.drags.size(), 1U);
   EXPECT_FALSE(log.messages.empty());
+}
+
+TEST_F(HairViewport, DragPreviewsEverySelectedMasterAsTheEditLeavesIt) {
+  // Issue 9: the drag showed only the grabbed master, moved by another function than the edit
+  // list's; now it shows every selected master as core's previewDrag leaves it.
+  const hf::StrandSet& masters = *result_->masters;
+  const hf::Camera camera = viewport_->camera();
+  const std::size_t m = masterNearestTheEye(masters, camera);
+  std::vector<std::int32_t> selection{masters.wisp[m]};
+  for (std::size_t i = 0; i < masters.strandCount() && selection.size() < 4; ++i) {
+    if (i != m) selection.push_back(masters.wisp[i]);
+  }
+  std::sort(selection.begin(), selection.end());
+  viewport_->setSelection(selection);
+  viewport_->setTool(Tool::Drag);
+  const QPoint press = pixelOf(masters.begin(m)[masters.size(m) / 2]);
+  QTest::mousePress(viewport_.get(), Qt::LeftButton, Qt::NoModifier, press);
+  const QPoint to = press + QPoint(30, -20);
+  QTest::mouseMove(viewport_.get(), to);
+  const hf::StrandSet shown = viewport_->dragPreview();
+  QTest::mouseRelease(viewport_.get(), Qt::LeftButton, Qt::NoModifier, to);
+  EXPECT_EQ(viewport_->dragPreview().strandCount(), 0U);  // gone with the release
+  ASSERT_EQ(shown.strandCount(), selection.size());
+  // The grabbed node: the selected masters' node nearest the press (root excluded).
+  std::size_t grabbed = m, node = 1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const std::int32_t w : selection) {
+    const auto i = static_cast<std::size_t>(w);
+    for (std::size_t k = 1; k < masters.size(i); ++k) {
+      const double d = (hf::projectToPixel(camera, masters.begin(i)[k]) - Eigen::Vector2d(press.x(), press.y())).norm();
+      if (d <= nearest) {
+        nearest = d;
+        grabbed = i;
+        node = k;
+      }
+    }
+  }
+  const Eigen::Vector3d p = masters.begin(grabbed)[node];
+  const hf::WispEdit edit = hf::makeDragEdit(masters, selection, masters.wisp[grabbed], node, onViewPlane(camera, to, p) - p);
+  const hf::StrandSet expected = hf::previewDrag(masters, edit, result_->editContext());
+  ASSERT_EQ(expected.strandCount(), shown.strandCount());
+  EXPECT_EQ(shown.wisp, expected.wisp);
+  for (std::size_t s = 0; s < shown.strandCount(); ++s) {
+    ASSERT_EQ(shown.size(s), expected.size(s));
+    for (std::size_t k = 0; k < shown.size(s); ++k) {
+      EXPECT_NEAR((shown.begin(s)[k] - expected.begin(s)[k]).norm(), 0.0, 1e-9) << s << "/" << k;
+    }
+  }
 }
 
 TEST_F(HairViewport, DragWithoutASelectionSelectsTheGrabbedWisp) {

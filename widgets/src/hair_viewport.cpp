@@ -31,6 +31,7 @@
 #include <cmath>
 #include <exception>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -204,6 +205,25 @@ class StrokeOverlay {
     line_->VisibilityOn();
   }
 
+  /// Draws several open polylines (display coordinates) at once, with the dot on sample `dot`
+  /// of polyline `dotLine`.
+  void showLines(const std::vector<std::vector<Eigen::Vector2d>>& lines, std::size_t dotLine, std::size_t dot) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      std::vector<vtkIdType> ids;
+      for (const auto& p : lines[l]) ids.push_back(points->InsertNextPoint(p.x(), p.y(), 0.0));
+      if (ids.size() >= 2) cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      if (l == dotLine && dot < ids.size()) verts->InsertNextCell(1, &ids[dot]);
+    }
+    data_->SetPoints(points);
+    data_->SetLines(cells);
+    data_->SetVerts(verts);
+    outline_->VisibilityOn();
+    line_->VisibilityOn();
+  }
+
   void hide() {
     outline_->VisibilityOff();
     line_->VisibilityOff();
@@ -273,6 +293,7 @@ struct HairViewport::Impl {
   };
   std::optional<Grab> grab;
   StrokeOverlay dragOverlay;
+  StrandSet dragPreview;  ///< what dragOverlay shows, while `grab` is held
 
   /// Level of detail: the scene's preview while the camera moves and for a new result's first
   /// frame; this timer draws the full frame once things are still.
@@ -373,17 +394,31 @@ struct HairViewport::Impl {
     return origin + direction * ((point - origin).dot(forward) / along);
   }
 
-  /// Shows the grabbed master as `dragStrand` moves it, with a dot on the grabbed node.
+  /// Shows every selected master as the drag edit the release adds leaves it, with a dot on the
+  /// grabbed node: core's previewDrag on the shown masters, the function and inputs the edit
+  /// list applies, so what the drag shows is what the hairstyle becomes.
   void showDrag(const Camera& cam) {
     if (!grab || !result || !result->masters) return;
     const StrandSet& masters = *result->masters;
-    const Eigen::Vector3d* nodes = masters.begin(grab->master);
-    const std::vector<Eigen::Vector3d> strand(nodes, nodes + masters.size(grab->master));
-    const auto moved = dragStrand(strand, grab->node, grab->translation);
-    std::vector<Eigen::Vector2d> pixels;
-    pixels.reserve(moved.size());
-    for (const auto& p : moved) pixels.push_back(projectToPixel(cam, p));
-    dragOverlay.show(toDisplay(pixels), false, grab->node);
+    const WispEdit edit = makeDragEdit(masters, selection, grab->wisp, grab->node, grab->translation);
+    dragPreview = previewDrag(masters, edit, result->editContext());
+    const StrandSet& moved = dragPreview;
+    const Eigen::Vector3d dropped = grab->position + grab->translation;
+    std::vector<std::vector<Eigen::Vector2d>> lines(moved.strandCount());
+    std::size_t dotLine = moved.strandCount(), dot = 0;
+    for (std::size_t s = 0; s < moved.strandCount(); ++s) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < moved.size(s); ++k) {
+        const Eigen::Vector3d& p = moved.begin(s)[k];
+        lines[s].push_back(toDisplay(projectToPixel(cam, p)));
+        if (moved.wisp[s] == grab->wisp && (p - dropped).norm() < nearest) {
+          nearest = (p - dropped).norm();
+          dotLine = s;
+          dot = k;
+        }
+      }
+    }
+    dragOverlay.showLines(lines, dotLine, dot);
   }
 
   /// Qt pixel (logical, y down) -> VTK display coordinates (device pixels, y up). Both are
@@ -565,6 +600,11 @@ void HairViewport::cancelSketch() {
 }
 
 bool HairViewport::sketching() const { return impl_->sketching(); }
+
+const StrandSet& HairViewport::dragPreview() const {
+  static const StrandSet kNone;
+  return impl_->grab ? impl_->dragPreview : kNone;
+}
 
 void HairViewport::clearPendingStroke() {
   if (impl_->dropPending()) renderNow();

@@ -95,6 +95,9 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   bool sketching() const;
   /// \brief Whether a ponytail circle has been drawn and the tail is awaited.
   bool ponytailPending() const;
+  /// \brief While the Drag tool holds a node: every selected master as the drag the release
+  /// adds leaves it (hf::previewDrag on the shown masters), as drawn; empty otherwise.
+  const StrandSet& dragPreview() const;
 
   // === View state (never the document)
 
