@@ -881,6 +881,10 @@ void MainWindowTest::dragMovesTheGrabbedNode() {
   QCOMPARE(edit.type, hf::EditType::Drag);
   QVERIFY(std::find(edit.wisps.begin(), edit.wisps.end(), w) != edit.wisps.end());
   QCOMPARE(edit.node, static_cast<std::int32_t>(node));
+  // Issue 9: the grab as a fraction of the master, and where the chosen hair is.
+  QVERIFY(std::abs(edit.grab - static_cast<double>(node) / static_cast<double>(nodes.size() - 1)) < 1e-12);
+  QCOMPARE(edit.roots.size(), edit.wisps.size());
+  QVERIFY(std::find(edit.roots.begin(), edit.roots.end(), nodes.front()) != edit.roots.end());
   QVERIFY(edit.translation.norm() > 0.005);
   QVERIFY((*window_->lastResult()->editReports)[0].applied);
   const auto moved = masterNodes(*master);
