@@ -105,6 +105,9 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   /// (a refused circle asks for the circle again; a refused tail keeps the circle and asks for
   /// the tail again). No check (the default) accepts every stroke.
   void setStrokeCheck(StrokeCheck check);
+  /// \brief While the Drag tool holds a node: every selected master as the drag the release
+  /// adds leaves it (hf::previewDrag on the shown masters), as drawn; empty otherwise.
+  const StrandSet& dragPreview() const;
 
   // === View state (never the document)
 
