@@ -7,6 +7,7 @@
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
+#include "hf/io/report.h"
 #include "hf/strands/curl.h"
 #include "support/builders.h"
 
@@ -351,36 +352,14 @@ TEST(Pipeline, NonFiniteTinyGrowthStepWithCurlsIsRefusedAndTheSmallestAllowedIsF
 namespace hf {
 namespace {
 
-/// The distance from p to the polyline `line`.
-double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Eigen::Vector3d d = line[i + 1] - line[i];
-    const double t = std::clamp(d.squaredNorm() > 0.0 ? (p - line[i]).dot(d) / d.squaredNorm() : 0.0, 0.0, 1.0);
-    best = std::min(best, (line[i] + t * d - p).norm());
-  }
-  return line.size() == 1 ? (p - line[0]).norm() : best;
-}
-
-/// The mean distance of `master`'s nodes from `line`, over the master's length up to the line's.
-double meanDistanceAlong(const Eigen::Vector3d* master, std::size_t nodes, const std::vector<Eigen::Vector3d>& line) {
-  double length = 0.0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) length += (line[i + 1] - line[i]).norm();
-  double sum = 0.0, walked = 0.0;
-  std::size_t counted = 0;
-  for (std::size_t k = 0; k < nodes && walked <= length; ++k) {
-    if (k > 0) walked += (master[k] - master[k - 1]).norm();
-    sum += distanceToPolyline(master[k], line);
-    ++counted;
-  }
-  return counted > 0 ? sum / static_cast<double>(counted) : 0.0;
-}
-
 /// For every straight and curl curve of `doc`: its wisp (curveWisp), whose master starts at the
-/// curve's root, and the mean distance of its grown master (before curling and edits) from the
-/// curve (a curl's centre curve). A curve with more than 5 % of its points inside the head
-/// (§2.1.1 puts a stroke on the plane through its root facing the camera, which can cut the
-/// head) cannot be followed by hair, which stays outside: it is returned, not measured.
+/// curve's root, and the report's figures (issue 9, item 10: curveFidelityOf): the mean distance
+/// of its grown master (before curling and edits) from the curve (a curl's centre curve) under
+/// `limit`, hair along at least 90 % of it, and a curl's realised A and P within 10 % of the
+/// fitted ones; every ponytail gathers at least 90 % of the masters it pulls through its tie. A
+/// curve with more than 5 % of its points inside the head (§2.1.1 puts a stroke on the plane
+/// through its root facing the camera, which can cut the head) cannot be followed by hair, which
+/// stays outside: it is returned, not measured.
 std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc, const std::filesystem::path& base,
                                                     double limit) {
   std::vector<std::size_t> insideHead;
@@ -389,11 +368,19 @@ std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc
   EXPECT_TRUE(r.has_value()) << r.error().message;
   if (!r) return insideHead;
   EXPECT_EQ(r->regions->curveWisp.size(), r->curves->size());
-  for (std::size_t k = 0; k < r->curves->size() && k < r->regions->curveWisp.size(); ++k) {
+  const std::vector<CurveFidelity> figures = curveFidelityOf(*r);
+  EXPECT_EQ(figures.size(), r->curves->size());
+  for (std::size_t k = 0; k < r->curves->size() && k < r->regions->curveWisp.size() && k < figures.size(); ++k) {
     const CurveGeometry& curve = (*r->curves)[k];
+    const CurveFidelity& f = figures[k];
     const std::int32_t w = r->regions->curveWisp[k];
     EXPECT_GE(w, 0) << "curves[" << k << "]";
-    if (curve.type == CurveType::Ponytail || w < 0) continue;
+    if (curve.type == CurveType::Ponytail) {
+      EXPECT_GE(f.throughTie, 0.9) << "curves[" << k << "]: of " << f.tieMasters << " masters";
+      continue;
+    }
+    if (w < 0) continue;
+    EXPECT_EQ(f.wisp, w);
     const auto wisp = static_cast<std::size_t>(w);
     EXPECT_EQ(r->grownMasters->begin(wisp)[0], r->head->closestScalpPoint(curve.points.front()).point) << "curves[" << k << "]";
     std::size_t inside = 0;
@@ -402,9 +389,15 @@ std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc
       insideHead.push_back(k);
       continue;
     }
-    const double mean = meanDistanceAlong(r->grownMasters->begin(wisp), r->grownMasters->size(wisp), curve.points);
-    EXPECT_LT(mean, limit) << "curves[" << k << "]: its master (wisp " << w << ") is " << mean * 1000.0
-                           << " mm from it on average";
+    EXPECT_LT(f.meanDistance, limit) << "curves[" << k << "]: its master (wisp " << w << ") is "
+                                     << f.meanDistance * 1000.0 << " mm from it on average";
+    EXPECT_GE(f.followedShare, 0.9) << "curves[" << k << "]";
+    if (curve.type == CurveType::Curl) {
+      EXPECT_TRUE(f.curl && f.curl->measured > 0) << "curves[" << k << "]: no curled master measured";
+      if (!f.curl || f.curl->measured == 0) continue;
+      EXPECT_NEAR(f.curl->realisedAmplitude, f.curl->fittedAmplitude, 0.1 * f.curl->fittedAmplitude) << "curves[" << k << "]";
+      EXPECT_NEAR(f.curl->realisedFrequency, f.curl->fittedFrequency, 0.1 * f.curl->fittedFrequency) << "curves[" << k << "]";
+    }
   }
   return insideHead;
 }

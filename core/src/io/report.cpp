@@ -65,7 +65,8 @@ Json curveFidelityJson(const PipelineResult& result) {
 
 std::vector<CurveFidelity> curveFidelityOf(const PipelineResult& result) {
   if (!result.curves || !result.grownMasters) return {};
-  const std::vector<std::int32_t> curveWisp;
+  const std::vector<std::int32_t> none;
+  const std::vector<std::int32_t>& curveWisp = result.regions ? result.regions->curveWisp : none;
   std::vector<CurveFidelity> figures = measureCurveFidelity(*result.curves, *result.grownMasters, curveWisp);
   if (result.curls) {
     for (const CurveCurl& curl : *result.curls) {

@@ -44,7 +44,7 @@ double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vec
 
 /// \brief The figures of every curve, measured on `paths`: the masters' paths as the field grows
 /// them (before curling and edits), one per wisp in wisp order, so a curl is compared through
-/// its centre curve. `curveWisp[c]` is the wisp rooted at curve c (-1 or missing: the wisp whose
+/// its centre curve. `curveWisp[c]` is the wisp rooted at curve c (WispRegions::curveWisp; -1 or missing: the wisp whose
 /// root is nearest the curve's first point).
 std::vector<CurveFidelity> measureCurveFidelity(const std::vector<CurveGeometry>& curves,
                                                 const StrandSet& paths,
