@@ -39,7 +39,10 @@ std::vector<hf::WispEdit> sampleEdits() {
 }
 
 std::vector<hf::EditReport> sampleReports() {
-  return {{true, ""}, {false, "edits[1]: wisp 5 does not exist"}, {false, ""}};
+  std::vector<hf::EditReport> reports(3);
+  reports[0].applied = true;
+  reports[1].message = "edits[1]: wisp 5 does not exist";
+  return reports;
 }
 
 class EditsPanelTest : public hf::test::PanelTest<EditsPanel, 480, 320> {
