@@ -18,11 +18,22 @@ std::vector<Eigen::Vector3d> curlStrand(const std::vector<Eigen::Vector3d>& stra
   std::vector<Eigen::Vector3d> out = strand;
   if (strand.size() < 2 || !(params.amplitude > 0.0) || !(params.frequency > 0.0)) return out;
   const double A = params.amplitude, P = params.frequency;
-  double t = 0.0;  // arc length from the root
+  // The frames first, then the offsets. x = UP x z, blended with the previous x carried onto
+  // this node's plane: where the strand runs nearly along UP (leaving the scalp radially) UP x z
+  // turns fast and the paper's frame would spin the helix' axis round, a kink in the hair;
+  // elsewhere the blend barely moves x. UP x z changes sign where the strand passes UP's
+  // direction (as it leaves the scalp): against the carried x the blend is a saddle that holds,
+  // then swings half a turn within a few nodes further down (a kink, a segment twice the
+  // helix' step). So UP x z is taken with the sign that agrees with the carried x, and at the
+  // end the whole frame is turned half a turn about the strand if it disagrees with UP x z
+  // where that is well defined (weighted by |UP x z|): y = z x x then points towards UP along
+  // the strand, as the paper's frame does, and the helix (offset by -A y) stays outside.
+  std::vector<Eigen::Vector3d> xs(strand.size(), Eigen::Vector3d::Zero());
+  std::vector<bool> framed(strand.size(), false);
   Eigen::Vector3d lastX = Eigen::Vector3d::Zero();
   Eigen::Vector3d lastZ = Eigen::Vector3d::Zero();
+  double agreement = 0.0;  // sum of (UP x z) . x
   for (std::size_t i = 1; i < strand.size(); ++i) {
-    t += (strand[i] - strand[i - 1]).norm();
     // Frame at P_i: z from P_i to P_i+1 (the last node reuses the previous segment). A
     // zero-length segment has no direction: it keeps the last one, and before any there is
     // nothing to curl about, so the node stays.
@@ -36,15 +47,32 @@ std::vector<Eigen::Vector3d> curlStrand(const std::vector<Eigen::Vector3d>& stra
     }
     const Eigen::Vector3d z = lastZ;
     const Eigen::Vector3d up = upTarget - strand[i];
-    // x = UP x z, blended with the previous x carried onto this node's plane: where the strand
-    // runs nearly along UP (leaving the scalp radially) UP x z turns fast and the paper's frame
-    // would spin the helix' axis round, a kink in the hair; elsewhere the blend barely moves x.
-    Eigen::Vector3d x = up.norm() > 0.0 ? Eigen::Vector3d(up.normalized().cross(z)) : Eigen::Vector3d::Zero();
-    if (lastX.norm() > 0.0) x += kFrameCarry * (lastX - lastX.dot(z) * z);
+    const Eigen::Vector3d paper = up.norm() > 0.0 ? Eigen::Vector3d(up.normalized().cross(z)) : Eigen::Vector3d::Zero();
+    Eigen::Vector3d x = paper;
+    if (lastX.norm() > 0.0) {
+      const Eigen::Vector3d carried = lastX - lastX.dot(z) * z;
+      if (x.dot(carried) < 0.0) x = -x;
+      x += kFrameCarry * carried;
+    }
     if (x.norm() < 1e-9) x = lastX.norm() > 0.0 ? lastX : z.unitOrthogonal();
     x.normalize();
     lastX = x;
-    const Eigen::Vector3d y = z.cross(x);
+    agreement += paper.dot(x);
+    xs[i] = x;
+    framed[i] = true;
+  }
+  const double turn = agreement < 0.0 ? -1.0 : 1.0;
+  double t = 0.0;  // arc length from the root
+  lastZ.setZero();
+  for (std::size_t i = 1; i < strand.size(); ++i) {
+    t += (strand[i] - strand[i - 1]).norm();
+    const Eigen::Vector3d segment =
+        i + 1 < strand.size() ? strand[i + 1] - strand[i] : strand[i] - strand[i - 1];
+    const double segmentLength = segment.norm();
+    if (segmentLength > 0.0 && std::isfinite(segmentLength)) lastZ = segment / segmentLength;
+    if (!framed[i]) continue;
+    const Eigen::Vector3d x = turn * xs[i];
+    const Eigen::Vector3d y = lastZ.cross(x);
     // Equation (4) twice: phi_x = 0, Bias_x = 0; phi_y = pi/2, Bias_y = -A (zero at the root).
     const double offsetX = A * std::sin(kTwoPi * P * t);
     const double offsetY = A * std::sin(kTwoPi * P * t + 0.5 * kTwoPi / 2.0) - A;
