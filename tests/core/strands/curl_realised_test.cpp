@@ -13,6 +13,7 @@
 #include "hf/io/report.h"
 #include "hf/pipeline.h"
 #include "hf/strands/curl.h"
+#include "hf/strands/edits.h"
 #include "support/builders.h"
 
 namespace hf {
@@ -164,9 +165,22 @@ TEST(CurlRealised, CurlEditReportsItsFiguresAndItsWispsMatchTheStroke) {
   EXPECT_EQ(edit.message, describeCurl(s));
   EXPECT_EQ(edit.message.rfind("curl A ", 0), 0u) << edit.message;
   EXPECT_NE(edit.message.find(" now A "), std::string::npos) << edit.message;
+  // The edit names its hair by roots (item 6): the hair in front of the stroke when it was
+  // drawn, before the curves' roots seeded wisps of their own (item 3) moved every region; the
+  // indices it gives are the wisps there now.
+  ASSERT_EQ(doc->edits[0].roots.size(), doc->edits[0].wisps.size());
+  const ResolvedWisps resolved = resolveEditWisps(doc->edits[0], *r->regions, *r->head);
+  EXPECT_TRUE(resolved.stale.empty()) << resolved.stale;
+  std::vector<std::int32_t> named = doc->edits[0].wisps;
+  std::sort(named.begin(), named.end());
+  EXPECT_EQ(resolved.wisps, named);
+  for (std::size_t i = 0; i < doc->edits[0].roots.size(); ++i) {
+    const auto w = static_cast<std::size_t>(doc->edits[0].wisps[i]);
+    EXPECT_LT((r->masters->begin(w)[0] - doc->edits[0].roots[i]).norm(), 0.015) << "root " << i << ", wisp " << w;
+  }
   // Every curled wisp, measured on its own: within 10 % too, and smooth.
   std::size_t measured = 0;
-  for (const auto id : doc->edits[0].wisps) {
+  for (const auto id : resolved.wisps) {
     measured += expectCurledAs(*r, static_cast<std::size_t>(id), CurlParams{s.fittedAmplitude, s.fittedFrequency},
                                "fig13 curl edit") ? 1 : 0;
   }
