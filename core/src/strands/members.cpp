@@ -20,6 +20,12 @@ constexpr double kPi = 3.14159265358979323846;
 /// at one node, and an offset of a few centimetres turned by an angle a moves its member node
 /// by about |offset| a, so the turn is spread over four nodes instead of two.
 constexpr std::size_t kFrameSpan = 2;
+/// Longest step (in the path's mean segments) of a member near its root while its shift grows
+/// in: where the master rises steeply from the scalp and bends, the ramp is lengthened (up to
+/// kRampStretch times) until no step is longer.
+constexpr double kRampStep = 1.75;
+/// The ramp is lengthened to at most this many times its own length in segments.
+constexpr double kRampStretch = 4.0;
 
 /// Rotation-minimising frame along a polyline by double reflection (Wang et al. 2008), with
 /// the tangent at each node averaged over kFrameSpan segments on either side.
@@ -147,7 +153,7 @@ struct RootOffset {
   double a = 0.0, b = 0.0, t = 0.0;  ///< the rest, in the frame at the root (normal, binormal, tangent)
   Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< the shift's part of the root offset
   double alongLength = 0.0;                         ///< its length
-  double rampNodes = 1.0;  ///< nodes over which the shift grows in, and `along` fades out
+  double rampNodes = 1.0;  ///< nodes over which the shift grows in, and `along` fades out (MasterPath::rampNodes)
 
   /// The fraction of the shift that node k has (0 at the root, 1 from `rampNodes` on).
   double ramp(std::size_t k) const { return std::min(1.0, static_cast<double>(k) / rampNodes); }
@@ -184,7 +190,7 @@ class MasterPath {
   /// Splits `root - P_0`: its part along the scalp in the master's first direction becomes a
   /// shift along the path (so the member follows the master's bends instead of swinging its
   /// offset across them); the rest is written in the frame at the root. The shift grows in
-  /// over its own length in segments while that part of the offset fades out: a member behind
+  /// over its own length in segments (or more, rampNodes) while that part of the offset fades out: a member behind
   /// its master walks to the master's root along the scalp, one ahead catches up with the
   /// master's path, and neither jumps at its root (where a master leaves the scalp steeply,
   /// its path a few nodes on is well above the scalp).
@@ -196,28 +202,76 @@ class MasterPath {
     out.shift = along / step_;
     out.along = along * alongScalp_;
     out.alongLength = std::abs(along);
-    out.rampNodes = std::max(1.0, std::ceil(std::abs(out.shift)));
     const Eigen::Vector3d rest = r - out.along;
     out.a = rest.dot(frames_.normal[0]);
     out.b = rest.dot(frames_.binormal[0]);
     out.t = rest.dot(frames_.tangent[0]);
+    out.rampNodes = rampNodes(out);
     return out;
   }
 
-  /// The point at fractional index `u` and the frame of the node nearest it. A member reads
-  /// the path at k + shift for k = 0, 1, ..., so the fraction, and with it the choice of node,
-  /// is the same all along the member: its frames turn as smoothly as the master's.
-  PathPoint at(double u) const {
+  /// Member node k as equation (3) places it near the root (d(s) = 1, no twist): the path at
+  /// k + ramp(k) shift, the part of the root offset along the scalp that has not yet faded
+  /// out, and the rest of the offset in the frame there.
+  Eigen::Vector3d near(const RootOffset& r, double k) const {
+    const double ramp = std::min(1.0, k / r.rampNodes);
+    const PathPoint p = at(k + ramp * r.shift, 1.0 - ramp);
+    return p.point + (1.0 - ramp) * r.along + r.a * p.normal + r.b * p.binormal + r.t * p.tangent;
+  }
+
+  /// The point at fractional index `u` and a frame there: the frame of the node nearest it
+  /// blended with the next one's by `blend` (0: the nearest node's frame; 1: linear between the
+  /// two nodes). After the ramp a member reads the path at k + shift for k = 0, 1, ..., so the
+  /// fraction, and with it the choice of node, is the same all along the member: its frames
+  /// turn as smoothly as the master's. While the shift grows in, the fraction changes from node
+  /// to node and the nearest node can skip one (measured: a 13 mm offset turned by 30 degrees
+  /// in one step), so there the frames are blended, fading to the nearest node's as the ramp ends.
+  PathPoint at(double u, double blend = 0.0) const {
     const double last = static_cast<double>(n_ - 1);
     if (u <= 0.0) return frameAt(0, p_[0], 0.0);
     if (u >= last) return frameAt(n_ - 1, p_[n_ - 1], 0.0);
     const auto j = static_cast<std::size_t>(u);
     const double f = u - static_cast<double>(j);
     const Eigen::Vector3d point = (1.0 - f) * p_[j] + f * p_[j + 1];
-    return f < 0.5 ? frameAt(j, point, f * segment_[j]) : frameAt(j + 1, point, (1.0 - f) * segment_[j]);
+    PathPoint out = f < 0.5 ? frameAt(j, point, f * segment_[j]) : frameAt(j + 1, point, (1.0 - f) * segment_[j]);
+    // The frame blended between the two nodes: where the fraction changes from node to node
+    // (while the shift grows in) the nearest node's frame would jump two nodes at a time.
+    if (!(blend > 0.0)) return out;
+    const double g = blend * f + (1.0 - blend) * (f < 0.5 ? 0.0 : 1.0);
+    const Eigen::Vector3d t = (1.0 - g) * frames_.tangent[j] + g * frames_.tangent[j + 1];
+    if (t.norm() < 1e-9) return out;
+    out.tangent = t.normalized();
+    Eigen::Vector3d normal = (1.0 - g) * frames_.normal[j] + g * frames_.normal[j + 1];
+    normal -= normal.dot(out.tangent) * out.tangent;
+    if (normal.norm() < 1e-9) return out;
+    out.normal = normal.normalized();
+    out.binormal = out.tangent.cross(out.normal);
+    return out;
   }
 
  private:
+  /// Nodes over which the shift grows in: its own length in segments, or more where that
+  /// would make a step of the member longer than kRampStep mean segments. A member far ahead
+  /// of a master that leaves the scalp steeply reads the path two segments on per node while
+  /// its offset along the scalp fades out and the rest of it turns with the frames (measured
+  /// 2.5 l undragged, and 3.1 l once a drag stretched that part of the master by a third).
+  double rampNodes(RootOffset r) const {
+    const double shortest = std::max(1.0, std::ceil(std::abs(r.shift)));
+    const double limit = kRampStep * step_;
+    const double longest = std::min(kRampStretch * shortest, std::max(shortest, static_cast<double>(n_) - 1.0));
+    for (r.rampNodes = shortest; r.rampNodes < longest; r.rampNodes += 1.0) {
+      double worst = 0.0;
+      Eigen::Vector3d previous = p_[0] + r.along + r.a * frames_.normal[0] + r.b * frames_.binormal[0] + r.t * frames_.tangent[0];
+      for (double k = 1.0; k <= r.rampNodes + 1.0; k += 1.0) {
+        const Eigen::Vector3d next = near(r, k);
+        worst = std::max(worst, (next - previous).norm());
+        previous = next;
+      }
+      if (worst <= limit) break;
+    }
+    return r.rampNodes;
+  }
+
   PathPoint frameAt(std::size_t i, const Eigen::Vector3d& point, double fromNode) const {
     return {point, frames_.tangent[i], frames_.normal[i], frames_.binormal[i], i, fromNode};
   }
@@ -331,7 +385,7 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
       const double squeeze = end > last ? last / end : 1.0;
       for (std::size_t k = 1; k < count; ++k) {
         const double ramp = r.ramp(k);
-        const PathPoint at = path.at(squeeze * (static_cast<double>(k) + ramp * r.shift));
+        const PathPoint at = path.at(squeeze * (static_cast<double>(k) + ramp * r.shift), 1.0 - ramp);
         const double ra = cosT[k] * r.a - sinT[k] * r.b, rb = sinT[k] * r.a + cosT[k] * r.b;
         base[k] = at.point + (1.0 - ramp) * r.along;
         offset[k] = deviation[k] * (ra * at.normal + rb * at.binormal + r.t * at.tangent);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
 #include "hf/pipeline.h"
@@ -178,6 +180,41 @@ TEST(Members, CurledMastersGuidedByTheirPathBeforeCurlingHaveParallelMembers) {
     farthest = std::max(farthest, (unguided.begin(0)[k] - (helix[k] + offset)).norm());
   }
   EXPECT_GT(farthest, 0.002);
+}
+
+/// A member well ahead of a master that leaves the scalp steeply and bends over within a few
+/// nodes takes more nodes to reach the master's path (issue 9, item 5): it read the path two
+/// segments on per node, its offset along the scalp fading out and the rest of it turning with
+/// the nearest node's frame, two nodes at a time, and had a 2.5 l step (3.1 l once a drag
+/// stretched that part of the master).
+TEST(Members, AMemberAheadOfASteepMasterReachesItsPathInStepsOfUnderTwoSegments) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples{head, Grid::covering(head->scalpBounds(), 0.01, 0.15)};
+  const Eigen::Vector3d root(0.0, 0.5, 0.0);  // far above the sphere
+  constexpr double kStep = 0.005;
+  std::vector<Eigen::Vector3d> m{root};
+  for (int k = 0; k < 30; ++k) {
+    const double a = std::min(90.0, 25.0 * k) * M_PI / 180.0;  // up, then over to +z in 4 nodes
+    m.push_back(m.back() + kStep * Eigen::Vector3d(0.3, std::cos(a), std::sin(a)).normalized());
+  }
+  StrandSet masters;
+  masters.add(m, 0, true, StopReason::WeakField);
+  WispRegions regions;
+  regions.centres = {root};
+  regions.centreNormals = {Eigen::Vector3d::UnitY()};
+  // 1.6 segments ahead along the scalp, 1 cm aside (into the bend's plane).
+  regions.memberRoots = {root + Eigen::Vector3d(0.008, 0.0, -0.010)};
+  regions.memberOffsets = {0, 1};
+  MemberOptions options;
+  options.lengthSpread = 0;
+  options.deviation = {{0.0, 1.0}};
+  const StrandSet members = buildMembers(masters, regions, samples, options);
+  ASSERT_EQ(members.size(0), m.size());
+  double longest = 0.0;
+  for (std::size_t k = 1; k < members.size(0); ++k) longest = std::max(longest, (members.begin(0)[k] - members.begin(0)[k - 1]).norm());
+  std::cout << "[ figures  ] longest member segment " << longest / kStep << " l\n";
+  EXPECT_LE(longest, 2.0 * kStep);
+  EXPECT_EQ(members.begin(0)[0], regions.memberRoots[0]);
 }
 
 TEST(Members, SegmentsStayNearTheStepOverTheFace) {

@@ -39,7 +39,10 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 /// from the path's point at fractional index k + shift. The shift grows in over its own length
 /// in segments while that part of the offset fades out, so a member behind its master walks
 /// along the scalp to the master's root and one ahead catches up with the master's path,
-/// without a jump at the root; a member that would then run past the master's tip has its
+/// without a jump at the root; where that would make a step of the member longer than 1.75
+/// mean segments (a member well ahead of a master that rises steeply and bends), the shift
+/// grows in over more nodes (up to four times as many), and while it grows in the frames are
+/// blended between nodes, fading to the nearest node's as it ends; a member that would then run past the master's tip has its
 /// indices compressed to end there (no member outgrows its master). The rest of r, written in
 /// the frame at P_0, is the offset of equation (3): carried to that point, scaled by d(s) with
 /// s = k / n (n the master's segment count), and turned about the tangent by θ s. Carrying the
