@@ -1022,8 +1022,13 @@ void MainWindowTest::dragMovesTheGrabbedNode() {
   QVERIFY(edit.translation.norm() > 0.005);
   QVERIFY((*window_->lastResult()->editReports)[0].applied);
   const auto moved = masterNodes(*master);
-  QCOMPARE(moved.size(), nodes.size());
-  QVERIFY((moved[node] - nodes[node]).norm() > 0.005);
+  // A drag that stretches a segment past 1.5 l resamples the master (issue 9): as many nodes or
+  // more, and the grabbed node's place moved by the drag.
+  QVERIFY(moved.size() >= nodes.size());
+  const Eigen::Vector3d target = nodes[node] + edit.translation;
+  double nearestToTarget = std::numeric_limits<double>::infinity();
+  for (const auto& p : moved) nearestToTarget = std::min(nearestToTarget, (p - target).norm());
+  QVERIFY2(nearestToTarget < window_->document().growth.step, qPrintable(QString::number(nearestToTarget)));
   QCOMPARE(moved.front(), nodes.front());  // the root never moves
 
   QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);

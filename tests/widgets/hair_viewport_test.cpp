@@ -461,7 +461,26 @@ TEST_F(HairViewport, PickReportsTheStrandUnderThePointer) {
   viewport_->setTool(Tool::Pick);
 
   viewport_->scene().setLayerVisible(Layer::Members, false);
-  const std::size_t m = nearest(masters);
+  // Among the masters, the one nearest the eye whose middle node no other master's node is drawn
+  // within 8 pixels of (hair seeded at every curve's root can cross in front of the nearest one).
+  auto clear = [&](std::size_t i) {
+    const QPoint at = pixelOf(masters.begin(i)[masters.size(i) / 2]);
+    for (std::size_t o = 0; o < masters.strandCount(); ++o) {
+      if (o == i) continue;
+      for (std::size_t k = 0; k < masters.size(o); ++k) {
+        if ((pixelOf(masters.begin(o)[k]) - at).manhattanLength() < 8) return false;
+      }
+    }
+    return true;
+  };
+  std::vector<std::size_t> order(masters.strandCount());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (masters.begin(a)[masters.size(a) / 2] - eye).norm() < (masters.begin(b)[masters.size(b) / 2] - eye).norm();
+  });
+  const auto found = std::find_if(order.begin(), order.end(), clear);
+  ASSERT_NE(found, order.end());
+  const std::size_t m = *found;
   QTest::mouseClick(viewport_.get(), Qt::LeftButton, Qt::NoModifier,
                     pixelOf(masters.begin(m)[masters.size(m) / 2]));
   ASSERT_EQ(reports.size(), 1U);
