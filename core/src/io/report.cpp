@@ -143,6 +143,18 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
   }
   report["curls"] = curls;
 
+  // Every document edit: applied, skipped (with why) or stale (its roots name no hair now).
+  Json edits = Json::array();
+  if (result.editReports) {
+    for (std::size_t e = 0; e < result.editReports->size() && e < document.edits.size(); ++e) {
+      const EditReport& edit = (*result.editReports)[e];
+      const char* status = edit.applied ? "applied" : edit.stale ? "stale" : document.edits[e].enabled ? "skipped" : "disabled";
+      edits.push_back({{"edit", e}, {"type", editTypeName(document.edits[e].type)}, {"status", status},
+                       {"message", edit.message}});
+    }
+  }
+  report["edits"] = edits;
+
   report["stop"] = {{"masters", stopHistogram(result.masters.get())},
                     {"members", stopHistogram(result.members.get())}};
   Json seconds = Json::object();

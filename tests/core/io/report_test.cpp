@@ -122,7 +122,7 @@ TEST(Report, KeysKeepTheirOrder) {
   std::vector<std::size_t> at;
   for (const char* key :
        {"\"hairflow_report\"", "\"wisps\"", "\"masters\"", "\"members\"", "\"strands\"",
-        "\"nodes\"", "\"curves\"", "\"grid\"", "\"curls\"", "\"stop\"", "\"seconds\""}) {
+        "\"nodes\"", "\"curves\"", "\"grid\"", "\"curls\"", "\"edits\"", "\"stop\"", "\"seconds\"", "\"curve_fidelity\""}) {
     at.push_back(text.find(key));
     ASSERT_NE(at.back(), std::string::npos) << key;
   }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <iostream>
 
@@ -11,6 +13,7 @@
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
+#include "hf/io/report.h"
 #include "hf/pipeline.h"
 #include "support/builders.h"
 
@@ -701,6 +704,12 @@ TEST(Edits, RootsThatNameNoHairMakeTheEditStale) {
   EXPECT_EQ(report.message.rfind("edits[0]: stale: root 0 [", 0), 0U) << report.message;
   EXPECT_NE(report.message.find("off the scalp (another head?); not applied"), std::string::npos) << report.message;
   EXPECT_EQ(report.message.find('\n'), std::string::npos);
+  // The run report says so too, not "applied".
+  const auto json = nlohmann::json::parse(formatReport(*r, style.doc));
+  ASSERT_EQ(json["edits"].size(), 1U);
+  EXPECT_EQ(json["edits"][0]["status"], "stale");
+  EXPECT_EQ(json["edits"][0]["type"], "drag");
+  EXPECT_EQ(json["edits"][0]["message"], report.message);
   EXPECT_EQ(r->masters->points, style.base.masters->points);
   EXPECT_EQ(r->members->points, style.base.members->points);
   // Resolving it directly says the same.

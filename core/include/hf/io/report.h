@@ -26,7 +26,8 @@ namespace hf {
 /// index), each with `fitted` {`amplitude` (A, metres), `frequency` (P, 1/metre)} from the
 /// stroke, `wisps` (masters curled), `measured` (of those, long enough for measureCurl) and
 /// `realised` {`amplitude`, `frequency`}, the means over the measured masters, or null when
-/// none was measured; `seconds` per stage, keyed by `stageName`, and their `total`; `curve_fidelity`, one entry per curve (`curveFidelityOf`).
+/// none was measured; `edits`, one object per document edit with its `edit` index, `type`,
+/// `status` (`applied`, `skipped`, `stale` or `disabled`) and `message`; `seconds` per stage, keyed by `stageName`, and their `total`; `curve_fidelity`, one entry per curve (`curveFidelityOf`).
 /// \param result a successful `Pipeline::run` result; stages it lacks count as empty.
 /// \param document the document that was run (with any overrides applied).
 /// \returns pretty-printed JSON text ending in a newline.
