@@ -54,19 +54,6 @@ std::vector<double> arcLengths(const std::vector<Eigen::Vector3d>& points) {
   return s;
 }
 
-/// Distance from p to the polyline.
-double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
-  double best = 1e300;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Eigen::Vector3d ab = line[i + 1] - line[i];
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - line[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (line[i] + t * ab)).norm());
-  }
-  if (line.size() == 1) best = (p - line[0]).norm();
-  return best;
-}
-
 std::string curveName(std::size_t index) { return "curves[" + std::to_string(index) + "]"; }
 
 /// Shortest text that reads back as `value`, in the "%g" style for messages.
@@ -112,6 +99,18 @@ Expected<void> checkHeadLength(const std::vector<Eigen::Vector3d>& points, doubl
 }
 
 }  // namespace
+
+double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
+  if (line.empty()) return 0.0;
+  double best = (p - line.front()).squaredNorm();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Eigen::Vector3d a = line[i - 1], ab = line[i] - a;
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (a + t * ab)).squaredNorm());
+  }
+  return std::sqrt(best);
+}
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> pixelRay(const Camera& camera, const Eigen::Vector2d& px) {
   const CameraFrame f = frameOf(camera);

@@ -93,18 +93,6 @@ double meanDistanceAlong(const StrandSet& paths, std::size_t wisp, const std::ve
 
 }  // namespace
 
-double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& curve) {
-  if (curve.empty()) return 0.0;
-  double best = (p - curve.front()).squaredNorm();
-  for (std::size_t i = 1; i < curve.size(); ++i) {
-    const Eigen::Vector3d a = curve[i - 1], ab = curve[i] - a;
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (a + t * ab)).squaredNorm());
-  }
-  return std::sqrt(best);
-}
-
 std::vector<CurveFidelity> measureCurveFidelity(const std::vector<CurveGeometry>& curves,
                                                 const StrandSet& paths,
                                                 const std::vector<std::int32_t>& curveWisp,

@@ -80,6 +80,9 @@ Expected<void> checkCurveLength(const std::vector<Eigen::Vector3d>& points, doub
 std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& points,
                                            double spacing, int passes);
 
+/// \brief Distance from `p` to the polyline `line` (to its point when it has one; 0 when empty).
+double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line);
+
 /// \brief Finds a wavy curve's inflexions and centre curve and fits A and P (§2.1.3).
 /// The centre curve starts at the first point and runs through the midpoints of consecutive
 /// inflexions to the last point.

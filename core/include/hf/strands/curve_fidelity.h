@@ -39,9 +39,6 @@ struct CurveFidelity {
   std::optional<CurlSummary> curl;
 };
 
-/// \brief Distance from `p` to the polyline `curve` (a single point when it has one node).
-double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& curve);
-
 /// \brief The figures of every curve, measured on `paths`: the masters' paths as the field grows
 /// them (before curling and edits), one per wisp in wisp order, so a curl is compared through
 /// its centre curve. `curveWisp[c]` is the wisp rooted at curve c (WispRegions::curveWisp; -1 or missing: the wisp whose
