@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "hf/constraints/constraint_set.h"
+#include "hf/field/laplace_field.h"
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
 #include "hf/geometry/mannequin.h"
@@ -157,6 +158,24 @@ void fieldFill(benchmark::State& state) {
   }
   state.counters["nodes"] = static_cast<double>(f.samples->grid().nodeCount());
   state.counters["constrained"] = static_cast<double>(f.constraints->nodes.size());
+}
+
+/// The Laplace solve (field.method "laplace") on the same constraints, warm-started from the
+/// propagated field, with each preconditioner (0 multigrid, 1 incomplete Cholesky, 2 Jacobi):
+/// counters give the CG iterations (x + y + z) and the final relative residual.
+void laplaceField(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  LaplaceOptions options;
+  options.preconditioner = static_cast<LaplacePreconditioner>(state.range(1));
+  LaplaceStats stats;
+  for (auto _ : state) {
+    LaplaceField solved = solveLaplaceField(*f.field, options);
+    stats = solved.stats;
+    benchmark::DoNotOptimize(solved.field.vectors.data());
+  }
+  state.counters["unknowns"] = static_cast<double>(stats.unknowns);
+  state.counters["iterations"] = stats.iterations;
+  state.counters["residual"] = stats.residual;
 }
 
 void regions(benchmark::State& state) {
@@ -326,6 +345,14 @@ BENCHMARK(headPrecompute)->Apply(headArgs)->Unit(benchmark::kMillisecond)->Itera
 BENCHMARK(samplesFromDiskCache)->Apply(headArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(curvesAndConstraints)->Apply(headArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(fieldFill)->Apply(headArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(laplaceField)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      b->ArgNames({"head", "preconditioner"});
+      for (const int head : heads()) {
+        for (const int pc : {0, 1, 2}) b->Args({head, pc});
+      }
+    })
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(regions)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(masters)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(members)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);

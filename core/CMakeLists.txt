@@ -13,6 +13,8 @@ add_library(hf_core STATIC
   src/constraints/curve_geometry.cpp
   src/constraints/constraint_set.cpp
   src/field/vector_field.cpp
+  src/field/laplace_field.cpp
+  src/field/grid_multigrid.cpp
   src/strands/strand_set.cpp
   src/strands/wisp_regions.cpp
   src/strands/growth.cpp

@@ -18,6 +18,8 @@ add_executable(hf_core_tests
   core/constraints/curve_geometry_test.cpp
   core/constraints/constraint_set_test.cpp
   core/field/vector_field_test.cpp
+  core/field/laplace_field_test.cpp
+  core/field/grid_multigrid_test.cpp
   core/strands/wisp_regions_test.cpp
   core/strands/growth_test.cpp
   core/strands/members_test.cpp

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+
+#include "hf/field/vector_field.h"
+#include "hf/progress.h"
+
+namespace hf {
+
+// === Options
+
+/// \brief Preconditioner of the conjugate-gradient solve (the benchmark compares them).
+enum class LaplacePreconditioner {
+  Multigrid,           ///< a geometric multigrid V-cycle on the grid (the default: fastest)
+  IncompleteCholesky,  ///< Eigen's IncompleteCholesky, natural ordering
+  Jacobi,              ///< Eigen's DiagonalPreconditioner
+};
+
+/// \brief Stopping rule and preconditioner of the conjugate-gradient solve.
+struct LaplaceOptions {
+  /// Relative residual |b - A x| / |b| at which each component's solve stops.
+  double tolerance = 1e-6;
+  /// Iterations per component before the solve gives up (reported, not thrown).
+  int maxIterations = 2000;
+  LaplacePreconditioner preconditioner = LaplacePreconditioner::Multigrid;
+};
+
+// === Result
+
+/// \brief How the solve went, for the report.
+struct LaplaceStats {
+  double seconds = 0.0;        ///< assembly, preconditioner and the three solves
+  std::int64_t unknowns = 0;   ///< free nodes solved for
+  int iterations = 0;          ///< CG iterations, summed over x, y and z
+  double residual = 0.0;       ///< largest relative residual |b - A x| / |b| of the three
+  bool converged = true;       ///< every component reached `tolerance`
+};
+
+/// \brief A harmonic field and the statistics of its solve.
+struct LaplaceField {
+  VectorField field;
+  LaplaceStats stats;
+};
+
+// === Solve
+
+/// \brief The discrete harmonic field with the constraints of `propagated`: every constrained
+/// node keeps its vector and every free node is the mean of its 6-neighbours outside the head
+/// (the smooth interpolation of Fu et al. 2007 that §1.2 sets equation (1) against).
+///
+/// The solve reaches the nodes `propagated` reached (its `hops`, `constrained` and `curve` are
+/// copied unchanged); blocked and unreached nodes stay zero. At the head and the grid's edge a
+/// node averages the neighbours it has (a zero-flux boundary). Unlike equation (1) the field
+/// does not decay with distance from the curves: its magnitude stays between the constraints'.
+/// Solved per component by Eigen's conjugate gradient, starting from the propagated vectors,
+/// preconditioned by a geometric multigrid V-cycle over the grid (damped Jacobi smoothing,
+/// full-weighting restriction, trilinear prolongation; see `options.preconditioner`).
+/// \throws hf::Cancelled when `progress` is cancelled.
+/// \complexity O(nodes × iterations).
+LaplaceField solveLaplaceField(const VectorField& propagated, const LaplaceOptions& options = {},
+                               ProgressSink* progress = nullptr);
+
+/// \brief The largest |deg(i) v_i - Σ v_j| over free reached nodes i (j their reached
+/// 6-neighbours), relative to the largest constrained |v|: how far `field` is from harmonic.
+double harmonicResidual(const VectorField& field);
+
+}  // namespace hf

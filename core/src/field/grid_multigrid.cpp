@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "grid_multigrid.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace hf::detail {
+namespace {
+
+constexpr int kSmoothingSweeps = 2;  ///< red-black Gauss-Seidel sweeps before and after each coarse correction
+constexpr std::size_t kDirectNodes = 1500;  ///< coarsen until a level has at most this many free nodes
+constexpr int kCoarsestSide = 2;            ///< or a side has this few nodes
+/// The coarsest level is solved directly with its diagonal raised by this fraction, so that a
+/// patch of free nodes cut off from every fixed one (a singular block) still has a solution.
+constexpr double kCoarseRegularisation = 1e-6;
+constexpr int kCoarsestSweeps = 20;  ///< symmetric sweep pairs standing in for the solve when a level stays large
+constexpr std::size_t kParallelNodes = 32768;  ///< levels with fewer free nodes run serially
+
+std::int64_t nodeCount(const std::array<int, 3>& d) { return std::int64_t{d[0]} * d[1] * d[2]; }
+
+std::array<std::int64_t, 6> neighbourOffsets(const std::array<int, 3>& d) {
+  const std::int64_t nx = d[0], nxy = std::int64_t{d[0]} * d[1];
+  return {-1, 1, -nx, nx, -nxy, nxy};
+}
+
+/// Runs `work(first, last)` over the free nodes of `level`, in parallel on large levels.
+template <typename Work>
+void forFree(const MultigridLevel& level, Work&& work) {
+  const std::size_t n = level.freeNodes.size();
+  if (n < kParallelNodes) {
+    work(std::size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) { work(range.begin(), range.end()); });
+}
+
+MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> roles, double scale) {
+  MultigridLevel level;
+  level.dims = dims;
+  level.scale = scale;
+  const auto offsets = neighbourOffsets(dims);
+  std::int64_t node = 0;
+  for (int k = 0; k < dims[2]; ++k) {
+    for (int j = 0; j < dims[1]; ++j) {
+      for (int i = 0; i < dims[0]; ++i, ++node) {
+        if (roles[static_cast<std::size_t>(node)] != NodeRole::Free) continue;
+        const std::array<int, 3> ijk{i, j, k};
+        std::uint8_t degree = 0, mask = 0;
+        for (int b = 0; b < 6; ++b) {
+          const int axis = b / 2, step = (b % 2) ? 1 : -1;
+          const int at = ijk[static_cast<std::size_t>(axis)] + step;
+          if (at < 0 || at >= dims[static_cast<std::size_t>(axis)]) continue;
+          const NodeRole role = roles[static_cast<std::size_t>(node + offsets[static_cast<std::size_t>(b)])];
+          if (role == NodeRole::Out) continue;
+          ++degree;
+          if (role == NodeRole::Free) mask = static_cast<std::uint8_t>(mask | (1u << b));
+        }
+        if (degree == 0) {  // an isolated node has no equation: leave it out
+          roles[static_cast<std::size_t>(node)] = NodeRole::Out;
+          continue;
+        }
+        level.freeNodes.push_back(node);
+        level.freeIjk.push_back(ijk);
+        level.degree.push_back(degree);
+        level.freeMask.push_back(mask);
+      }
+    }
+  }
+  // An isolated node left out above may have been another's free neighbour: drop those bits.
+  for (std::size_t q = 0; q < level.freeNodes.size(); ++q) {
+    for (int b = 0; b < 6; ++b) {
+      if (!(level.freeMask[q] & (1u << b))) continue;
+      if (roles[static_cast<std::size_t>(level.freeNodes[q] + offsets[static_cast<std::size_t>(b)])] != NodeRole::Free) {
+        level.freeMask[q] = static_cast<std::uint8_t>(level.freeMask[q] & ~(1u << b));
+        --level.degree[q];
+      }
+    }
+  }
+  level.role = std::move(roles);
+  const auto n = static_cast<std::size_t>(nodeCount(dims));
+  level.x.assign(n, 0.0);
+  level.b.assign(n, 0.0);
+  level.r.assign(n, 0.0);
+  return level;
+}
+
+/// Roles one level down: node C sits on fine node 2C and its restriction reads the fine nodes
+/// within one step of 2C on every axis.
+std::vector<NodeRole> coarseRoles(const MultigridLevel& fine, const std::array<int, 3>& dims) {
+  std::vector<NodeRole> roles(static_cast<std::size_t>(nodeCount(dims)), NodeRole::Out);
+  const std::array<int, 3>& f = fine.dims;
+  auto fineRole = [&](int i, int j, int k) {
+    return fine.role[static_cast<std::size_t>(i + std::int64_t{f[0]} * (j + std::int64_t{f[1]} * k))];
+  };
+  std::size_t node = 0;
+  for (int k = 0; k < dims[2]; ++k) {
+    for (int j = 0; j < dims[1]; ++j) {
+      for (int i = 0; i < dims[0]; ++i, ++node) {
+        bool fixed = false;
+        for (int dk = -1; dk <= 1 && !fixed; ++dk) {
+          for (int dj = -1; dj <= 1 && !fixed; ++dj) {
+            for (int di = -1; di <= 1 && !fixed; ++di) {
+              const int fi = 2 * i + di, fj = 2 * j + dj, fk = 2 * k + dk;
+              if (fi < 0 || fj < 0 || fk < 0 || fi >= f[0] || fj >= f[1] || fk >= f[2]) continue;
+              fixed = fineRole(fi, fj, fk) == NodeRole::Fixed;
+            }
+          }
+        }
+        if (fixed) {
+          roles[node] = NodeRole::Fixed;
+        } else if (fineRole(2 * i, 2 * j, 2 * k) == NodeRole::Free) {
+          roles[node] = NodeRole::Free;
+        }
+      }
+    }
+  }
+  return roles;
+}
+
+/// r = b - A x on the free nodes of `level`.
+void residual(const MultigridLevel& level) {
+  const auto offsets = neighbourOffsets(level.dims);
+  forFree(level, [&](std::size_t first, std::size_t last) {
+    for (std::size_t q = first; q < last; ++q) {
+      const auto n = static_cast<std::size_t>(level.freeNodes[q]);
+      double neighbours = 0.0;
+      for (int b = 0; b < 6; ++b) {
+        if (level.freeMask[q] & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
+      }
+      level.r[n] = level.b[n] - level.scale * (level.degree[q] * level.x[n] - neighbours);
+    }
+  });
+}
+
+/// One Gauss-Seidel half-sweep over the free nodes whose (i + j + k) has `parity`: each becomes
+/// the value that zeroes its residual, from neighbours of the other colour only.
+void relaxColour(const MultigridLevel& level, int parity) {
+  const auto offsets = neighbourOffsets(level.dims);
+  forFree(level, [&](std::size_t first, std::size_t last) {
+    for (std::size_t q = first; q < last; ++q) {
+      const std::array<int, 3>& ijk = level.freeIjk[q];
+      if (((ijk[0] + ijk[1] + ijk[2]) & 1) != parity) continue;
+      const auto n = static_cast<std::size_t>(level.freeNodes[q]);
+      double neighbours = 0.0;
+      for (int b = 0; b < 6; ++b) {
+        if (level.freeMask[q] & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
+      }
+      level.x[n] = (level.b[n] / level.scale + neighbours) / level.degree[q];
+    }
+  });
+}
+
+/// Calls `visit(fineNode, weight)` for every fine node within one step of 2C (C = `ijk` on the
+/// coarse level), with the trilinear weight that prolongation gives it.
+template <typename Visit>
+void forFineSupport(const std::array<int, 3>& fine, const std::array<int, 3>& ijk, Visit&& visit) {
+  for (int dk = -1; dk <= 1; ++dk) {
+    const int fk = 2 * ijk[2] + dk;
+    if (fk < 0 || fk >= fine[2]) continue;
+    for (int dj = -1; dj <= 1; ++dj) {
+      const int fj = 2 * ijk[1] + dj;
+      if (fj < 0 || fj >= fine[1]) continue;
+      for (int di = -1; di <= 1; ++di) {
+        const int fi = 2 * ijk[0] + di;
+        if (fi < 0 || fi >= fine[0]) continue;
+        const double w = (di ? 0.5 : 1.0) * (dj ? 0.5 : 1.0) * (dk ? 0.5 : 1.0);
+        visit(static_cast<std::size_t>(fi + std::int64_t{fine[0]} * (fj + std::int64_t{fine[1]} * fk)), w);
+      }
+    }
+  }
+}
+
+/// coarse.b = P^T r / 8 (full weighting) on the coarse free nodes.
+void restrictResidual(const MultigridLevel& fine, const MultigridLevel& coarse) {
+  forFree(coarse, [&](std::size_t first, std::size_t last) {
+    for (std::size_t q = first; q < last; ++q) {
+      double sum = 0.0;
+      forFineSupport(fine.dims, coarse.freeIjk[q], [&](std::size_t f, double w) {
+        if (fine.role[f] == NodeRole::Free) sum += w * fine.r[f];
+      });
+      coarse.b[static_cast<std::size_t>(coarse.freeNodes[q])] = sum / 8.0;
+    }
+  });
+}
+
+/// fine.x += P coarse.x (trilinear), reading only the coarse free nodes.
+void prolongCorrection(const MultigridLevel& coarse, const MultigridLevel& fine) {
+  const std::array<int, 3>& c = coarse.dims;
+  forFree(fine, [&](std::size_t first, std::size_t last) {
+    for (std::size_t q = first; q < last; ++q) {
+      const std::array<int, 3>& ijk = fine.freeIjk[q];
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = ijk[static_cast<std::size_t>(a)] / 2;
+        hi[a] = (ijk[static_cast<std::size_t>(a)] % 2) ? lo[a] + 1 : lo[a];
+      }
+      double sum = 0.0;
+      for (int ck = lo[2]; ck <= hi[2]; ++ck) {
+        for (int cj = lo[1]; cj <= hi[1]; ++cj) {
+          for (int ci = lo[0]; ci <= hi[0]; ++ci) {
+            if (ci >= c[0] || cj >= c[1] || ck >= c[2]) continue;
+            const auto C = static_cast<std::size_t>(ci + std::int64_t{c[0]} * (cj + std::int64_t{c[1]} * ck));
+            if (coarse.role[C] != NodeRole::Free) continue;
+            const double w = (lo[0] == hi[0] ? 1.0 : 0.5) * (lo[1] == hi[1] ? 1.0 : 0.5) * (lo[2] == hi[2] ? 1.0 : 0.5);
+            sum += w * coarse.x[C];
+          }
+        }
+      }
+      fine.x[static_cast<std::size_t>(fine.freeNodes[q])] += sum;
+    }
+  });
+}
+
+}  // namespace
+
+GridMultigrid::GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRole> roles) {
+  levels_.push_back(makeLevel(dims, std::move(roles), 1.0));
+  while (true) {
+    const MultigridLevel& fine = levels_.back();
+    if (fine.freeNodes.size() <= kDirectNodes) break;
+    if (*std::min_element(fine.dims.begin(), fine.dims.end()) <= kCoarsestSide) break;
+    const std::array<int, 3> coarse{(fine.dims[0] + 1) / 2, (fine.dims[1] + 1) / 2, (fine.dims[2] + 1) / 2};
+    MultigridLevel next = makeLevel(coarse, coarseRoles(fine, coarse), fine.scale / 4.0);
+    if (next.freeNodes.empty()) break;
+    levels_.push_back(std::move(next));
+  }
+  factorCoarsest();
+}
+
+void GridMultigrid::factorCoarsest() {
+  const MultigridLevel& level = levels_.back();
+  const auto n = static_cast<Eigen::Index>(level.freeNodes.size());
+  if (n > static_cast<Eigen::Index>(4 * kDirectNodes)) return;  // too large: smoothed instead
+  std::vector<std::int64_t> position(level.role.size(), -1);
+  for (std::size_t q = 0; q < level.freeNodes.size(); ++q) position[static_cast<std::size_t>(level.freeNodes[q])] = static_cast<std::int64_t>(q);
+  const auto offsets = neighbourOffsets(level.dims);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const auto uq = static_cast<std::size_t>(q);
+    a(q, q) = level.scale * level.degree[uq] * (1.0 + kCoarseRegularisation);
+    for (int b = 0; b < 6; ++b) {
+      if (!(level.freeMask[uq] & (1u << b))) continue;
+      const auto m = static_cast<std::size_t>(level.freeNodes[uq] + offsets[static_cast<std::size_t>(b)]);
+      a(q, static_cast<Eigen::Index>(position[m])) = -level.scale;
+    }
+  }
+  coarsest_ = std::make_shared<const Eigen::LLT<Eigen::MatrixXd>>(a);
+}
+
+void GridMultigrid::cycle(std::size_t l) const {
+  const MultigridLevel& level = levels_[l];
+  for (const std::int64_t n : level.freeNodes) level.x[static_cast<std::size_t>(n)] = 0.0;
+  if (l + 1 == levels_.size()) {
+    if (!coarsest_) {
+      for (int sweep = 0; sweep < kCoarsestSweeps; ++sweep) {
+        relaxColour(level, 0);
+        relaxColour(level, 1);
+        relaxColour(level, 1);
+        relaxColour(level, 0);
+      }
+      return;
+    }
+    Eigen::VectorXd b(static_cast<Eigen::Index>(level.freeNodes.size()));
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) b[static_cast<Eigen::Index>(q)] = level.b[static_cast<std::size_t>(level.freeNodes[q])];
+    const Eigen::VectorXd x = coarsest_->solve(b);
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) level.x[static_cast<std::size_t>(level.freeNodes[q])] = x[static_cast<Eigen::Index>(q)];
+    return;
+  }
+  for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {
+    relaxColour(level, 0);
+    relaxColour(level, 1);
+  }
+  residual(level);
+  restrictResidual(level, levels_[l + 1]);
+  cycle(l + 1);
+  prolongCorrection(levels_[l + 1], level);
+  for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {  // the reverse order keeps the cycle symmetric
+    relaxColour(level, 1);
+    relaxColour(level, 0);
+  }
+}
+
+Eigen::VectorXd GridMultigrid::apply(const Eigen::VectorXd& residual) const {
+  const MultigridLevel& top = levels_.front();
+  for (std::size_t q = 0; q < top.freeNodes.size(); ++q) {
+    top.b[static_cast<std::size_t>(top.freeNodes[q])] = residual[static_cast<Eigen::Index>(q)];
+  }
+  cycle(0);
+  Eigen::VectorXd out(static_cast<Eigen::Index>(top.freeNodes.size()));
+  for (std::size_t q = 0; q < top.freeNodes.size(); ++q) {
+    out[static_cast<Eigen::Index>(q)] = top.x[static_cast<std::size_t>(top.freeNodes[q])];
+  }
+  return out;
+}
+
+}  // namespace hf::detail
