@@ -15,6 +15,7 @@ add_library(hf_core STATIC
   src/field/vector_field.cpp
   src/field/laplace_field.cpp
   src/field/grid_multigrid.cpp
+  src/field/fill_layers.cpp
   src/strands/strand_set.cpp
   src/strands/wisp_regions.cpp
   src/strands/growth.cpp
