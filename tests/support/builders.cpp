@@ -110,6 +110,27 @@ std::filesystem::path dataPath(const std::string& relative) {
 
 namespace hf::test {
 
+ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<SlabConstraint>& slabs) {
+  ConstraintSet set;
+  set.grid = samples.grid();
+  for (std::int64_t i = 0; i < set.grid.nodeCount(); ++i) {
+    if (samples.blocked(i)) continue;
+    for (const SlabConstraint& slab : slabs) {
+      if (set.grid.ijk(i)[0] != slab.planeX) continue;
+      set.nodes.push_back(i);
+      set.vectors.push_back(slab.vector);
+      set.curves.push_back(slab.curve);
+      break;
+    }
+  }
+  for (const SlabConstraint& slab : slabs) {
+    const auto c = static_cast<std::size_t>(slab.curve);
+    if (set.reached.size() <= c) set.reached.resize(c + 1, 0);
+    set.reached[c] = 1;
+  }
+  return set;
+}
+
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg, double drop) {
   const double az = azimuthDeg * M_PI / 180.0, el = elevationDeg * M_PI / 180.0;
   const Eigen::Vector3d horizontal(std::sin(az), 0.0, -std::cos(az));

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "hf/constraints/constraint_set.h"
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -45,6 +47,15 @@ namespace hf::test {
 /// \brief A straight hairstyle curve rooted on `head`'s scalp at azimuth `azimuthDeg` (0: back,
 /// 90: the head's left, +x) and elevation `elevationDeg` above the scalp centroid, that leaves
 /// the scalp and falls `drop` metres, like hair combed down.
+/// \brief A grid plane i = `planeX` whose nodes outside the head are set to `vector` by `curve`.
+struct SlabConstraint {
+  int planeX = 0;
+  Eigen::Vector3f vector = Eigen::Vector3f::UnitX();
+  std::int32_t curve = 0;
+};
+/// \brief The constraints of `slabs` on `samples`' grid, nodes ascending; every slab's curve reached.
+ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<SlabConstraint>& slabs);
+
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg = 30.0,
                        double drop = 0.15);
 /// \brief A curl curve: `base` (a fallingCurve, in a vertical plane) resampled every millimetre

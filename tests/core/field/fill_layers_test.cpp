@@ -18,15 +18,7 @@ struct Slab {
   VectorField field;
 
   explicit Slab(Eigen::Vector3f v = {1.0f, 0.0f, 0.0f}, double sigma = 0.9) {
-    set.grid = samples.grid();
-    for (std::int64_t i = 0; i < set.grid.nodeCount(); ++i) {
-      if (set.grid.ijk(i)[0] == 0 && !samples.blocked(i)) {
-        set.nodes.push_back(i);
-        set.vectors.push_back(v);
-        set.curves.push_back(0);
-      }
-    }
-    set.reached = {static_cast<std::int64_t>(set.nodes.size())};
+    set = test::slabConstraints(samples, {{0, v, 0}});
     field = solveField(set, samples, FieldOptions{sigma});
   }
 };

@@ -19,17 +19,7 @@ struct TwoSlabs {
   VectorField propagated;
 
   explicit TwoSlabs(Eigen::Vector3f far = {0.0f, 1.0f, 0.0f}) {
-    set.grid = samples.grid();
-    const int last = set.grid.dims[0] - 1;
-    for (std::int64_t i = 0; i < set.grid.nodeCount(); ++i) {
-      const int x = set.grid.ijk(i)[0];
-      if ((x == 0 || x == last) && !samples.blocked(i)) {
-        set.nodes.push_back(i);
-        set.vectors.push_back(x == 0 ? Eigen::Vector3f(1.0f, 0.0f, 0.0f) : far);
-        set.curves.push_back(x == 0 ? 0 : 1);
-      }
-    }
-    set.reached = {1, 1};
+    set = test::slabConstraints(samples, {{0, Eigen::Vector3f::UnitX(), 0}, {samples.grid().dims[0] - 1, far, 1}});
     propagated = solveField(set, samples, FieldOptions{0.9});
   }
 };
