@@ -31,6 +31,8 @@ add_library(hf_core STATIC
   src/io/strand_export.cpp
   src/io/head_io.cpp
   src/io/samples_cache.cpp
+  src/fit/strand_distance.cpp
+  src/fit/hairstyle_fit.cpp
   src/io/report.cpp
   src/pipeline.cpp
 )

@@ -21,6 +21,7 @@ add_executable(hf_core_tests
   core/field/laplace_field_test.cpp
   core/field/grid_multigrid_test.cpp
   core/field/fill_layers_test.cpp
+  core/fit/hairstyle_fit_test.cpp
   core/strands/wisp_regions_test.cpp
   core/strands/growth_test.cpp
   core/strands/members_test.cpp

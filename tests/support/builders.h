@@ -44,9 +44,6 @@ std::filesystem::path dataPath(const std::string& relative);
 
 namespace hf::test {
 
-/// \brief A straight hairstyle curve rooted on `head`'s scalp at azimuth `azimuthDeg` (0: back,
-/// 90: the head's left, +x) and elevation `elevationDeg` above the scalp centroid, that leaves
-/// the scalp and falls `drop` metres, like hair combed down.
 /// \brief A grid plane i = `planeX` whose nodes outside the head are set to `vector` by `curve`.
 struct SlabConstraint {
   int planeX = 0;
@@ -56,6 +53,9 @@ struct SlabConstraint {
 /// \brief The constraints of `slabs` on `samples`' grid, nodes ascending; every slab's curve reached.
 ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<SlabConstraint>& slabs);
 
+/// \brief A straight hairstyle curve rooted on `head`'s scalp at azimuth `azimuthDeg` (0: back,
+/// 90: the head's left, +x) and elevation `elevationDeg` above the scalp centroid, that leaves
+/// the scalp and falls `drop` metres, like hair combed down.
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg = 30.0,
                        double drop = 0.15);
 /// \brief A curl curve: `base` (a fallingCurve, in a vertical plane) resampled every millimetre
