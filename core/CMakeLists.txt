@@ -12,15 +12,21 @@ add_library(hf_core STATIC
   src/document/size_budget.cpp
   src/constraints/curve_geometry.cpp
   src/constraints/constraint_set.cpp
+  src/constraints/curves.cpp
   src/field/vector_field.cpp
+  src/field/field_grid.cpp
   src/strands/strand_set.cpp
   src/strands/wisp_regions.cpp
   src/strands/growth.cpp
+  src/strands/masters.cpp
+  src/strands/curled_masters.cpp
+  src/strands/wisp_members.cpp
   src/strands/members.cpp
   src/strands/curl.cpp
   src/strands/curl_owner.cpp
   src/strands/ponytail.cpp
   src/strands/edits.cpp
+  src/strands/edited_hair.cpp
   src/strands/curve_fidelity.cpp
   src/io/mesh_io.cpp
   src/io/document_io.cpp

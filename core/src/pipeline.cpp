@@ -1,52 +1,154 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "hf/constraints/curves.h"
 #include "hf/document/size_budget.h"
 #include "hf/exception.h"
+#include "hf/field/field_grid.h"
 #include "hf/io/head_io.h"
-#include "hf/strands/curl.h"
-#include "hf/strands/curl_owner.h"
-#include "hf/strands/growth.h"
-#include "hf/strands/edits.h"
-#include "hf/strands/members.h"
-#include "hf/strands/ponytail.h"
+#include "hf/strands/edited_hair.h"
+#include "hf/strands/masters.h"
+#include "hf/strands/wisp_members.h"
 
 namespace hf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+template <class T>
+using Ptr = std::shared_ptr<const T>;
+using Curves = std::vector<CurveGeometry>;
 
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+// === The stage table
+//
+// One key per stage, naming everything the stage reads: document values, and the results of
+// the stages upstream by identity (a recomputed stage's result is a new object). A stage is
+// recomputed exactly when its key differs from the key its cached result was computed with,
+// so invalidation follows from the keys: a changed document value makes its readers stale, a
+// recomputed stage makes its readers stale, and nothing else does.
+
+struct HeadKey {
+  HeadSpec head;
+  std::filesystem::path baseDir;
+  bool operator==(const HeadKey&) const = default;
+};
+struct CurvesKey {
+  Ptr<HeadModel> head;
+  std::vector<HairCurve> curves;
+  double tieOffset = 0.0;  // field.tie_offset
+  double cell = 0.0;       // grid.cell: the resampling step and the shortest curve
+  bool operator==(const CurvesKey&) const = default;
+};
+struct SamplesKey {
+  Ptr<HeadModel> head;
+  Grid grid;  // from grid.cell, grid.padding and the box of the scalp and the curves
+  bool operator==(const SamplesKey&) const = default;
+};
+struct ConstraintsKey {
+  Ptr<Curves> curves;
+  Ptr<HeadSamples> samples;
+  double endMagnitude = 0.0;  // growth.stop
+  bool operator==(const ConstraintsKey&) const = default;
+};
+struct FieldKey {
+  Ptr<ConstraintSet> constraints;
+  Ptr<HeadSamples> samples;
+  double sigma = 0.0;  // field.sigma
+  bool operator==(const FieldKey&) const = default;
+};
+struct RegionsKey {
+  Ptr<HeadModel> head;
+  int count = 0;           // wisps.count
+  int membersPerWisp = 0;  // wisps.strands x wisps.density - 1
+  std::uint64_t seed = 0;
+  std::vector<Eigen::Vector3d> curveRoots;  // from the curves
+  bool operator==(const RegionsKey&) const = default;
+};
+struct MastersKey {
+  Ptr<VectorField> field;
+  Ptr<HeadSamples> samples;
+  Ptr<WispRegions> regions;
+  Ptr<Curves> curves;
+  GrowthSpec growth;
+  Sampling sampling = Sampling::InverseDistance;  // field.sampling
+  bool operator==(const MastersKey&) const = default;
+};
+struct CurlKey {
+  Ptr<StrandSet> masters;
+  Ptr<VectorField> field;
+  Ptr<Curves> curves;
+  Ptr<HeadSamples> samples;
+  Ptr<HeadModel> head;  // the scalp centroid: the curl frames' "up"
+  bool operator==(const CurlKey&) const = default;
+};
+struct MembersKey {
+  Ptr<CurledMasters> curl;
+  Ptr<WispRegions> regions;
+  Ptr<HeadSamples> samples;
+  Ptr<Curves> curves;
+  WispSpec wisps;
+  std::uint64_t seed = 0;
+  bool operator==(const MembersKey&) const = default;
+};
+struct EditsKey {
+  Ptr<CurledMasters> curl;
+  Ptr<StrandSet> members;
+  Ptr<WispRegions> regions;
+  Ptr<HeadSamples> samples;
+  Ptr<Curves> curves;
+  Ptr<HeadModel> head;
+  std::vector<WispEdit> edits;
+  GrowthSpec growth;
+  FieldSpec field;
+  WispSpec wisps;
+  std::uint64_t seed = 0;
+  bool operator==(const EditsKey&) const = default;
+};
+
+/// What the edits stage hands on (the members and masters unedited when there are no edits).
+struct EditsOutput {
+  Ptr<StrandSet> masters;
+  Ptr<StrandSet> members;
+  Ptr<std::vector<EditReport>> reports;
+  Ptr<std::vector<bool>> edited;
+};
+
+/// A stage's cached result and the key it was computed with.
+template <class Key, class Value>
+struct Slot {
+  Key key;
+  Ptr<Value> value;
+};
+
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+/// Roots of the curves, for the regions (the seeds of the curves' own wisps): a straight or
+/// curl curve's first point; a ponytail's tie O, the centre of its circle moved out along the
+/// normal, which partitionScalp projects back onto the scalp.
+Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
+  return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
 }
 
-/// The masters' paths before curling, as frame guides for their members (see buildMembers):
-/// the grown master (resampled as its curl resampled it) of every wisp a curl curve curls, a lone root (the master is its own guide)
-/// for every other wisp. applyEdits carries them through the edit list (EditResult::guides).
-StrandSet curlGuides(const StrandSet& grown, const std::vector<std::int32_t>& curlOwner) {
-  StrandSet guides;
-  for (std::size_t w = 0; w < grown.strandCount(); ++w) {
-    const bool curled = w < curlOwner.size() && curlOwner[w] >= 0;
-    std::vector<Eigen::Vector3d> path(grown.begin(w), grown.begin(w) + (curled ? grown.size(w) : 1));
-    guides.add(path, grown.wisp[w], true, grown.stop[w]);
-  }
-  return guides;
+GrowOptions growOptionsOf(const HairstyleDocument& doc) {
+  GrowOptions grow;
+  grow.step = doc.growth.step;
+  grow.stop = doc.growth.stop;
+  grow.maxNodes = doc.growth.maxNodes;
+  grow.sampling = doc.field.sampling;
+  return grow;
 }
 
-/// The key to blame when the grid is refused: the padding when the scalp's box alone would fit
-/// at this cell, else the cell.
-std::string gridKeyAtFault(const Box3& scalp, const GridSpec& spec) {
-  try {
-    (void)Grid::covering(scalp, spec.cell, 0.0, kMaxGridNodes);
-  } catch (const InvalidInput&) {
-    return "grid.cell";
-  }
-  return "grid.padding";
+MemberOptions memberOptionsOf(const HairstyleDocument& doc) {
+  MemberOptions options;
+  options.lengthSpread = doc.wisps.lengthSpread;
+  options.deviation = doc.wisps.deviation;
+  options.twistDegrees = doc.wisps.twist;
+  options.seed = doc.seed;
+  return options;
 }
 
 /// The last line of defence of "no output holds a non-finite number": a strand node or field
@@ -75,29 +177,6 @@ Expected<void> checkFinite(const PipelineResult& r) {
   return {};
 }
 
-/// Roots of the curves, for deciding which curl curve governs a wisp, and the seeds of their
-/// own wisps: a straight or curl curve's first point; a ponytail's tie O, the centre of its
-/// circle moved out along the normal, which partitionScalp projects back onto the scalp.
-Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
-  return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
-}
-
-/// One line naming the curve that makes the grid over `covered` too big, e.g. "curves[3]: reaches
-/// 2.1 m below the scalp; the grid at cell 5 mm would need 1.2e+09 nodes (limit 8388608): ...".
-std::string curveReachMessage(const Box3& scalp, const Box3& covered, const std::vector<CurveGeometry>& curves,
-                              const GridSpec& spec) {
-  const CurveReach reach = farthestCurveReach(scalp, curves, spec.padding);
-  double nodes = 1.0;
-  for (int a = 0; a < 3; ++a) nodes *= std::max(2.0, std::ceil((covered.size()[a] + 2.0 * spec.padding) / spec.cell) + 1.0);
-  char text[256];
-  std::snprintf(text, sizeof text,
-                "curves[%lld]: reaches %.2g m %s the scalp; the grid at cell %.3g mm would need %.3g nodes (limit %lld):"
-                " shorten the curve or use a larger grid.cell",
-                static_cast<long long>(reach.curve), reach.distance, reach.direction, spec.cell * 1000.0, nodes,
-                static_cast<long long>(kMaxGridNodes));
-  return text;
-}
-
 }  // namespace
 
 const char* stageName(Stage stage) {
@@ -109,6 +188,7 @@ const char* stageName(Stage stage) {
     case Stage::Field: return "field";
     case Stage::Regions: return "regions";
     case Stage::Masters: return "masters";
+    case Stage::Curl: return "curl";
     case Stage::Members: return "members";
     case Stage::Edits: return "edits";
     case Stage::Count: break;
@@ -132,46 +212,225 @@ StrandSet PipelineResult::allStrands() const {
   return all;
 }
 
-/// The last inputs and outputs of every stage.
+/// Every stage's last result and the key it was computed with.
 struct Pipeline::Cache {
-  HeadSpec headSpec;
-  std::filesystem::path baseDir;
-  std::shared_ptr<const HeadModel> head;
-
-  std::vector<HairCurve> curveInput;
-  double tieOffset = -1.0;
-  double curveSpacing = -1.0;
-  std::shared_ptr<const std::vector<CurveGeometry>> curves;
-
-  std::shared_ptr<const HeadSamples> samples;  // over its grid()
-
-  double endMagnitude = -1.0;
-  std::shared_ptr<const ConstraintSet> constraints;
-
-  double sigma = -1.0;
-  std::shared_ptr<const VectorField> field;
-
-  RegionOptions regionOptions;
-  std::shared_ptr<const WispRegions> regions;
-
-  GrowthSpec growth;
-  Sampling sampling = Sampling::InverseDistance;
-  std::shared_ptr<const StrandSet> grownMasters;
-  std::shared_ptr<const StrandSet> masters;
-  std::shared_ptr<const StrandSet> curlBases;  // grown masters, resampled where curled
-  std::shared_ptr<const std::vector<std::int32_t>> curlOwner;
-  std::shared_ptr<const std::vector<CurveCurl>> curls;
-
-  WispSpec wisps;
-  std::uint64_t seed = 0;
-  std::shared_ptr<const StrandSet> baseMembers;  // members of the unedited masters
-
-  std::vector<WispEdit> edits;
-  std::shared_ptr<const StrandSet> editedMasters;
-  std::shared_ptr<const StrandSet> members;
-  std::shared_ptr<const std::vector<EditReport>> editReports;
-  std::shared_ptr<const std::vector<bool>> edited;
+  Slot<HeadKey, HeadModel> head;
+  Slot<CurvesKey, Curves> curves;
+  Slot<SamplesKey, HeadSamples> samples;
+  Slot<ConstraintsKey, ConstraintSet> constraints;
+  Slot<FieldKey, VectorField> field;
+  Slot<RegionsKey, WispRegions> regions;
+  Slot<MastersKey, StrandSet> masters;
+  Slot<CurlKey, CurledMasters> curl;
+  Slot<MembersKey, StrandSet> members;
+  Slot<EditsKey, EditsOutput> edits;
 };
+
+namespace {
+
+/// One run: the stages in data-flow order over a copy of the cache (`next`), which the
+/// pipeline keeps only when every stage succeeded.
+template <class Cache>
+class Run {
+ public:
+  Run(const HairstyleDocument& doc, const std::filesystem::path& baseDir, const PipelineOptions& options,
+      ProgressSink* progress, Cache& next)
+      : doc_(doc), baseDir_(baseDir), options_(options), progress_(progress), c_(next) {}
+
+  Expected<PipelineResult> stages() {
+    for (auto step : {&Run::head, &Run::curves, &Run::samples, &Run::constraints, &Run::field, &Run::regions,
+                      &Run::masters, &Run::curl, &Run::members, &Run::edits}) {
+      if (auto ok = (this->*step)(); !ok) return Unexpected{ok.error()};
+    }
+    r_.grow = growOptionsOf(doc_);
+    if (auto ok = checkFinite(r_); !ok) return Unexpected{ok.error()};
+    return std::move(r_);
+  }
+
+ private:
+  /// Brings `slot` up to date with `key`: computes it (timed, after a cancellation check) when
+  /// the key differs from the cached one. `compute` returns Expected<Ptr<Value>>.
+  template <class Key, class Value, class Compute>
+  Expected<void> refresh(Stage stage, Slot<Key, Value>& slot, Key key, Compute&& compute) {
+    if (progress_ && progress_->cancelled()) throw Cancelled();
+    if (slot.value && slot.key == key) return {};
+    const auto start = Clock::now();
+    Expected<Ptr<Value>> value = compute();
+    r_.seconds[static_cast<std::size_t>(stage)] = since(start);
+    r_.recomputed[static_cast<std::size_t>(stage)] = true;
+    if (!value) return Unexpected{value.error()};
+    slot.value = std::move(*value);
+    slot.key = std::move(key);
+    return {};
+  }
+
+  Expected<void> head() {
+    auto ok = refresh(Stage::Head, c_.head, HeadKey{doc_.head, baseDir_}, [&] { return loadHead(doc_.head, baseDir_); });
+    r_.head = c_.head.value;
+    if (!ok) return ok;
+    // The grid over the scalp alone must fit before the curves are built (its keys are blamed first).
+    return checkScalpGrid(r_.head->scalpBounds(), doc_.grid);
+  }
+
+  Expected<void> curves() {
+    CurvesKey key{r_.head, doc_.curves, doc_.field.tieOffset, doc_.grid.cell};
+    auto ok = refresh(Stage::Curves, c_.curves, std::move(key), [&]() -> Expected<Ptr<Curves>> {
+      CurveOptions options;
+      options.spacing = std::min(0.004, 0.5 * doc_.grid.cell);
+      options.minLength = doc_.grid.cell;  // a shorter curve restyles a region it never crossed
+      auto curves = buildCurves(doc_.curves, *r_.head, doc_.field, options);
+      if (!curves) return Unexpected{curves.error()};
+      return std::make_shared<const Curves>(std::move(*curves));
+    });
+    r_.curves = c_.curves.value;
+    return ok;
+  }
+
+  Expected<void> samples() {
+    // The grid over the scalp and every curve, checked against the memory budget first.
+    const Box3& scalp = r_.head->scalpBounds();
+    const Box3 covered = fieldGridBox(scalp, *r_.curves, doc_.grid.cell, doc_.grid.padding);
+    if (auto fits = checkSizeBudget(doc_, covered); !fits) return fits;
+    auto grid = fieldGrid(scalp, covered, *r_.curves, doc_.grid);
+    if (!grid) return Unexpected{grid.error()};
+    auto ok = refresh(Stage::Samples, c_.samples, SamplesKey{r_.head, *grid}, [&] {
+      CachedSamples cached = cachedHeadSamples(r_.head, *grid, options_.samplesCacheDir);
+      r_.samplesCache = cached.outcome;
+      return Expected<Ptr<HeadSamples>>(std::move(cached.samples));
+    });
+    r_.samples = c_.samples.value;
+    return ok;
+  }
+
+  Expected<void> constraints() {
+    ConstraintsKey key{r_.curves, r_.samples, doc_.growth.stop};
+    auto ok = refresh(Stage::Constraints, c_.constraints, std::move(key), [&]() -> Expected<Ptr<ConstraintSet>> {
+      ConstraintOptions options;
+      options.endMagnitude = doc_.growth.stop;
+      auto set = std::make_shared<const ConstraintSet>(buildConstraints(*r_.curves, *r_.samples, options));
+      if (auto every = checkEveryCurveConstrains(*set, "curves"); !every) return Unexpected{every.error()};
+      return set;
+    });
+    r_.constraints = c_.constraints.value;
+    return ok;
+  }
+
+  Expected<void> field() {
+    auto ok = refresh(Stage::Field, c_.field, FieldKey{r_.constraints, r_.samples, doc_.field.sigma}, [&] {
+      return Expected<Ptr<VectorField>>(std::make_shared<const VectorField>(
+          solveField(*r_.constraints, *r_.samples, FieldOptions{doc_.field.sigma}, progress_)));
+    });
+    r_.field = c_.field.value;
+    return ok;
+  }
+
+  Expected<void> regions() {
+    RegionOptions options;
+    options.count = doc_.wisps.count;
+    const long grown = std::max(1L, std::lround(doc_.wisps.density * doc_.wisps.strands));
+    options.membersPerWisp = static_cast<int>(grown - 1);
+    options.seed = doc_.seed;
+    for (const auto& g : *r_.curves) options.curveRoots.push_back(curveRoot(g));
+    RegionsKey key{r_.head, options.count, options.membersPerWisp, options.seed, options.curveRoots};
+    auto ok = refresh(Stage::Regions, c_.regions, std::move(key), [&]() -> Expected<Ptr<WispRegions>> {
+      try {
+        return std::make_shared<const WispRegions>(partitionScalp(*r_.head, options));
+      } catch (const InvalidInput& e) {
+        return makeError(ErrorCode::BadParameter, e.what());
+      }
+    });
+    r_.regions = c_.regions.value;
+    return ok;
+  }
+
+  Expected<void> masters() {
+    MastersKey key{r_.field, r_.samples, r_.regions, r_.curves, doc_.growth, doc_.field.sampling};
+    auto ok = refresh(Stage::Masters, c_.masters, std::move(key), [&] {
+      return Expected<Ptr<StrandSet>>(std::make_shared<const StrandSet>(
+          growWispMasters(*r_.field, *r_.samples, *r_.regions, *r_.curves, growOptionsOf(doc_), progress_)));
+    });
+    r_.grownMasters = c_.masters.value;
+    return ok;
+  }
+
+  Expected<void> curl() {
+    CurlKey key{r_.grownMasters, r_.field, r_.curves, r_.samples, r_.head};
+    auto ok = refresh(Stage::Curl, c_.curl, std::move(key), [&] {
+      CurlMastersOptions options;
+      options.clearance = growOptionsOf(doc_).clearance;
+      return Expected<Ptr<CurledMasters>>(std::make_shared<const CurledMasters>(
+          curlMasters(*r_.grownMasters, *r_.field, *r_.curves, *r_.samples, r_.head->scalpCentroid(), options)));
+    });
+    const Ptr<CurledMasters>& curled = c_.curl.value;
+    r_.curlOwner = Ptr<std::vector<std::int32_t>>(curled, &curled->owner);
+    r_.curls = Ptr<std::vector<CurveCurl>>(curled, &curled->curls);
+    return ok;
+  }
+
+  Expected<void> members() {
+    MembersKey key{c_.curl.value, r_.regions, r_.samples, r_.curves, doc_.wisps, doc_.seed};
+    return refresh(Stage::Members, c_.members, std::move(key), [&] {
+      const CurledMasters& curled = *c_.curl.value;
+      return Expected<Ptr<StrandSet>>(std::make_shared<const StrandSet>(buildWispMembers(
+          curled.masters, curled.guides, *r_.regions, *r_.samples, *r_.curves, memberOptionsOf(doc_), progress_)));
+    });
+  }
+
+  Expected<void> edits() {
+    EditsKey key{c_.curl.value, c_.members.value, r_.regions, r_.samples, r_.curves, r_.head, doc_.edits,
+                 doc_.growth, doc_.field, doc_.wisps, doc_.seed};
+    auto ok = refresh(Stage::Edits, c_.edits, std::move(key), [&] { return Expected<Ptr<EditsOutput>>(editedHair()); });
+    const EditsOutput& out = *c_.edits.value;
+    r_.masters = out.masters;
+    r_.members = out.members;
+    r_.editReports = out.reports;
+    r_.edited = out.edited;
+    return ok;
+  }
+
+  /// The edits stage: the edit list replayed on the curled masters (§2.2); only touched wisps
+  /// get new members.
+  Ptr<EditsOutput> editedHair() {
+    const Ptr<CurledMasters>& curled = c_.curl.value;
+    auto out = std::make_shared<EditsOutput>();
+    if (doc_.edits.empty()) {
+      out->masters = Ptr<StrandSet>(curled, &curled->masters);
+      out->members = c_.members.value;
+      out->reports = std::make_shared<const std::vector<EditReport>>();
+      out->edited = std::make_shared<const std::vector<bool>>(curled->masters.strandCount(), false);
+      return out;
+    }
+    EditContext context;
+    context.samples = r_.samples.get();
+    context.regions = r_.regions.get();
+    context.grow = growOptionsOf(doc_);
+    context.field = doc_.field;
+    context.upTarget = r_.head->scalpCentroid();
+    context.guides = &curled->guides;
+    EditedHair edited = hf::editHair(curled->masters, *c_.members.value, doc_.edits, context, *r_.curves,
+                                     memberOptionsOf(doc_), progress_);
+    out->masters = std::make_shared<const StrandSet>(std::move(edited.edits.masters));
+    out->members = std::make_shared<const StrandSet>(std::move(edited.members));
+    out->reports = std::make_shared<const std::vector<EditReport>>(std::move(edited.edits.reports));
+    out->edited = std::make_shared<const std::vector<bool>>(std::move(edited.edits.touched));
+    return out;
+  }
+
+  const HairstyleDocument& doc_;
+  const std::filesystem::path& baseDir_;
+  const PipelineOptions& options_;
+  ProgressSink* progress_;
+  Cache& c_;
+  PipelineResult r_;
+};
+
+}  // namespace
+
+Pipeline::Pipeline() : Pipeline(PipelineOptions{}) {}
+Pipeline::Pipeline(PipelineOptions options) : options_(std::move(options)), cache_(std::make_unique<Cache>()) {}
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 Expected<void> Pipeline::validate(const HairstyleDocument& document) {
   return validateDocument(document);
@@ -180,257 +439,13 @@ Expected<void> Pipeline::validate(const HairstyleDocument& document) {
 Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::filesystem::path& baseDir,
                                        ProgressSink* progress) {
   if (auto ok = validate(doc); !ok) return Unexpected{ok.error()};
-  if (!cache_) cache_ = std::make_shared<Cache>();
-  Cache& c = *cache_;
-  PipelineResult r;
-  auto timed = [&](Stage stage, auto&& work) {
-    const auto start = Clock::now();
-    work();
-    r.seconds[static_cast<std::size_t>(stage)] = since(start);
-    r.recomputed[static_cast<std::size_t>(stage)] = true;
-  };
-  auto checkCancel = [&] {
-    if (progress && progress->cancelled()) throw Cancelled();
-  };
-
-  // Head and its precomputed grid samples (once per head and grid).
-  if (!c.head || !(c.headSpec == doc.head) || c.baseDir != baseDir) {
-    Expected<std::shared_ptr<const HeadModel>> head = makeError(ErrorCode::BadMesh, "");
-    timed(Stage::Head, [&] { head = loadHead(doc.head, baseDir); });
-    if (!head) return Unexpected{head.error()};
-    c = Cache{};
-    c.head = *head;
-    c.headSpec = doc.head;
-    c.baseDir = baseDir;
-  }
-  r.head = c.head;
-  checkCancel();
-  // The grid over the scalp alone must fit before the curves are built (its keys are blamed
-  // first); then the grid over the scalp and every curve, and its precomputed head samples
-  // (once per head and grid box). Curves need only the head.
-  const Box3& scalpBox = c.head->scalpBounds();
-  try {
-    (void)Grid::covering(scalpBox, doc.grid.cell, doc.grid.padding, kMaxGridNodes);
-  } catch (const InvalidInput& e) {
-    const std::string key = gridKeyAtFault(scalpBox, doc.grid);
-    return makeError(ErrorCode::BadParameter, key + ": " + e.what() +
-                                                  (key == "grid.cell" ? ": use a larger cell" : ": use a smaller padding"));
-  }
-  const double curveSpacing = std::min(0.004, 0.5 * doc.grid.cell);
-  if (!c.curves || c.curveInput != doc.curves || c.tieOffset != doc.field.tieOffset || c.curveSpacing != curveSpacing) {
-    std::vector<CurveGeometry> curves;
-    std::optional<Error> failure;
-    CurveOptions curveOptions;
-    curveOptions.spacing = curveSpacing;
-    curveOptions.minLength = doc.grid.cell;  // a shorter curve restyles a region it never crossed
-    timed(Stage::Curves, [&] {
-      for (std::size_t i = 0; i < doc.curves.size() && !failure; ++i) {
-        auto g = buildCurveGeometry(doc.curves[i], i, *c.head, doc.field, curveOptions);
-        if (!g) {
-          failure = g.error();
-        } else {
-          curves.push_back(std::move(*g));
-        }
-      }
-    });
-    if (failure) return Unexpected{*failure};
-    c.curves = std::make_shared<const std::vector<CurveGeometry>>(std::move(curves));
-    c.curveInput = doc.curves;
-    c.tieOffset = doc.field.tieOffset;
-    c.curveSpacing = curveSpacing;
-    c.constraints.reset();
-  }
-  checkCancel();
-  const Box3 covered = fieldGridBox(scalpBox, *c.curves, doc.grid.cell, doc.grid.padding);
-  if (auto fits = checkSizeBudget(doc, covered); !fits) return Unexpected{fits.error()};  // with the real grid
-  Grid grid;
-  try {
-    grid = Grid::covering(covered, doc.grid.cell, doc.grid.padding, kMaxGridNodes);
-  } catch (const InvalidInput&) {
-    return makeError(ErrorCode::BadDocument, curveReachMessage(scalpBox, covered, *c.curves, doc.grid));
-  }
-  if (!c.samples || !(c.samples->grid() == grid)) {
-    timed(Stage::Samples, [&] {
-      CachedSamples cached = cachedHeadSamples(c.head, grid, options_.samplesCacheDir);
-      c.samples = std::move(cached.samples);
-      r.samplesCache = cached.outcome;
-    });
-    c.constraints.reset();
-  }
-  r.samples = c.samples;
-  checkCancel();
-
-  // Constraints -> field.
-  r.curves = c.curves;
-  const double endMagnitude = doc.growth.stop;
-  if (!c.constraints || c.endMagnitude != endMagnitude) {
-    ConstraintOptions options;
-    options.endMagnitude = endMagnitude;
-    timed(Stage::Constraints, [&] {
-      c.constraints = std::make_shared<const ConstraintSet>(buildConstraints(*c.curves, *c.samples, options));
-    });
-    c.endMagnitude = endMagnitude;
-    c.field.reset();
-  }
-  if (auto ok = checkEveryCurveConstrains(*c.constraints, "curves"); !ok) return Unexpected{ok.error()};
-  r.constraints = c.constraints;
-  checkCancel();
-  if (!c.field || c.sigma != doc.field.sigma) {
-    timed(Stage::Field, [&] {
-      c.field = std::make_shared<const VectorField>(
-          solveField(*c.constraints, *c.samples, FieldOptions{doc.field.sigma}, progress));
-    });
-    c.sigma = doc.field.sigma;
-    c.masters.reset();
-  }
-  r.field = c.field;
-  checkCancel();
-
-  // Scalp regions and roots.
-  RegionOptions regionOptions;
-  regionOptions.count = doc.wisps.count;
-  const long grown = std::max(1L, std::lround(doc.wisps.density * doc.wisps.strands));
-  regionOptions.membersPerWisp = static_cast<int>(grown - 1);
-  regionOptions.seed = doc.seed;
-  for (const auto& g : *c.curves) regionOptions.curveRoots.push_back(curveRoot(g));
-  if (!c.regions || c.regionOptions.count != regionOptions.count ||
-      c.regionOptions.membersPerWisp != regionOptions.membersPerWisp || c.regionOptions.seed != regionOptions.seed ||
-      c.regionOptions.curveRoots != regionOptions.curveRoots) {
-    std::optional<Error> failure;
-    timed(Stage::Regions, [&] {
-      try {
-        c.regions = std::make_shared<const WispRegions>(partitionScalp(*c.head, regionOptions));
-      } catch (const InvalidInput& e) {
-        failure = Error{ErrorCode::BadParameter, e.what()};
-      }
-    });
-    if (failure) {
-      c.regions.reset();
-      return Unexpected{*failure};
-    }
-    c.regionOptions = regionOptions;
-    c.masters.reset();
-  }
-  r.regions = c.regions;
-  checkCancel();
-
-  // Masters, curled where a curl curve governs their wisp (§2.1.3).
-  if (!c.masters || !(c.growth == doc.growth) || c.sampling != doc.field.sampling) {
-    timed(Stage::Masters, [&] {
-      GrowOptions grow;
-      grow.step = doc.growth.step;
-      grow.stop = doc.growth.stop;
-      grow.maxNodes = doc.growth.maxNodes;
-      grow.sampling = doc.field.sampling;
-      std::vector<std::int32_t> wispIds(c.regions->centres.size());
-      for (std::size_t w = 0; w < wispIds.size(); ++w) wispIds[w] = static_cast<std::int32_t>(w);
-      // Masters that pass a ponytail's tie are gathered into a round bundle (§2.1.2).
-      auto grownSet = std::make_shared<const StrandSet>(gatherPonytailMasters(
-          growMasters(*c.field, *c.samples, c.regions->centres, wispIds, grow, progress), *c.curves, *c.samples));
-      c.grownMasters = grownSet;
-      // Which hair each curl curve curls is decided on the grown paths (curl_owner.h); those
-      // masters are resampled where the period needs it (resampleForCurl) and then curled.
-      auto owner = std::make_shared<std::vector<std::int32_t>>(curlOwners(*c.field, *c.curves, *grownSet));
-      StrandSet masters, bases;
-      for (std::size_t w = 0; w < wispIds.size(); ++w) {
-        std::vector<Eigen::Vector3d> pts(grownSet->begin(w), grownSet->begin(w) + grownSet->size(w));
-        std::vector<Eigen::Vector3d> curledPts = pts;
-        if ((*owner)[w] >= 0) {
-          const CurlFit& fit = (*c.curves)[static_cast<std::size_t>((*owner)[w])].curl;
-          pts = resampleForCurl(pts, fit.frequency);
-          curledPts = curlStrand(pts, CurlParams{fit.amplitude, fit.frequency}, c.head->scalpCentroid());
-          for (std::size_t k = 1; k < curledPts.size(); ++k) curledPts[k] = c.samples->pushOut(curledPts[k], grow.clearance);
-        }
-        masters.add(curledPts, grownSet->wisp[w], true, grownSet->stop[w]);
-        bases.add(pts, grownSet->wisp[w], true, grownSet->stop[w]);
-      }
-      c.curlBases = std::make_shared<const StrandSet>(std::move(bases));
-      auto curls = std::make_shared<std::vector<CurveCurl>>();
-      for (std::size_t k = 0; k < c.curves->size(); ++k) {
-        const CurveGeometry& g = (*c.curves)[k];
-        if (g.type != CurveType::Curl) continue;
-        std::vector<std::vector<Eigen::Vector3d>> curled;
-        for (std::size_t w = 0; w < wispIds.size(); ++w) {
-          if ((*owner)[w] == static_cast<std::int32_t>(k)) curled.emplace_back(masters.begin(w), masters.begin(w) + masters.size(w));
-        }
-        curls->push_back({k, summariseCurl(CurlParams{g.curl.amplitude, g.curl.frequency}, curled)});
-      }
-      c.curls = std::move(curls);
-      c.masters = std::make_shared<const StrandSet>(std::move(masters));
-      c.curlOwner = owner;
-    });
-    c.growth = doc.growth;
-    c.sampling = doc.field.sampling;
-    c.baseMembers.reset();
-  }
-  r.grownMasters = c.grownMasters;
-  r.curlOwner = c.curlOwner;
-  r.curls = c.curls;
-  checkCancel();
-
-  MemberOptions memberOptions;
-  memberOptions.lengthSpread = doc.wisps.lengthSpread;
-  memberOptions.deviation = doc.wisps.deviation;
-  memberOptions.twistDegrees = doc.wisps.twist;
-  memberOptions.seed = doc.seed;
-  if (!c.baseMembers || !(c.wisps == doc.wisps) || c.seed != doc.seed) {
-    timed(Stage::Members, [&] {
-      const StrandSet guides = curlGuides(*c.curlBases, *c.curlOwner);
-      c.baseMembers = std::make_shared<const StrandSet>(gatherPonytailMembers(
-          buildMembers(*c.masters, *c.regions, *c.samples, memberOptions, progress, nullptr, &guides), *c.masters,
-          *c.curves, *c.samples));
-    });
-    c.wisps = doc.wisps;
-    c.seed = doc.seed;
-    c.members.reset();
-  }
-  checkCancel();
-
-  // The edit list (§2.2), replayed on the masters; only touched wisps get new members.
-  if (!c.members || c.edits != doc.edits) {
-    timed(Stage::Edits, [&] {
-      if (doc.edits.empty()) {
-        c.editedMasters = c.masters;
-        c.members = c.baseMembers;
-        c.editReports = std::make_shared<const std::vector<EditReport>>();
-        c.edited = std::make_shared<const std::vector<bool>>(c.masters->strandCount(), false);
-        return;
-      }
-      EditContext context;
-      context.samples = c.samples.get();
-      context.regions = c.regions.get();
-      context.grow.step = doc.growth.step;
-      context.grow.stop = doc.growth.stop;
-      context.grow.maxNodes = doc.growth.maxNodes;
-      context.grow.sampling = doc.field.sampling;
-      context.field = doc.field;
-      context.sigma = doc.field.sigma;
-      context.upTarget = c.head->scalpCentroid();
-      const StrandSet guides = curlGuides(*c.curlBases, *c.curlOwner);
-      context.guides = &guides;
-      EditResult edited = applyEdits(*c.masters, doc.edits, context);
-      auto masters = std::make_shared<const StrandSet>(std::move(edited.masters));
-      const StrandSet rebuilt = gatherPonytailMembers(
-          buildMembers(*masters, *c.regions, *c.samples, memberOptions, progress, &edited.touched, &edited.guides),
-          *masters, *c.curves, *c.samples);
-      c.members = std::make_shared<const StrandSet>(
-          spliceMembers(*c.baseMembers, rebuilt, edited.touched, masters->strandCount()));
-      c.editedMasters = std::move(masters);
-      c.editReports = std::make_shared<const std::vector<EditReport>>(std::move(edited.reports));
-      c.edited = std::make_shared<const std::vector<bool>>(std::move(edited.touched));
-    });
-    c.edits = doc.edits;
-  }
-  r.grow.step = doc.growth.step;
-  r.grow.stop = doc.growth.stop;
-  r.grow.maxNodes = doc.growth.maxNodes;
-  r.grow.sampling = doc.field.sampling;
-  r.masters = c.editedMasters;
-  r.editReports = c.editReports;
-  r.edited = c.edited;
-  r.members = c.members;
-  if (auto ok = checkFinite(r); !ok) return Unexpected{ok.error()};
-  return r;
+  if (!cache_) cache_ = std::make_unique<Cache>();  // moved from
+  // Transactional: the stages compute into a copy (of keys and shared results, cheap) that
+  // replaces the cache only when the run succeeds.
+  Cache next = *cache_;
+  auto result = Run<Cache>(doc, baseDir, options_, progress, next).stages();
+  if (result) *cache_ = std::move(next);
+  return result;
 }
 
 Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,

@@ -85,18 +85,7 @@ TEST(Pipeline, SameSeedSameStrandsAndCacheSkipsCleanStages) {
 
 TEST(Pipeline, PonytailConvergesOnTheTiePoint) {
   const auto head = test::mannequinHeadModel();
-  HairCurve pony;
-  pony.type = CurveType::Ponytail;
-  const Eigen::Vector3d back = head->scalpCentroid() + Eigen::Vector3d(0.0, 0.0, -0.2);
-  const ClosestPoint c = head->closestScalpPoint(back);
-  const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
-  const Eigen::Vector3d t2 = c.normal.cross(t1);
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * M_PI * i / 16.0;
-    pony.circle.push_back(head->closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
-  }
-  pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),
-                 c.point + 0.05 * c.normal - 0.15 * Eigen::Vector3d::UnitY()};
+  const HairCurve pony = test::backPonytail(*head);
   Pipeline pipeline;
   const auto result = pipeline.run(test::documentWith({pony}, 40, 10), ".");
   ASSERT_TRUE(result.has_value()) << result.error().message;

@@ -51,6 +51,11 @@ HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevatio
 /// with a sine of amplitude `amplitude` and period `period` (metres of arc) added across it in
 /// its plane.
 HairCurve wavyCurve(const HairCurve& base, double amplitude, double period);
+/// \brief A ponytail tied at the back of `head`: a 15 mm circle on the scalp and a tail that
+/// leaves it and falls 15 cm.
+HairCurve backPonytail(const HeadModel& head);
+/// \brief A camera 1 m along +x looking at (0, 0.2, 0), +y up: the head seen from its left.
+Camera sideCamera();
 /// \brief A document on the built-in head with `curves` and K wisps of N strands.
 HairstyleDocument documentWith(std::vector<HairCurve> curves, int wisps = 30, int strands = 20);
 

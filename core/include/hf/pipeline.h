@@ -16,6 +16,7 @@
 #include "hf/geometry/head_samples.h"
 #include "hf/io/samples_cache.h"
 #include "hf/progress.h"
+#include "hf/strands/curled_masters.h"
 #include "hf/strands/edits.h"
 #include "hf/strands/strand_set.h"
 #include "hf/strands/wisp_regions.h"
@@ -24,17 +25,12 @@ namespace hf {
 
 // === Stages and their results
 
-/// \brief The stages of the method in data-flow order (§1.4).
-enum class Stage { Head, Samples, Curves, Constraints, Field, Regions, Masters, Members, Edits, Count };
+/// \brief The stages of the method in data-flow order (§1.4); each is one function over plain
+/// inputs (see Pipeline for the table of what each reads).
+enum class Stage { Head, Samples, Curves, Constraints, Field, Regions, Masters, Curl, Members, Edits, Count };
 inline constexpr int kStageCount = static_cast<int>(Stage::Count);
-/// \brief Lower-case stage name ("head", "samples", ...).
+/// \brief Lower-case stage name ("head", "samples", ...), the key of the report's `seconds`.
 const char* stageName(Stage stage);
-
-/// \brief The curl of one curl curve: `curve` indexes PipelineResult::curves.
-struct CurveCurl {
-  std::size_t curve = 0;
-  CurlSummary summary;
-};
 
 /// \brief Everything one run produced; every member is immutable and may outlive the pipeline.
 struct PipelineResult {
@@ -46,9 +42,10 @@ struct PipelineResult {
   std::shared_ptr<const WispRegions> regions;
   /// Masters as grown from the field, before curl curves curl them.
   std::shared_ptr<const StrandSet> grownMasters;
-  /// Masters after curl curves and the edit list, one per wisp in wisp order.
+  /// Masters after the curl stage and the edit list, one per wisp in wisp order.
   std::shared_ptr<const StrandSet> masters;
-  /// Members of every wisp, built from `masters` (wisps an edit touched are rebuilt).
+  /// Members of every wisp, built about the curled masters; those of the wisps an edit touched
+  /// are rebuilt about `masters`.
   std::shared_ptr<const StrandSet> members;
   /// One report per document edit: applied, or why not (the hairstyle is then as before it).
   std::shared_ptr<const std::vector<EditReport>> editReports;
@@ -86,22 +83,43 @@ struct PipelineOptions {
   std::filesystem::path samplesCacheDir;
 };
 
-/// \brief Runs document -> constraints -> field -> masters -> members -> edits, caching every stage by
-/// its inputs: a stage is recomputed only when an input it reads changed since the last run.
+/// \brief Runs the stages of the method on a document, caching every stage's result by the
+/// inputs it reads: a stage is recomputed only when one of them changed since the last run.
 ///
-/// A curl curve governs the wisps whose master root is nearer to its root (first point) than to
-/// the root of any other curve; their masters are curled by its fitted A and P before members
-/// are built. The edit list is replayed on the masters last; only the members of the wisps it
-/// touches are rebuilt, the others come from the cached unedited members.
+/// | stage       | function (header)                                  | reads (stages; document keys)                  |
+/// | ----------- | -------------------------------------------------- | ---------------------------------------------- |
+/// | head        | loadHead (io/head_io.h)                            | `head`, the base folder                        |
+/// | curves      | buildCurves (constraints/curves.h)                 | head; `curves`, `field.tie_offset`, `grid.cell`|
+/// | samples     | fieldGrid (field/field_grid.h), cachedHeadSamples  | head, the grid over the scalp and the curves   |
+/// | constraints | buildConstraints (constraints/constraint_set.h)    | curves, samples; `growth.stop`                 |
+/// | field       | solveField (field/vector_field.h): equation 1      | constraints, samples; `field.sigma`            |
+/// | regions     | partitionScalp (strands/wisp_regions.h)            | head, the curves' roots; `wisps.count`, `wisps.strands`, `wisps.density`, `seed` |
+/// | masters     | growWispMasters (strands/masters.h): equation 2    | field, samples, regions, curves; `growth`, `field.sampling` |
+/// | curl        | curlMasters (strands/curled_masters.h)             | masters, field, curves, samples, head          |
+/// | members     | buildWispMembers (strands/wisp_members.h)          | curl, regions, samples, curves; `wisps`, `seed`|
+/// | edits       | editHair (strands/edited_hair.h)                   | curl, members, regions, samples, curves, head; `edits`, `growth`, `field`, `wisps`, `seed` |
+///
+/// Which curl curve curls a wisp is decided on the grown path of its master (curlOwners), in
+/// the curl stage. Members are built about the curled masters; the edit list is then replayed
+/// on those masters and only the members of the wisps it touches are rebuilt, the others come
+/// from the members stage. A run computes into a copy of the cache and keeps the copy only when
+/// it succeeds: a failed or cancelled run leaves the cache as it was.
+///
+/// Move-only: a copy would share (or have to duplicate) the cache.
 class Pipeline {
  public:
-  Pipeline() = default;
-  explicit Pipeline(PipelineOptions options) : options_(std::move(options)) {}
+  Pipeline();
+  explicit Pipeline(PipelineOptions options);
+  ~Pipeline();
+  Pipeline(Pipeline&&) noexcept;
+  Pipeline& operator=(Pipeline&&) noexcept;
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
 
   /// \brief Runs the pipeline for `document`, whose relative paths are resolved in `baseDir`.
   /// \returns the first user error (file, stroke or parameter), naming the key at fault; the
-  ///   cache keeps its last good stages.
-  /// \throws hf::Cancelled when `progress` was cancelled.
+  ///   cache is then as before the run.
+  /// \throws hf::Cancelled when `progress` was cancelled (the cache is then as before the run).
   Expected<PipelineResult> run(const HairstyleDocument& document,
                                const std::filesystem::path& baseDir,
                                ProgressSink* progress = nullptr);
@@ -112,7 +130,7 @@ class Pipeline {
  private:
   struct Cache;
   PipelineOptions options_;
-  std::shared_ptr<Cache> cache_;
+  std::unique_ptr<Cache> cache_;
 };
 
 /// \brief `document` with `wisps.count` = `count`, its edits kept on their hair: an edit

@@ -9,8 +9,10 @@
 #include <unordered_map>
 
 #include "hf/constraints/constraint_set.h"
+#include "hf/constraints/curves.h"
 #include "hf/field/vector_field.h"
 #include "hf/strands/curl.h"
+#include "hf/strands/wisp_members.h"
 
 namespace hf {
 namespace {
@@ -348,30 +350,178 @@ std::vector<Eigen::Vector3d> dragStrand(const std::vector<Eigen::Vector3d>& stra
   return out;
 }
 
-EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edits,
-                      const EditContext& context) {
-  EditResult result;
-  const std::size_t wisps = masters.strandCount();
-  std::vector<std::vector<Eigen::Vector3d>> strands(wisps);
-  // Per wisp the path its members take their frames from, node for node with its master
-  // (members of a dragged wisp keep their place in the undragged frames and move with their
-  // master, instead of turning with the drag's bend); empty: the master itself.
-  std::vector<std::vector<Eigen::Vector3d>> guides(wisps);
-  std::vector<StopReason> stops = masters.stop;
-  for (std::size_t w = 0; w < wisps; ++w) {
-    strands[w] = strandPoints(masters, w);
-    if (context.guides != nullptr && w < context.guides->strandCount() && context.guides->size(w) >= strands[w].size() &&
-        context.guides->size(w) > 1) {
-      guides[w] = strandPoints(*context.guides, w);
+namespace {
+
+/// The hairstyle as the edit list leaves it so far: per wisp its master, the path its members
+/// take their frames from (node for node with the master; empty: the master itself; members
+/// of a dragged wisp keep their place in the undragged frames and move with their master,
+/// instead of turning with the drag's bend) and why the master stopped.
+struct EditState {
+  std::vector<std::vector<Eigen::Vector3d>> strands;
+  std::vector<std::vector<Eigen::Vector3d>> guides;
+  std::vector<StopReason> stops;
+};
+
+/// What one edit makes of the masters it changes (wisp, new path), or why it cannot apply
+/// (`refused`; nothing in the state changed then). What each edit type does to a master's
+/// frame guide and stop reason is said here, in the function of that type, and nowhere else.
+struct EditChange {
+  std::vector<std::pair<std::size_t, std::vector<Eigen::Vector3d>>> changed;
+  std::optional<CurlSummary> curl;  // an applied curl's figures
+  std::string refused;
+};
+
+EditChange refusal(std::string why) {
+  EditChange change;
+  change.refused = std::move(why);
+  return change;
+}
+
+/// §2.2.1: each master crossing the cut plane ends where it crosses it.
+EditChange cutWisps(const WispEdit& edit, EditState& state) {
+  const auto plane = cutPlaneOf(edit.stroke);
+  if (!plane) return refusal(plane.error().message);
+  EditChange change;
+  for (const auto w : edit.wisps) {
+    auto cut = cutStrand(state.strands[static_cast<std::size_t>(w)], *plane);
+    if (cut) change.changed.emplace_back(static_cast<std::size_t>(w), std::move(*cut));
+  }
+  if (change.changed.empty()) return refusal("the cut stroke crosses none of the selected masters");
+  for (const auto& [w, points] : change.changed) state.stops[w] = StopReason::Cut;
+  return change;
+}
+
+/// A and P fitted to a curl edit's stroke, unprojected at the depth of the selected masters.
+Expected<CurlParams> curlEditParams(const WispEdit& edit, const EditState& state) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (const auto w : edit.wisps) {
+    for (const auto& p : state.strands[static_cast<std::size_t>(w)]) centre += p;
+    count += state.strands[static_cast<std::size_t>(w)].size();
+  }
+  centre /= static_cast<double>(std::max<std::size_t>(1, count));
+  // The wavy curve is resampled every millimetre: a stroke unprojected to kilometres
+  // (a very wide stroke) is refused before that, not resampled for minutes.
+  constexpr double kCurlSpacing = 0.001;
+  const std::vector<Eigen::Vector3d> unprojected = unprojectAtDepth(edit.stroke, centre);
+  bool finite = true;
+  for (const auto& p : unprojected) finite = finite && p.allFinite();
+  if (!finite) return makeError(ErrorCode::BadStroke, "stroke: its samples do not unproject to finite points");
+  if (auto ok = checkCurveLength(unprojected, kCurlSpacing); !ok) {
+    return makeError(ok.error().code, "stroke: " + ok.error().message);
+  }
+  const auto wavy = resampleCurve(unprojected, kCurlSpacing, 1);
+  const auto fit = fitCurl(wavy, 0.004);
+  if (!fit) return makeError(fit.error().code, "stroke: " + fit.error().message);
+  return CurlParams{fit->curl.amplitude, fit->curl.frequency};
+}
+
+/// §2.2.2, as a curl curve does (item 2 of issue 9): each master resampled to 8 segments a
+/// period first, so the waves are smooth and have the stroke's period, then curled.
+EditChange curlWisps(const WispEdit& edit, EditState& state, const EditContext& context) {
+  const auto params = curlEditParams(edit, state);
+  if (!params) return refusal(params.error().message);
+  EditChange change;
+  std::vector<std::vector<Eigen::Vector3d>> measured;
+  for (const auto w : edit.wisps) {
+    const auto wi = static_cast<std::size_t>(w);
+    const auto base = resampleForCurl(state.strands[wi], params->frequency);
+    // Members coil with the master in the frames of the path before the curl, resampled as
+    // the curl resampled the master (an earlier guide, e.g. a curl curve's axis, too).
+    auto& guide = state.guides[wi];
+    if (base.size() != state.strands[wi].size()) {
+      guide = guide.size() > 1 ? resampleCurve(guide, polylineLength(guide) / static_cast<double>(base.size() - 1), 0)
+                               : base;
+    }
+    if (guide.empty()) guide = state.strands[wi];
+    auto curled = curlStrand(base, *params, context.upTarget);
+    keepOutside(curled, context);
+    curled.front() = state.strands[wi].front();
+    measured.push_back(curled);
+    change.changed.emplace_back(wi, std::move(curled));
+  }
+  change.curl = summariseCurl(*params, measured);
+  return change;
+}
+
+/// §2.2.3: the same function as previewDrag, on the same masters: the result is the preview.
+EditChange dragWisps(const WispEdit& edit, EditState& state, const EditContext& context) {
+  EditChange change;
+  for (const auto w : edit.wisps) {
+    const auto wi = static_cast<std::size_t>(w);
+    std::vector<double> source;
+    auto dragged = dragMaster(state.strands[wi], edit, context, &source);
+    // The frame guide moves along: the path before the drag, resampled where the master was.
+    auto& guide = state.guides[wi];
+    if (guide.empty()) guide = state.strands[wi];
+    guide = sampleAt(guide, source);
+    change.changed.emplace_back(wi, std::move(dragged));
+  }
+  return change;
+}
+
+/// §2.2.4: the new curves make a field of their own, through the curves, constraints and field
+/// stages, and just these wisps regrow in it; a regrown master is a new path, its own guide.
+EditChange regenerateWisps(const WispEdit& edit, EditState& state, const EditContext& context,
+                           ProgressSink* progress) {
+  auto curves = buildCurves(edit.curves, context.samples->head(), context.field);
+  if (!curves) return refusal(curves.error().message);
+  if (curves->empty()) return refusal("needs at least one curve");
+  ConstraintOptions constraintOptions;
+  constraintOptions.endMagnitude = context.grow.stop;
+  const ConstraintSet constraints = buildConstraints(*curves, *context.samples, constraintOptions);
+  if (auto ok = checkEveryCurveConstrains(constraints, "curves"); !ok) return refusal(ok.error().message);
+  const VectorField field = solveField(constraints, *context.samples, FieldOptions{context.field.sigma}, progress);
+  std::vector<Eigen::Vector3d> roots;
+  for (const auto w : edit.wisps) roots.push_back(state.strands[static_cast<std::size_t>(w)].front());
+  const StrandSet regrown = growMasters(field, *context.samples, roots, edit.wisps, context.grow, progress);
+  EditChange change;
+  for (std::size_t i = 0; i < edit.wisps.size(); ++i) {
+    const auto wi = static_cast<std::size_t>(edit.wisps[i]);
+    change.changed.emplace_back(wi, strandPoints(regrown, i));
+    state.stops[wi] = regrown.stop[i];
+    state.guides[wi].clear();
+  }
+  return change;
+}
+
+/// Why `edit` (its wisps resolved) cannot select its wisps, or empty.
+std::string checkSelection(const WispEdit& edit, std::size_t wisps) {
+  if (edit.wisps.empty()) return "selects no wisp";
+  for (const std::int32_t w : edit.wisps) {
+    if (w < 0 || static_cast<std::size_t>(w) >= wisps) {
+      return "wisp " + std::to_string(w) + " does not exist (the hairstyle has " + std::to_string(wisps) + " wisps)";
     }
   }
+  return {};
+}
+
+EditChange changeOf(const WispEdit& edit, EditState& state, const EditContext& context, ProgressSink* progress) {
+  switch (edit.type) {
+    case EditType::Cut: return cutWisps(edit, state);
+    case EditType::Curl: return curlWisps(edit, state, context);
+    case EditType::Drag: return dragWisps(edit, state, context);
+    case EditType::Regenerate: return regenerateWisps(edit, state, context, progress);
+  }
+  return refusal("unknown edit type");
+}
+
+}  // namespace
+
+EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edits, const EditContext& context,
+                      ProgressSink* progress) {
+  EditResult result;
+  const std::size_t wisps = masters.strandCount();
+  EditState state;
+  state.strands.resize(wisps);
+  for (std::size_t w = 0; w < wisps; ++w) state.strands[w] = strandPoints(masters, w);
+  state.guides = guidePaths(context.guides, masters);
+  state.stops = masters.stop;
   result.touched.assign(wisps, false);
   result.reports.resize(edits.size());
   std::optional<RootResolver> resolver;  // built for the first edit with roots
-
   for (std::size_t e = 0; e < edits.size(); ++e) {
     EditReport& report = result.reports[e];
-    auto refuse = [&](const std::string& why) { report.message = editName(e) + ": " + why; };
     if (!edits[e].enabled) {
       report.message = editName(e) + ": disabled";
       continue;
@@ -383,169 +533,30 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
     ResolvedWisps chosen = resolveWith(edits[e], resolver ? &*resolver : nullptr);
     if (!chosen.stale.empty()) {
       report.stale = true;
-      refuse("stale: " + chosen.stale + "; not applied");
+      report.message = editName(e) + ": stale: " + chosen.stale + "; not applied";
       continue;
     }
-    WispEdit resolved = edits[e];
-    resolved.wisps = std::move(chosen.wisps);
-    const WispEdit& edit = resolved;
-    if (edit.wisps.empty()) {
-      refuse("selects no wisp");
+    WispEdit edit = edits[e];
+    edit.wisps = std::move(chosen.wisps);
+    EditChange change = refusal(checkSelection(edit, wisps));
+    if (change.refused.empty()) change = changeOf(edit, state, context, progress);
+    if (!change.refused.empty()) {
+      report.message = editName(e) + ": " + change.refused;
       continue;
     }
-    bool missing = false;
-    for (std::size_t i = 0; i < edit.wisps.size() && !missing; ++i) {
-      if (edit.wisps[i] < 0 || static_cast<std::size_t>(edit.wisps[i]) >= wisps) {
-        refuse("wisp " + std::to_string(edit.wisps[i]) + " does not exist (the hairstyle has " +
-               std::to_string(wisps) + " wisps)");
-        missing = true;
-      }
-    }
-    if (missing) continue;
-
-    // Work on copies so an edit that fails half way changes nothing.
-    std::vector<std::pair<std::size_t, std::vector<Eigen::Vector3d>>> changed;
-    std::optional<CurlSummary> curlSummary;  // an applied curl's figures
-    switch (edit.type) {
-      case EditType::Cut: {
-        const auto plane = cutPlaneOf(edit.stroke);
-        if (!plane) {
-          refuse(plane.error().message);
-          break;
-        }
-        for (const auto w : edit.wisps) {
-          auto cut = cutStrand(strands[static_cast<std::size_t>(w)], *plane);
-          if (cut) changed.emplace_back(static_cast<std::size_t>(w), std::move(*cut));
-        }
-        if (changed.empty()) refuse("the cut stroke crosses none of the selected masters");
-        break;
-      }
-      case EditType::Curl: {
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-        std::size_t count = 0;
-        for (const auto w : edit.wisps) {
-          for (const auto& p : strands[static_cast<std::size_t>(w)]) centre += p;
-          count += strands[static_cast<std::size_t>(w)].size();
-        }
-        centre /= static_cast<double>(std::max<std::size_t>(1, count));
-        // The wavy curve is resampled every millimetre: a stroke unprojected to kilometres
-        // (a very wide stroke) is refused before that, not resampled for minutes.
-        constexpr double kCurlSpacing = 0.001;
-        const std::vector<Eigen::Vector3d> unprojected = unprojectAtDepth(edit.stroke, centre);
-        bool finite = true;
-        for (const auto& p : unprojected) finite = finite && p.allFinite();
-        if (!finite) {
-          refuse("stroke: its samples do not unproject to finite points");
-          break;
-        }
-        if (auto ok = checkCurveLength(unprojected, kCurlSpacing); !ok) {
-          refuse("stroke: " + ok.error().message);
-          break;
-        }
-        const auto wavy = resampleCurve(unprojected, kCurlSpacing, 1);
-        const auto fit = fitCurl(wavy, 0.004);
-        if (!fit) {
-          refuse("stroke: " + fit.error().message);
-          break;
-        }
-        // As a curl curve does (item 2 of issue 9): resampled to 8 segments a period first, so
-        // the waves are smooth and have the stroke's period; the figures go in the report.
-        const CurlParams params{fit->curl.amplitude, fit->curl.frequency};
-        std::vector<std::vector<Eigen::Vector3d>> measured;
-        for (const auto w : edit.wisps) {
-          const auto wi = static_cast<std::size_t>(w);
-          const auto base = resampleForCurl(strands[wi], params.frequency);
-          // Members coil with the master in the frames of the path before the curl, resampled
-          // as the curl resampled the master (an earlier guide, e.g. a curl curve's axis, too).
-          if (base.size() != strands[wi].size()) {
-            auto& guide = guides[wi];
-            guide = guide.size() > 1 ? resampleCurve(guide, polylineLength(guide) / static_cast<double>(base.size() - 1), 0)
-                                     : base;
-          }
-          auto curled = curlStrand(base, params, context.upTarget);
-          keepOutside(curled, context);
-          curled.front() = strands[static_cast<std::size_t>(w)].front();
-          measured.push_back(curled);
-          changed.emplace_back(static_cast<std::size_t>(w), std::move(curled));
-        }
-        curlSummary = summariseCurl(params, measured);
-        break;
-      }
-      case EditType::Drag: {
-        // The same function as previewDrag, on the same masters: the result is the preview.
-        for (const auto w : edit.wisps) {
-          const auto wi = static_cast<std::size_t>(w);
-          std::vector<double> source;
-          auto dragged = dragMaster(strands[wi], edit, context, &source);
-          // The frame guide moves along: the path before the drag, resampled where the master was.
-          auto& guide = guides[wi];
-          if (guide.empty()) guide = strands[wi];
-          guide = sampleAt(guide, source);
-          changed.emplace_back(wi, std::move(dragged));
-        }
-        break;
-      }
-      case EditType::Regenerate: {
-        // §2.2.4: the new curves make a field of their own, and just these wisps regrow in it.
-        std::vector<CurveGeometry> curves;
-        for (std::size_t c = 0; c < edit.curves.size(); ++c) {
-          auto g = buildCurveGeometry(edit.curves[c], c, context.samples->head(), context.field);
-          if (!g) {
-            refuse(g.error().message);
-            curves.clear();
-            break;
-          }
-          curves.push_back(std::move(*g));
-        }
-        if (curves.empty()) {
-          if (report.message.empty()) refuse("needs at least one curve");
-          break;
-        }
-        ConstraintOptions constraintOptions;
-        constraintOptions.endMagnitude = context.grow.stop;
-        const ConstraintSet constraints = buildConstraints(curves, *context.samples, constraintOptions);
-        if (auto ok = checkEveryCurveConstrains(constraints, "curves"); !ok) {
-          refuse(ok.error().message);
-          break;
-        }
-        const VectorField field = solveField(constraints, *context.samples, FieldOptions{context.sigma});
-        std::vector<Eigen::Vector3d> roots;
-        std::vector<std::int32_t> ids;
-        for (const auto w : edit.wisps) {
-          roots.push_back(strands[static_cast<std::size_t>(w)].front());
-          ids.push_back(w);
-        }
-        const StrandSet regrown = growMasters(field, *context.samples, roots, ids, context.grow);
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-          changed.emplace_back(static_cast<std::size_t>(ids[i]), strandPoints(regrown, i));
-          stops[static_cast<std::size_t>(ids[i])] = regrown.stop[i];
-        }
-        break;
-      }
-    }
-    if (!report.message.empty()) continue;
-    for (auto& [w, points] : changed) {
-      points.front() = strands[w].front();  // roots never move
-      if (edit.type == EditType::Cut) stops[w] = StopReason::Cut;
-      // A curl keeps the path before it as the guide (members coil with the master, in the
-      // frames of its axis); a regrown master is a new path, its own guide.
-      if (edit.type == EditType::Curl && guides[w].empty()) guides[w] = strands[w];
-      if (edit.type == EditType::Regenerate) guides[w].clear();
-      strands[w] = std::move(points);
+    for (auto& [w, points] : change.changed) {
+      points.front() = state.strands[w].front();  // roots never move
+      state.strands[w] = std::move(points);
       result.touched[w] = true;
     }
     report.applied = true;
-    if (curlSummary) {
-      report.message = describeCurl(*curlSummary);
-      report.curl = curlSummary;
+    if (change.curl) {
+      report.message = describeCurl(*change.curl);
+      report.curl = change.curl;
     }
   }
-  for (std::size_t w = 0; w < wisps; ++w) {
-    result.masters.add(strands[w], masters.wisp[w], true, stops[w]);
-    const bool guided = guides[w].size() >= strands[w].size() && guides[w].size() > 1;
-    result.guides.add(guided ? guides[w] : std::vector<Eigen::Vector3d>{strands[w].front()}, masters.wisp[w], true,
-                      stops[w]);
-  }
+  for (std::size_t w = 0; w < wisps; ++w) result.masters.add(state.strands[w], masters.wisp[w], true, state.stops[w]);
+  result.guides = frameGuides(result.masters, state.guides);
   return result;
 }
 

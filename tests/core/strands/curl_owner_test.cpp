@@ -14,23 +14,6 @@
 namespace hf {
 namespace {
 
-/// A ponytail tied at the back of the head, as in Pipeline.PonytailConvergesOnTheTiePoint.
-HairCurve backPonytail(const HeadModel& head) {
-  HairCurve pony;
-  pony.type = CurveType::Ponytail;
-  const Eigen::Vector3d back = head.scalpCentroid() + Eigen::Vector3d(0.0, 0.0, -0.2);
-  const ClosestPoint c = head.closestScalpPoint(back);
-  const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
-  const Eigen::Vector3d t2 = c.normal.cross(t1);
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * M_PI * i / 16.0;
-    pony.circle.push_back(head.closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
-  }
-  pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),
-                 c.point + 0.05 * c.normal - 0.15 * Eigen::Vector3d::UnitY()};
-  return pony;
-}
-
 /// Distance of `q` from a polyline.
 double distanceFrom(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
   double best = 1e9;
@@ -95,7 +78,7 @@ TEST(CurlOwner, PonytailAndCurlBehindTheEarCurlsOnlyTheHairAlongTheCurl) {
   const auto head = test::mannequinHeadModel();
   const HairCurve curl = test::wavyCurve(test::fallingCurve(*head, 60, 20, 0.14), 0.006, 0.036);
   Pipeline pipeline;
-  const auto r = pipeline.run(test::documentWith({backPonytail(*head), curl}, 100, 2), ".");
+  const auto r = pipeline.run(test::documentWith({test::backPonytail(*head), curl}, 100, 2), ".");
   ASSERT_TRUE(r.has_value()) << r.error().message;
   const Census c = census(*r, 1, r->curves->at(1).points);
   expectOwnWispCurled(*r, 1);

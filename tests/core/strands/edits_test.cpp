@@ -28,14 +28,6 @@ std::vector<Eigen::Vector3d> straightDown(int nodes) {
   return s;
 }
 
-Camera sideCamera() {
-  Camera c;
-  c.position = Eigen::Vector3d(1.0, 0.2, 0.0);
-  c.focalPoint = Eigen::Vector3d(0.0, 0.2, 0.0);
-  c.viewUp = Eigen::Vector3d::UnitY();
-  return c;
-}
-
 /// A horizontal stroke across the screen at the height of head-space point `at`.
 Stroke horizontalStroke(const Camera& camera, const Eigen::Vector3d& at, double halfWidth) {
   const Eigen::Vector2d centre = projectToPixel(camera, at);
@@ -44,7 +36,7 @@ Stroke horizontalStroke(const Camera& camera, const Eigen::Vector3d& at, double 
 
 TEST(Edits, CutEndsTheStrandOnThePlaneAtItsFirstCrossing) {
   const auto strand = straightDown(40);
-  const Camera cam = sideCamera();
+  const Camera cam = test::sideCamera();
   const auto plane = cutPlaneOf(horizontalStroke(cam, Eigen::Vector3d(0.1, 0.2123, 0.0), 80));
   ASSERT_TRUE(plane.has_value());
   const auto cut = cutStrand(strand, *plane);
@@ -129,7 +121,7 @@ TEST(Edits, PipelineCutShortensOnlyTheSelectedWispAndItsMembers) {
   const std::int32_t w = style.longWisp();
   const auto& master = *style.base.masters;
   const Eigen::Vector3d middle = master.begin(static_cast<std::size_t>(w))[master.size(static_cast<std::size_t>(w)) / 2];
-  Camera cam = sideCamera();
+  Camera cam = test::sideCamera();
   cam.position = middle + Eigen::Vector3d(0.0, 0.0, 0.8);
   cam.focalPoint = middle;
   WispEdit cut;
@@ -159,7 +151,7 @@ TEST(Edits, PipelineCurlDragAndRegenerate) {
   const std::int32_t w = style.longWisp();
   const auto wi = static_cast<std::size_t>(w);
   // Curl with a wavy stroke of amplitude 40 px and period 120 px, seen from the side.
-  Camera cam = sideCamera();
+  Camera cam = test::sideCamera();
   const Eigen::Vector3d mid = style.base.masters->begin(wi)[style.base.masters->size(wi) / 2];
   cam.position = mid + Eigen::Vector3d(0.6, 0.0, 0.0);
   cam.focalPoint = mid;
@@ -318,7 +310,7 @@ TEST(Edits, EditsThatCannotApplyLeaveTheHairstyleAsItWas) {
   WispEdit miss;
   miss.type = EditType::Cut;
   miss.wisps = {style.longWisp()};
-  miss.stroke = horizontalStroke(sideCamera(), Eigen::Vector3d(0.0, 1.5, 0.0), 10);  // far above the head
+  miss.stroke = horizontalStroke(test::sideCamera(), Eigen::Vector3d(0.0, 1.5, 0.0), 10);  // far above the head
   style.doc.edits = {none, gone, miss};
   const auto r = style.pipeline.run(style.doc, ".");
   ASSERT_TRUE(r.has_value());

@@ -9,6 +9,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/document/hairstyle_document.h"
 #include "hf/geometry/head_samples.h"
+#include "hf/progress.h"
 #include "hf/strands/curl.h"
 #include "hf/strands/growth.h"
 #include "hf/strands/strand_set.h"
@@ -67,13 +68,14 @@ struct EditResult {
   StrandSet guides;
 };
 
-/// \brief What re-generation needs: the head samples and the growth options of the document.
+/// \brief What replaying edits needs: the head samples, the regions (to resolve roots) and the
+/// document's growth and field settings (a regenerate edit solves a field of its own with
+/// `field.sigma`, builds its curves with `field`, grows with `grow`).
 struct EditContext {
   const HeadSamples* samples = nullptr;
   const WispRegions* regions = nullptr;
   GrowOptions grow;
   FieldSpec field;
-  double sigma = 0.985;
   Eigen::Vector3d upTarget = Eigen::Vector3d::Zero();  ///< the scalp centroid, for curling
   /// Per wisp, the frame guide of its unedited master (the path before curl curves curled it,
   /// or a lone root: the master itself); null: every master is its own guide.
@@ -144,9 +146,13 @@ StrandSet previewDrag(const StrandSet& masters, const WispEdit& drag, const Edit
 /// resolveEditWisps gives it (stale roots: not applied, its report says "stale"). An edit that
 /// cannot apply (no wisp selected, a wisp that does not exist, a cut stroke that crosses no
 /// selected master, a curl stroke without waves, curves that do not make a field) changes
-/// nothing and says why in its report; disabled edits are skipped. After every edit, nodes are pushed out of the head and
-/// roots stay where they were.
-EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edits,
-                      const EditContext& context);
+/// nothing and says why in its report; disabled edits are skipped. After every edit, nodes are
+/// pushed out of the head and roots stay where they were. A regenerate edit goes through the
+/// curves, constraints and field stages (buildCurves, buildConstraints, solveField) and
+/// growMasters, with `progress`.
+/// \throws hf::Cancelled when `progress` was cancelled during a regenerate edit.
+/// \see Wang 2009, Hair modeling by vector fields, §2.2
+EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edits, const EditContext& context,
+                      ProgressSink* progress = nullptr);
 
 }  // namespace hf
