@@ -14,6 +14,7 @@ add_library(hf_core STATIC
   src/constraints/constraint_set.cpp
   src/constraints/curves.cpp
   src/field/field_fill.cpp
+  src/field/field_sampling.cpp
   src/field/field_grid.cpp
   src/strands/strand_set.cpp
   src/strands/wisp_regions.cpp

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// Equation (1) of Wang 2009: the field filled from its constraints, layer by layer.
 #include "hf/field/vector_field.h"
 
 #include <algorithm>
@@ -7,33 +8,6 @@
 #include "hf/exception.h"
 
 namespace hf {
-
-Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling) const {
-  const auto at = grid.locate(p);
-  if (!at) return Eigen::Vector3d::Zero();
-  const auto [i0, j0, k0] = at->corner;
-  const double fx = at->fraction.x(), fy = at->fraction.y(), fz = at->fraction.z();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double weights = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    const auto idx = static_cast<std::size_t>(grid.index(i0 + di, j0 + dj, k0 + dk));
-    if (hops[idx] < 0) continue;  // blocked or unreached: no value to interpolate
-    const double ox = di ? 1.0 - fx : fx, oy = dj ? 1.0 - fy : fy, oz = dk ? 1.0 - fz : fz;
-    double w;
-    if (sampling == Sampling::Trilinear) {
-      w = (1.0 - ox) * (1.0 - oy) * (1.0 - oz);
-    } else {
-      // Equation (2): weight inversely proportional to the distance to the node.
-      const double d = std::sqrt(ox * ox + oy * oy + oz * oz);
-      if (d < 1e-9) return vectors[idx].cast<double>();
-      w = 1.0 / d;
-    }
-    sum += w * vectors[idx].cast<double>();
-    weights += w;
-  }
-  return weights > 0.0 ? Eigen::Vector3d(sum / weights) : Eigen::Vector3d::Zero();
-}
 
 VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samples,
                        const FieldOptions& options, ProgressSink* progress) {
@@ -124,32 +98,6 @@ VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samp
     }
   }
   return field;
-}
-
-}  // namespace hf
-
-namespace hf {
-
-FieldProbe probeField(const VectorField& field, const Eigen::Vector3d& p, Sampling sampling) {
-  FieldProbe probe;
-  probe.position = p;
-  const Grid& grid = field.grid;
-  probe.insideGrid = grid.contains(p);
-  if (!probe.insideGrid) return probe;
-  probe.vector = field.sample(p, sampling);
-  probe.magnitude = probe.vector.norm();
-  const Eigen::Vector3d q = (p - grid.origin) / grid.cell;
-  const int i = std::clamp(static_cast<int>(std::lround(q.x())), 0, grid.dims[0] - 1);
-  const int j = std::clamp(static_cast<int>(std::lround(q.y())), 0, grid.dims[1] - 1);
-  const int k = std::clamp(static_cast<int>(std::lround(q.z())), 0, grid.dims[2] - 1);
-  probe.node = grid.index(i, j, k);
-  const auto idx = static_cast<std::size_t>(probe.node);
-  probe.nodePosition = grid.position(i, j, k);
-  probe.nodeVector = field.vectors[idx].cast<double>();
-  probe.constrained = field.constrained[idx] != 0;
-  probe.curve = field.curve[idx];
-  probe.hops = field.hops[idx];
-  return probe;
 }
 
 }  // namespace hf
