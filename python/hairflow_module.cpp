@@ -390,8 +390,8 @@ Errors in the document, its files or the overrides raise :class:`hairflow.Error`
 ``ValueError``) with the one-line message ``hairflow generate`` prints.)doc";
 
 constexpr const char* kGenerateDoc =
-    R"doc(Grows the hairstyle of ``doc``: head, constraints, field, masters, members and edits, as
-``hairflow generate`` does. The GIL is released while the pipeline runs; Ctrl-C stops it
+    R"doc(Grows the hairstyle of ``doc``: head, curves, samples, constraints, field, regions, masters,
+curl, members and edits, as ``hairflow generate`` does. The GIL is released while the pipeline runs; Ctrl-C stops it
 (``KeyboardInterrupt``).
 
 Parameters
