@@ -29,6 +29,7 @@ add_executable(hf_core_tests
   core/strands/curve_fidelity_test.cpp
   core/pipeline_test.cpp
   core/pipeline_cache_test.cpp
+  core/pipeline_stages_test.cpp
 )
 # core/src for the geometry module's CGAL error bridge (geometry/cgal_errors.h), tested directly.
 target_include_directories(hf_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)

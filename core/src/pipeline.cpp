@@ -361,10 +361,11 @@ class Run {
       return Expected<Ptr<CurledMasters>>(std::make_shared<const CurledMasters>(
           curlMasters(*r_.grownMasters, *r_.field, *r_.curves, *r_.samples, r_.head->scalpCentroid(), options)));
     });
+    if (!ok) return ok;
     const Ptr<CurledMasters>& curled = c_.curl.value;
     r_.curlOwner = Ptr<std::vector<std::int32_t>>(curled, &curled->owner);
     r_.curls = Ptr<std::vector<CurveCurl>>(curled, &curled->curls);
-    return ok;
+    return {};
   }
 
   Expected<void> members() {
@@ -380,12 +381,13 @@ class Run {
     EditsKey key{c_.curl.value, c_.members.value, r_.regions, r_.samples, r_.curves, r_.head, doc_.edits,
                  doc_.growth, doc_.field, doc_.wisps, doc_.seed};
     auto ok = refresh(Stage::Edits, c_.edits, std::move(key), [&] { return Expected<Ptr<EditsOutput>>(editedHair()); });
+    if (!ok) return ok;
     const EditsOutput& out = *c_.edits.value;
     r_.masters = out.masters;
     r_.members = out.members;
     r_.editReports = out.reports;
     r_.edited = out.edited;
-    return ok;
+    return {};
   }
 
   /// The edits stage: the edit list replayed on the curled masters (§2.2); only touched wisps
