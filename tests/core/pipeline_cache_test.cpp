@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -180,33 +181,43 @@ HairstyleDocument smallDocument(const HeadModel& head) {
   return doc;
 }
 
-/// Changes one parameter (or the curves, or an edit) of `doc` at random.
-void changeOne(HairstyleDocument& doc, std::mt19937& rng, const std::vector<HairCurve>& curvePool) {
-  auto pick = [&](std::initializer_list<double> values) {
-    return *(values.begin() + std::uniform_int_distribution<std::size_t>(0, values.size() - 1)(rng));
+/// Kinds of change: one per parameter, then curves added or removed, then an edit toggled.
+constexpr int kChangeKinds = 18;
+
+/// Changes `doc` by one change of `kind`, to a value it does not have, picked with `rng`.
+void changeOne(HairstyleDocument& doc, int kind, std::mt19937& rng, const std::vector<HairCurve>& curvePool) {
+  auto other = [&](double current, std::initializer_list<double> values) {
+    std::vector<double> others;
+    for (const double v : values) {
+      if (v != current) others.push_back(v);
+    }
+    return others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(rng)];
   };
-  switch (std::uniform_int_distribution<int>(0, 18)(rng)) {
-    case 0: doc.grid.cell = pick({0.010, 0.012, 0.014}); break;
-    case 1: doc.grid.padding = pick({0.08, 0.1, 0.12}); break;
-    case 2: doc.field.sigma = pick({0.95, 0.97, 0.985, 1.0}); break;
+  auto otherInt = [&](int current, std::initializer_list<double> values) {
+    return static_cast<int>(other(static_cast<double>(current), values));
+  };
+  switch (kind) {
+    case 0: doc.grid.cell = other(doc.grid.cell, {0.010, 0.012, 0.014}); break;
+    case 1: doc.grid.padding = other(doc.grid.padding, {0.08, 0.1, 0.12}); break;
+    case 2: doc.field.sigma = other(doc.field.sigma, {0.95, 0.97, 0.985, 1.0}); break;
     case 3:
       doc.field.sampling = doc.field.sampling == Sampling::Trilinear ? Sampling::InverseDistance : Sampling::Trilinear;
       break;
-    case 4: doc.field.tieOffset = pick({0.02, 0.03, 0.04}); break;
-    case 5: doc.growth.step = pick({0.004, 0.005, 0.006}); break;
-    case 6: doc.growth.stop = pick({0.03, 0.05, 0.08}); break;
-    case 7: doc.growth.maxNodes = static_cast<int>(pick({50, 80, 100})); break;
-    case 8: doc.wisps.count = static_cast<int>(pick({8, 10, 12})); break;
-    case 9: doc.wisps.strands = static_cast<int>(pick({3, 4, 6})); break;
-    case 10: doc.wisps.density = pick({0.5, 0.75, 1.0}); break;
-    case 11: doc.wisps.lengthSpread = static_cast<int>(pick({0, 5, 10})); break;
+    case 4: doc.field.tieOffset = other(doc.field.tieOffset, {0.02, 0.03, 0.04}); break;
+    case 5: doc.growth.step = other(doc.growth.step, {0.004, 0.005, 0.006}); break;
+    case 6: doc.growth.stop = other(doc.growth.stop, {0.03, 0.05, 0.08}); break;
+    case 7: doc.growth.maxNodes = otherInt(doc.growth.maxNodes, {50, 80, 100}); break;
+    case 8: doc.wisps.count = otherInt(doc.wisps.count, {8, 10, 12}); break;
+    case 9: doc.wisps.strands = otherInt(doc.wisps.strands, {3, 4, 6}); break;
+    case 10: doc.wisps.density = other(doc.wisps.density, {0.5, 0.75, 1.0}); break;
+    case 11: doc.wisps.lengthSpread = otherInt(doc.wisps.lengthSpread, {0, 5, 10}); break;
     case 12:
       doc.wisps.deviation = doc.wisps.deviation.size() == 2 ? std::vector<Eigen::Vector2d>{{0.0, 0.5}, {0.5, 1.0}, {1.0, 1.5}}
                                                             : std::vector<Eigen::Vector2d>{{0.0, 1.0}, {1.0, 2.0}};
       break;
-    case 13: doc.wisps.twist = pick({0.0, 90.0, 360.0}); break;
-    case 14: doc.seed = static_cast<std::uint64_t>(pick({1, 2, 3})); break;
-    case 15: doc.head.scale = pick({1.0, 1.04}); break;
+    case 13: doc.wisps.twist = other(doc.wisps.twist, {0.0, 90.0, 360.0}); break;
+    case 14: doc.seed = static_cast<std::uint64_t>(other(static_cast<double>(doc.seed), {1, 2, 3})); break;
+    case 15: doc.head.scale = other(doc.head.scale, {1.0, 1.04}); break;
     case 16: {  // a curve added from the pool, or one removed
       const bool add = doc.curves.size() < 2 || (doc.curves.size() < 5 && rng() % 2 == 0);
       if (add) {
@@ -225,8 +236,9 @@ void changeOne(HairstyleDocument& doc, std::mt19937& rng, const std::vector<Hair
 }
 
 TEST(PipelineCache, RandomChangesCachedRunEqualsAFreshPipelineByteForByte) {
+  // Every kind of change twice, in a seeded random order (each round shuffled).
   constexpr std::uint32_t kSeed = 20261217;
-  constexpr int kSteps = 30;
+  constexpr int kRounds = 2;
   std::mt19937 rng(kSeed);
   const auto head = test::mannequinHeadModel();
   HairstyleDocument doc = smallDocument(*head);
@@ -236,18 +248,27 @@ TEST(PipelineCache, RandomChangesCachedRunEqualsAFreshPipelineByteForByte) {
       test::fallingCurve(*head, 0), test::fallingCurve(*head, 90), test::fallingCurve(*head, -90),
       test::fallingCurve(*head, 180, 45, 0.08), test::backPonytail(*head),
       test::wavyCurve(test::fallingCurve(*head, -60, 30, 0.16), 0.006, 0.036)};
+  std::vector<int> kinds;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<int> order(kChangeKinds);
+    for (int k = 0; k < kChangeKinds; ++k) order[static_cast<std::size_t>(k)] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    kinds.insert(kinds.end(), order.begin(), order.end());
+  }
   const test::TempDir samplesCache;
   Pipeline cached;
-  int ran = 0;
-  for (int step = 0; step < kSteps; ++step) {
-    SCOPED_TRACE("seed " + std::to_string(kSeed) + ", step " + std::to_string(step));
-    if (step > 0) changeOne(doc, rng, curvePool);
+  std::size_t ran = 0;
+  for (std::size_t step = 0; step <= kinds.size(); ++step) {
+    const int kind = step == 0 ? -1 : kinds[step - 1];
+    SCOPED_TRACE("seed " + std::to_string(kSeed) + ", step " + std::to_string(step) + ", change kind " +
+                 std::to_string(kind));
+    if (step > 0) changeOne(doc, kind, rng, curvePool);
     const auto r = cached.run(doc, ".");
     expectCachedEqualsFresh(r, doc, samplesCache.path());
     if (HasFatalFailure()) return;
     ran += r.has_value() ? 1 : 0;
   }
-  EXPECT_GT(ran, kSteps / 2) << "seed " << kSeed << ": most steps should make hair";
+  EXPECT_GT(ran, kinds.size() * 3 / 4) << "seed " << kSeed << ": most steps should make hair";
 }
 
 /// A sink that cancels the run at its `calls`-th progress report.
