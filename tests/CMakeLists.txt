@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(hf_core_tests
   support/builders.cpp
+  core/expected_test.cpp
   core/geometry/mesh_test.cpp
   core/geometry/spatial_index_test.cpp
   core/geometry/head_model_test.cpp

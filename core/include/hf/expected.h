@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "hf/assert.h"
+
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -48,8 +50,11 @@ inline Unexpected makeError(ErrorCode code, std::string message) {
 }
 
 /// \brief A value or an `Error`; a small stand-in for C++23 `std::expected` with its member names.
+///
+/// `[[nodiscard]]`: a function returning an `Expected` reports a failure through it, so dropping
+/// the result drops the error. Cast to `(void)` only where the failure is truly irrelevant.
 template <class T>
-class Expected {
+class [[nodiscard]] Expected {
  public:
   Expected(T value) : data_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
   Expected(Unexpected u) : data_(std::move(u.error)) {}  // NOLINT(google-explicit-constructor)
@@ -75,8 +80,12 @@ class Expected {
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
 
-  /// \pre `!has_value()`.
-  const Error& error() const { return std::get<1>(data_); }
+  /// \brief The error this holds.
+  /// \pre `!has_value()` (checked by `HF_ASSERT`: a success has no error to report).
+  const Error& error() const {
+    HF_ASSERT(!has_value(), "Expected::error() called on a value");
+    return std::get<1>(data_);
+  }
 
   T value_or(T fallback) const& { return has_value() ? std::get<0>(data_) : std::move(fallback); }
 
@@ -89,7 +98,7 @@ class Expected {
 
 /// \brief `Expected<void>`: success or an `Error`.
 template <>
-class Expected<void> {
+class [[nodiscard]] Expected<void> {
  public:
   Expected() = default;
   Expected(Unexpected u) : error_(std::move(u.error)), ok_(false) {}  // NOLINT
@@ -99,7 +108,13 @@ class Expected<void> {
   void value() const {
     if (!ok_) throw BadExpectedAccess(error_);
   }
-  const Error& error() const { return error_; }
+  /// \brief The error this holds.
+  /// \pre `!has_value()` (checked by `HF_ASSERT`: a success has no error, and inventing one would
+  /// report a failure that did not happen).
+  const Error& error() const {
+    HF_ASSERT(!ok_, "Expected<void>::error() called on a success");
+    return error_;
+  }
 
  private:
   Error error_;
