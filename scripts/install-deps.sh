@@ -6,7 +6,8 @@ set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libcgal-dev nlohmann-json3-dev
           libcli11-dev libtbb-dev libgtest-dev libbenchmark-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-venv parallel)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-venv parallel
+          clang-format clang-tidy)
 if [[ "${1:-}" != "--core-only" ]]; then
   packages+=(libvtk9-qt-dev qtbase5-dev xvfb xauth python3-vtk9)
 fi

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The README's second command (and what CI runs): install what is missing, build every target
-# with warnings as errors, run every test (GUI tests under a private Xvfb when there is no
+# with warnings as errors, check the style of the changed lines, run every test (GUI tests under a private Xvfb when there is no
 # display), then prove the core builds and passes on its own (the core-only preset: no Qt, VTK
 # or CLI11), installs as a CMake package and builds a project outside this one.
 #
@@ -67,6 +67,53 @@ consumer() (
   [[ "$out" == "10000" ]]
 )
 
+# === Style (STYLE.md §2), on the lines a change touches, so the tree is never reformatted
+# wholesale: the commits since the merge-base with origin/main (when there is one) plus what is
+# not committed yet; on a fresh clone there is nothing to check. HF_STYLE_BASE=<rev> picks the
+# base instead (e.g. HF_STYLE_BASE=main on a branch).
+style_base() {
+  if [[ -n "${HF_STYLE_BASE:-}" ]]; then
+    git merge-base HEAD "$HF_STYLE_BASE"
+  elif git rev-parse -q --verify origin/main >/dev/null; then
+    git merge-base HEAD origin/main
+  else
+    git rev-parse HEAD
+  fi
+}
+
+# clang-format (.clang-format) on the changed lines; prints the diff it wants and how to apply it.
+format_check() {
+  local base out
+  base=$(style_base) || return 1
+  out=$(git clang-format-14 --diff --extensions h,cpp "$base" -- core widgets app python tests bench) || return 1
+  if [[ -z "$out" || "$out" == "no modified files to format" ||
+        "$out" == "clang-format did not modify any files" ]]; then
+    return 0
+  fi
+  printf '%s\n' "$out"
+  echo "test.sh: changed lines are not formatted: run  git clang-format-14 $base"
+  return 1
+}
+
+# clang-tidy (.clang-tidy) on the changed lines of the changed .cpp files that build dir $1
+# compiles (its compile_commands.json); headers are checked through the files that include them.
+tidy_check() {
+  local base db files out
+  base=$(style_base) || return 1
+  db=build/$1/compile_commands.json
+  mapfile -t files < <(git diff --name-only --diff-filter=d "$base" -- '*.cpp' |
+    while read -r f; do grep -qF "\"$PWD/$f\"" "$db" && echo "$f"; done)
+  [[ ${#files[@]} -eq 0 ]] && return 0
+  out=$(git diff -U0 "$base" -- "${files[@]}" |
+    clang-tidy-diff-14.py -p1 -path "build/$1" -j "$jobs" -quiet 2>&1)
+  if grep -E '^[^ ]+:[0-9]+:[0-9]+: (error|warning): ' <<<"$out"; then
+    echo "test.sh: clang-tidy found the problems above on changed lines"
+    return 1
+  fi
+}
+
+step "style: clang-format on changed lines" format_check
+
 # usd-core (PyPI) for the USD read-back test, in a venv that also sees Debian's python3-vtk9; the
 # test skips with a reason when it could not be installed.
 if [[ ! -x build/venv-usd/bin/python3 ]] || ! build/venv-usd/bin/python3 -c "import pxr" 2>/dev/null; then
@@ -77,6 +124,7 @@ if [[ ! -x build/venv-usd/bin/python3 ]] || ! build/venv-usd/bin/python3 -c "imp
 fi
 
 if step "build (ci)" cmake --preset ci && step "build (ci)" cmake --build --preset ci -j "$jobs"; then
+  step "style: clang-tidy on changed lines" tidy_check ci
   step "tests (ci)" run_ctest ci -j "$jobs" -LE real-heads
   step "real-head tests (ci)" real_head_tests ci
 fi
