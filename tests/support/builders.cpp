@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <utility>
 
 #include "hf/constraints/curve_geometry.h"
@@ -111,7 +112,8 @@ std::filesystem::path dataPath(const std::string& relative) {
 namespace hf::test {
 
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg, double drop) {
-  const double az = azimuthDeg * M_PI / 180.0, el = elevationDeg * M_PI / 180.0;
+  const double az = azimuthDeg * std::numbers::pi / 180.0,
+               el = elevationDeg * std::numbers::pi / 180.0;
   const Eigen::Vector3d horizontal(std::sin(az), 0.0, -std::cos(az));
   const Eigen::Vector3d dir = std::cos(el) * horizontal + std::sin(el) * Eigen::Vector3d::UnitY();
   const Eigen::Vector3d c = head.scalpCentroid() - 0.03 * Eigen::Vector3d::UnitY();
@@ -137,7 +139,8 @@ HairCurve wavyCurve(const HairCurve& base, double amplitude, double period) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     if (i > 0) arc += (line[i] - line[i - 1]).norm();
     const Eigen::Vector3d t = (i + 1 < line.size() ? line[i + 1] - line[i] : line[i] - line[i - 1]).normalized();
-    wavy.points.push_back(line[i] + amplitude * std::sin(2.0 * M_PI * arc / period) * t.cross(normal).normalized());
+    wavy.points.push_back(line[i] + amplitude * std::sin(2.0 * std::numbers::pi * arc / period) *
+                                        t.cross(normal).normalized());
   }
   return wavy;
 }

@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <utility>
 
 #include "hf/assert.h"
@@ -93,7 +94,7 @@ std::vector<Eigen::Vector3d> ballSeeds(const Eigen::Vector3d& centre, double rad
   std::vector<Eigen::Vector3d> seeds;
   if (count <= 0) return seeds;
   seeds.reserve(static_cast<std::size_t>(count));
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < count; ++k) {
     const double t = (k + 0.5) / count;
     const double y = 1.0 - 2.0 * t;

@@ -32,13 +32,14 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hf/widgets/vtk_convert.h"
@@ -849,7 +850,8 @@ struct HairScene::Impl {
       if (size != nullptr && size[0] > 0 && size[1] > 0) {
         aspect = static_cast<double>(size[0]) / static_cast<double>(size[1]);
       }
-      const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0) / kFrameMargin;
+      const double tanHalf =
+          std::tan(0.5 * camera->GetViewAngle() * std::numbers::pi / 180.0) / kFrameMargin;
       distance = 0.0;
       for (const auto& p : points) {
         const Eigen::Vector3d rel = p - target;

@@ -12,6 +12,9 @@
 namespace hf {
 namespace {
 
+/// Length (metres) below which a ponytail scalp vector has no direction and sets no constraint.
+constexpr double kMinScalpVector = 1e-9;
+
 /// Per-node candidate while the constraints are gathered.
 struct Candidate {
   float distance = std::numeric_limits<float>::infinity();
@@ -135,12 +138,12 @@ ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const H
         if ((ties[t].first - g).squaredNorm() < (ties[nearest].first - g).squaredNorm()) nearest = t;
       }
       Eigen::Vector3d v = ties[nearest].first - g;
-      if (!(v.norm() > 1e-9)) continue;
+      if (!(v.norm() > kMinScalpVector)) continue;
       v.normalize();
       const Eigen::Vector3d n = samples.scalpNormal(index).cast<double>();
       if (v.dot(n) < 0.0) {
         v -= v.dot(n) * n;  // pointing into the head: keep its tangential part
-        if (!(v.norm() > 1e-9)) continue;
+        if (!(v.norm() > kMinScalpVector)) continue;
         v.normalize();
       }
       ++reached[static_cast<std::size_t>(ties[nearest].second)];

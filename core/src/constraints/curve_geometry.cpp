@@ -7,13 +7,18 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 
 namespace hf {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+/// Sine of the smallest angle between a camera's view direction and its view_up.
+constexpr double kMinViewUpSine = 1e-9;
+/// Slack (in spacings) so a curve whose length is a whole number of spacings is not given one
+/// segment more by rounding.
+constexpr double kWholeSpacingSlack = 1e-9;
 
 struct CameraFrame {
   Eigen::Vector3d eye, forward, up, right;
@@ -26,7 +31,7 @@ CameraFrame frameOf(const Camera& camera) {
   f.forward = (camera.focalPoint - camera.position).normalized();
   f.right = f.forward.cross(camera.viewUp).normalized();
   f.up = f.right.cross(f.forward);
-  f.tanHalf = std::tan(0.5 * camera.viewAngle * kPi / 180.0);
+  f.tanHalf = std::tan(0.5 * camera.viewAngle * std::numbers::pi / 180.0);
   f.aspect = static_cast<double>(camera.width) / static_cast<double>(camera.height);
   return f;
 }
@@ -36,7 +41,7 @@ Expected<void> checkCamera(const Camera& camera) {
   if (!(d.norm() > 0.0)) {
     return makeError(ErrorCode::BadStroke, "camera position and focal_point coincide");
   }
-  if (!(d.normalized().cross(camera.viewUp).norm() > 1e-9)) {
+  if (!(d.normalized().cross(camera.viewUp).norm() > kMinViewUpSine)) {
     return makeError(ErrorCode::BadStroke, "camera view_up is parallel to the view direction");
   }
   if (camera.width <= 0 || camera.height <= 0) {
@@ -221,7 +226,8 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
   if (!(total > 0.0) || !std::isfinite(total)) return {points.front()};
   // Callers refuse curves longer than kMaxCurveSamples steps (checkCurveLength); the clamp
   // keeps the count, and the cast, bounded for any other input.
-  const double wanted = std::min(std::ceil(total / spacing - 1e-9), static_cast<double>(kMaxCurveSamples));
+  const double wanted = std::min(std::ceil(total / spacing - kWholeSpacingSlack),
+                                 static_cast<double>(kMaxCurveSamples));
   const auto segments = std::max<std::size_t>(1, static_cast<std::size_t>(wanted));
   std::vector<Eigen::Vector3d> out;
   out.reserve(segments + 1);

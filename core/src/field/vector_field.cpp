@@ -4,9 +4,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hf/assert.h"
 #include "hf/exception.h"
 
 namespace hf {
+
+namespace {
+
+/// Distance (in cells) from a node below which equation (2) takes that node's vector itself
+/// (its weight 1/d would overflow).
+constexpr double kAtNodeCells = 1e-9;
+
+}  // namespace
 
 Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling) const {
   const auto at = grid.locate(p);
@@ -26,7 +35,7 @@ Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling)
     } else {
       // Equation (2): weight inversely proportional to the distance to the node.
       const double d = std::sqrt(ox * ox + oy * oy + oz * oz);
-      if (d < 1e-9) return vectors[idx].cast<double>();
+      if (d < kAtNodeCells) return vectors[idx].cast<double>();
       w = 1.0 / d;
     }
     sum += w * vectors[idx].cast<double>();
@@ -37,7 +46,8 @@ Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling)
 
 VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samples,
                        const FieldOptions& options, ProgressSink* progress) {
-  if (!(options.sigma > 0.0 && options.sigma <= 1.0)) throw InvalidInput("field.sigma must be in (0, 1]");
+  // A precondition, not a user error: validateDocument checked field.sigma.
+  HF_ASSERT(options.sigma > 0.0 && options.sigma <= 1.0, "solveField: sigma must be in (0, 1]");
   const Grid& grid = samples.grid();
   const auto n = static_cast<std::size_t>(grid.nodeCount());
   // Work on a copy padded by one blocked node on every side: neighbours need no bounds checks.

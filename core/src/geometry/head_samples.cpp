@@ -27,9 +27,26 @@ constexpr double kNodeDistanceError = 1e-7;
 /// Most steps of pushOut along the outward direction.
 constexpr int kPushIterations = 16;
 
+/// Distance (metres) below which a point is on the surface and its normal is the outward way.
+constexpr double kOnSurface = 1e-9;
+/// Squared twice-area (m^4) at or below which a face is degenerate and carries no surface.
+constexpr double kMinTwiceAreaSquared = 1e-36;
+/// Relative growth of a face's bounding radius, and of the cell pad (with an absolute metre
+/// more), so that rounding only ever adds faces to a cell.
+constexpr double kRadiusSlack = 1e-12;
+constexpr double kPadRelativeSlack = 1e-9;
+constexpr double kPadAbsoluteSlack = 1e-12;
+/// Relative error of a single-precision face centre, covered by growing its radius by this much
+/// per metre of |centre| (plus one).
+constexpr double kFloatCentreError = 1e-6;
+/// Length of an interpolated normal below which +Y is used instead.
+constexpr double kMinNormalLength = 1e-12;
+/// Extra distance (metres) each pushOut step goes, so a point exactly at the clearance is left.
+constexpr double kPushOvershoot = 1e-7;
+
 /// The outward gradient of the signed distance at p (the surface normal when p is on it).
 Eigen::Vector3d outwardDirection(const Eigen::Vector3d& p, const ClosestPoint& h) {
-  if (!(h.distance > 1e-9)) return h.normal;
+  if (!(h.distance > kOnSurface)) return h.normal;
   const Eigen::Vector3d away = (p - h.point) / h.distance;
   return h.inside ? Eigen::Vector3d(-away) : away;
 }
@@ -71,7 +88,8 @@ NearestFaces scanFaces(const TriangleMesh& mesh, const std::vector<std::int32_t>
       const int ia = std::max(0, node(std::ceil(lo.x()), 0, grid.dims[0] - 1));
       const int ib = std::min(grid.dims[0] - 1, node(std::floor(hi.x()), 0, grid.dims[0] - 1));
       if (ja > jb || ia > ib) continue;
-      if (!((b - a).cross(c - a).squaredNorm() > 1e-36)) continue;  // degenerate: no surface
+      // A degenerate face carries no surface.
+      if (!((b - a).cross(c - a).squaredNorm() > kMinTwiceAreaSquared)) continue;
       for (int k = ka; k <= kb; ++k) {
         for (int j = ja; j <= jb; ++j) {
           for (int i = ia; i <= ib; ++i) {
@@ -179,8 +197,10 @@ void HeadSamples::buildFaceGeometry() {
     g.b = mesh.vertices[static_cast<std::size_t>(tri[1])];
     g.c = mesh.vertices[static_cast<std::size_t>(tri[2])];
     g.centre = (g.a + g.b + g.c) / 3.0;
-    g.radius = std::max({(g.a - g.centre).norm(), (g.b - g.centre).norm(), (g.c - g.centre).norm()}) * (1.0 + 1e-12);
-    g.valid = (g.b - g.a).cross(g.c - g.a).squaredNorm() > 1e-36;
+    g.radius =
+        std::max({(g.a - g.centre).norm(), (g.b - g.centre).norm(), (g.c - g.centre).norm()}) *
+        (1.0 + kRadiusSlack);
+    g.valid = (g.b - g.a).cross(g.c - g.a).squaredNorm() > kMinTwiceAreaSquared;
   }
   cellPad_ = kCellPadCells * grid_.cell;
 }
@@ -261,7 +281,8 @@ std::optional<HeadSamples> HeadSamples::fromBytes(std::shared_ptr<const HeadMode
 void HeadSamples::buildCellFaces() {
   // Every face whose bounding box meets a cell's box grown by cellPad_, per cell (indexed by its
   // lowest corner node), in two passes: count, then fill.
-  const double grow = cellPad_ * (1.0 + 1e-9) + 1e-12;  // rounding must only add faces
+  // Rounding must only add faces.
+  const double grow = cellPad_ * (1.0 + kPadRelativeSlack) + kPadAbsoluteSlack;
   const auto cellRange = [&](const FaceGeometry& g, std::array<int, 3>& lo, std::array<int, 3>& hi) {
     const Eigen::Vector3d a = ((g.a.cwiseMin(g.b).cwiseMin(g.c)).array() - grow - grid_.origin.array()) / grid_.cell;
     const Eigen::Vector3d b = ((g.a.cwiseMax(g.b).cwiseMax(g.c)).array() + grow - grid_.origin.array()) / grid_.cell;
@@ -288,8 +309,9 @@ void HeadSamples::buildCellFaces() {
       const FaceGeometry& g = faceGeometry_[f];
       if (!g.valid || !cellRange(g, lo, hi)) continue;
       // Single precision halves the stream; the radius grows to cover the centre's rounding.
-      const CellFace entry{static_cast<std::int32_t>(f), g.centre.cast<float>(),
-                           static_cast<float>(g.radius + 1e-6 * (1.0 + g.centre.norm()))};
+      const CellFace entry{
+          static_cast<std::int32_t>(f), g.centre.cast<float>(),
+          static_cast<float>(g.radius + kFloatCentreError * (1.0 + g.centre.norm()))};
       for (int k = lo[2]; k <= hi[2]; ++k) {
         for (int j = lo[1]; j <= hi[1]; ++j) {
           for (int i = lo[0]; i <= hi[0]; ++i) {
@@ -324,7 +346,7 @@ SurfaceSample HeadSamples::sample(const Eigen::Vector3d& p) const {
     n += w * headNormal_[idx].cast<double>();
   }
   const double len = n.norm();
-  return {d, len > 1e-12 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitY()};
+  return {d, len > kMinNormalLength ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitY()};
 }
 
 double HeadSamples::distance(const Eigen::Vector3d& p) const {
@@ -438,7 +460,7 @@ Eigen::Vector3d HeadSamples::pushOut(const Eigen::Vector3d& p, double clearance)
     if (s.signedDistance >= clearance) return q;
     // The first step is exact next to a flat sheet; later ones overshoot so that a crease,
     // where each step along one face's normal nears the other face, is left in a few steps.
-    const double step = clearance - s.signedDistance + 1e-7;
+    const double step = clearance - s.signedDistance + kPushOvershoot;
     q += (iteration == 0 ? step : 2.0 * step) * s.normal;
   }
   return q;

@@ -30,6 +30,14 @@
 namespace hf {
 namespace {
 
+/// Below this |u / radii| the ellipsoid distance estimate has no gradient (the centre).
+constexpr double kMinGradient = 1e-12;
+/// How close to -1 the cosine to the face direction may come before the zoom is singular
+/// (the point opposite the face is left as it is).
+constexpr double kOppositeFace = 1e-12;
+/// |y| (metres) below which a vertex of the flat cut is snapped onto y = 0.
+constexpr double kCutSnap = 1e-7;
+
 using Vec3 = Eigen::Vector3d;
 
 // === Implicit head: negative inside, roughly a distance in metres near the surface
@@ -61,7 +69,7 @@ double ellipsoidField(const Vec3& p, const Ellipsoid& e) {
   const Vec3 u = q.cwiseQuotient(e.radii);
   const double k0 = u.norm();
   const double k1 = u.cwiseQuotient(e.radii).norm();
-  if (k1 < 1e-12) return -e.radii.minCoeff();
+  if (k1 < kMinGradient) return -e.radii.minCoeff();
   return k0 * (k0 - 1.0) / k1;
 }
 
@@ -188,7 +196,7 @@ Vec3 zoomTowardFace(const Vec3& d) {
   const Vec3 e1 = f.unitOrthogonal();
   const Vec3 e2 = f.cross(e1);
   const double dz = d.dot(f);
-  if (dz <= -1.0 + 1e-12) return d;
+  if (dz <= -1.0 + kOppositeFace) return d;
   const double sx = d.dot(e1) / (1.0 + dz) / kFaceZoom;
   const double sy = d.dot(e2) / (1.0 + dz) / kFaceZoom;
   const double s2 = sx * sx + sy * sy;
@@ -337,7 +345,7 @@ TriangleMesh mannequinHead(const MannequinOptions& options) {
     const double theta = std::atan2(u.x(), u.z());
     const Vec3 d = zoomTowardFace(direction(warp(psi), theta));
     Vec3 p = kCentre + surfaceRadius(d) * d;
-    if (std::abs(p.y()) < 1e-7) p.y() = 0.0;  // the flat cut lies exactly on y = 0
+    if (std::abs(p.y()) < kCutSnap) p.y() = 0.0;  // the flat cut lies exactly on y = 0
     mesh.vertices.push_back(p);
   }
   mesh.faces = ico.faces;

@@ -19,6 +19,11 @@
 namespace hf {
 namespace {
 
+/// Twice a face's area (m^2) at or below which it is degenerate and carries no surface.
+constexpr double kMinTwiceFaceArea = 1e-18;
+/// Length of a blended vertex normal below which the face normal is used instead.
+constexpr double kMinNormalLength = 1e-12;
+
 using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 using Triangle = Kernel::Triangle_3;
@@ -78,7 +83,7 @@ SpatialIndex::SpatialIndex(const TriangleMesh& mesh, const std::vector<std::int3
     const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(t[2])];
     const Eigen::Vector3d cross = (b - a).cross(c - a);
     const double twiceArea = cross.norm();
-    if (!(twiceArea > 1e-18)) continue;  // degenerate faces carry no surface
+    if (!(twiceArea > kMinTwiceFaceArea)) continue;  // degenerate faces carry no surface
     const Eigen::Vector3d n = cross / twiceArea;
     m.localOf[static_cast<std::size_t>(f)] = static_cast<std::int32_t>(m.faceIds.size());
     m.faceIds.push_back(f);
@@ -149,7 +154,7 @@ ClosestPoint SpatialIndex::Impl::describe(const Eigen::Vector3d& p, const Eigen:
   const Eigen::Vector3d& nc = vertexNormals.at(t[2]);
   const Eigen::Vector3d smooth = wa * na + wb * nb + wc * nc;
   const double len = smooth.norm();
-  result.normal = len > 1e-12 ? Eigen::Vector3d(smooth / len) : faceNormals[local];
+  result.normal = len > kMinNormalLength ? Eigen::Vector3d(smooth / len) : faceNormals[local];
 
   // The pseudonormal of the nearest feature decides the side (Baerentzen and Aanaes 2005).
   constexpr double kFeatureEps = 1e-6;

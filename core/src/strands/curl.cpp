@@ -5,15 +5,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <utility>
 
 #include "hf/constraints/curve_geometry.h"
 
 namespace hf {
+namespace {
+
+/// Length of a frame's x axis below which it has no direction (a fallback axis is taken).
+constexpr double kMinFrameAxis = 1e-9;
+/// Relative slack on the wanted segment length: a strand this close to it is not resampled.
+constexpr double kSegmentSlack = 1e-9;
+/// Length of the transported frame vector below which a new one is chosen.
+constexpr double kMinTransported = 1e-12;
+
+}  // namespace
 
 std::vector<Eigen::Vector3d> curlStrand(const std::vector<Eigen::Vector3d>& strand,
                                         const CurlParams& params, const Eigen::Vector3d& upTarget) {
-  constexpr double kTwoPi = 6.28318530717958647692;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
   constexpr double kFrameCarry = 1.0;  // weight of the previous x (see below)
   std::vector<Eigen::Vector3d> out = strand;
   if (strand.size() < 2 || !(params.amplitude > 0.0) || !(params.frequency > 0.0)) return out;
@@ -54,7 +65,7 @@ std::vector<Eigen::Vector3d> curlStrand(const std::vector<Eigen::Vector3d>& stra
       if (x.dot(carried) < 0.0) x = -x;
       x += kFrameCarry * carried;
     }
-    if (x.norm() < 1e-9) x = lastX.norm() > 0.0 ? lastX : z.unitOrthogonal();
+    if (x.norm() < kMinFrameAxis) x = lastX.norm() > 0.0 ? lastX : z.unitOrthogonal();
     x.normalize();
     lastX = x;
     agreement += paper.dot(x);
@@ -91,7 +102,8 @@ std::vector<Eigen::Vector3d> resampleForCurl(const std::vector<Eigen::Vector3d>&
     longest = std::max(longest, segment);
   }
   const double wanted = 1.0 / (kCurlSegmentsPerPeriod * frequency);
-  if (!(length > 0.0) || !std::isfinite(length) || longest <= wanted * (1.0 + 1e-9)) return strand;
+  if (!(length > 0.0) || !std::isfinite(length) || longest <= wanted * (1.0 + kSegmentSlack))
+    return strand;
   const double finest = length / static_cast<double>(std::max<std::size_t>(2, maxNodes) - 1);
   // Two light smoothing passes spread each grown corner over a few of the new nodes, so the
   // frames (whose z is the next segment) turn gradually instead of jumping there.
@@ -159,6 +171,61 @@ std::vector<double> zeroCrossings(const std::vector<double>& a, const std::vecto
   return out;
 }
 
+/// Twicing (Tukey): where the strand bends, a box average over `window` cuts the corner by
+/// about W^2/24R; averaging the average again and taking 2 m - MA(m) removes that first-order
+/// bias. It needs one window more of strand, so a strand too short keeps the plain average
+/// (`nodes` and `axis` unchanged). `s` is the strand's arc length at every node.
+void applyTwicing(const std::vector<double>& s, double window, std::vector<std::size_t>& nodes,
+                  std::vector<Eigen::Vector3d>& axis) {
+  std::vector<double> sAxis(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) sAxis[k] = s[nodes[k]];
+  const ArcIntegral again(axis, sAxis);
+  std::vector<std::size_t> twiceNodes;
+  std::vector<Eigen::Vector3d> twiceAxis;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    if (sAxis[k] < sAxis.front() + 0.5 * window || sAxis[k] > sAxis.back() - 0.5 * window) continue;
+    twiceNodes.push_back(nodes[k]);
+    twiceAxis.push_back(2.0 * axis[k] -
+                        (again(sAxis[k] + 0.5 * window) - again(sAxis[k] - 0.5 * window)) / window);
+  }
+  if (twiceNodes.size() >= 5 && s[twiceNodes.back()] - s[twiceNodes.front()] >= 1.5 * window) {
+    nodes = std::move(twiceNodes);
+    axis = std::move(twiceAxis);
+  }
+}
+
+/// Slack (metres of axis length) that still counts a period ending at the axis' end as whole.
+constexpr double kWholePeriodSlack = 1e-12;
+
+/// The amplitude's sum: the peak of `distance` (refined by a parabola through a local maximum
+/// and its neighbours) in every whole period of `measuredPeriod` along the axis arc `a`, summed;
+/// `periods` is set to how many whole periods there were.
+double sumOfPeriodPeaks(const std::vector<double>& a, const std::vector<double>& distance,
+                        double measuredPeriod, int& periods) {
+  const std::size_t n = distance.size();
+  double sum = 0.0;
+  periods = 0;
+  std::size_t k = 0;
+  for (double from = a.front(); from + measuredPeriod <= a.back() + kWholePeriodSlack;
+       from += measuredPeriod) {
+    double peak = 0.0;
+    for (; k < n && a[k] < from + measuredPeriod; ++k) {
+      double p = distance[k];
+      if (k > 0 && k + 1 < n && distance[k] >= distance[k - 1] && distance[k] >= distance[k + 1]) {
+        const double curve = distance[k - 1] - 2.0 * distance[k] + distance[k + 1];
+        if (curve < 0.0) {
+          const double diff = distance[k + 1] - distance[k - 1];
+          p = distance[k] - diff * diff / (8.0 * curve);
+        }
+      }
+      peak = std::max(peak, p);
+    }
+    sum += peak;
+    ++periods;
+  }
+  return sum;
+}
+
 }  // namespace
 
 CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double period) {
@@ -186,26 +253,7 @@ CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double p
     if (!(along.back() > 0.0)) return out;
     stretch = (s[nodes.back()] - s[nodes.front()]) / along.back();
   }
-  // Twicing (Tukey): where the strand bends, a box average cuts the corner by about W^2/24R;
-  // averaging the average again and taking 2 m - MA(m) removes that first-order bias. It needs
-  // one window more of strand, so a strand too short keeps the plain average.
-  {
-    std::vector<double> sAxis(nodes.size());
-    for (std::size_t k = 0; k < nodes.size(); ++k) sAxis[k] = s[nodes[k]];
-    const double window = period * stretch;
-    const ArcIntegral again(axis, sAxis);
-    std::vector<std::size_t> twiceNodes;
-    std::vector<Eigen::Vector3d> twiceAxis;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      if (sAxis[k] < sAxis.front() + 0.5 * window || sAxis[k] > sAxis.back() - 0.5 * window) continue;
-      twiceNodes.push_back(nodes[k]);
-      twiceAxis.push_back(2.0 * axis[k] - (again(sAxis[k] + 0.5 * window) - again(sAxis[k] - 0.5 * window)) / window);
-    }
-    if (twiceNodes.size() >= 5 && s[twiceNodes.back()] - s[twiceNodes.front()] >= 1.5 * window) {
-      nodes = std::move(twiceNodes);
-      axis = std::move(twiceAxis);
-    }
-  }
+  applyTwicing(s, period * stretch, nodes, axis);
   const std::vector<double> a = arcAt(axis);
   // Offsets from the axis in a frame transported along it.
   const std::size_t n = axis.size();
@@ -218,7 +266,7 @@ CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double p
     distance[k] = d.norm();
     if (k == 0) e1 = tangent.unitOrthogonal();
     e1 -= e1.dot(tangent) * tangent;
-    e1 = e1.norm() > 1e-12 ? Eigen::Vector3d(e1.normalized()) : tangent.unitOrthogonal();
+    e1 = e1.norm() > kMinTransported ? Eigen::Vector3d(e1.normalized()) : tangent.unitOrthogonal();
     const Eigen::Vector3d e2 = tangent.cross(e1);
     u[k] = d.dot(e1);
     v[k] = d.dot(e2);
@@ -236,27 +284,8 @@ CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double p
   if (!(half > 0.0)) return out;
   out.frequency = 1.0 / (2.0 * half);
   out.halfPeriods = static_cast<int>(crossings.size() - 1);
-  // Amplitude: the peak distance in every whole measured period of axis length, averaged.
-  const double measuredPeriod = 2.0 * half;
-  double sum = 0.0;
   int periods = 0;
-  std::size_t k = 0;
-  for (double from = a.front(); from + measuredPeriod <= a.back() + 1e-12; from += measuredPeriod) {
-    double peak = 0.0;
-    for (; k < n && a[k] < from + measuredPeriod; ++k) {
-      double p = distance[k];
-      if (k > 0 && k + 1 < n && distance[k] >= distance[k - 1] && distance[k] >= distance[k + 1]) {
-        const double curve = distance[k - 1] - 2.0 * distance[k] + distance[k + 1];
-        if (curve < 0.0) {
-          const double diff = distance[k + 1] - distance[k - 1];
-          p = distance[k] - diff * diff / (8.0 * curve);
-        }
-      }
-      peak = std::max(peak, p);
-    }
-    sum += peak;
-    ++periods;
-  }
+  const double sum = sumOfPeriodPeaks(a, distance, 2.0 * half, periods);
   if (periods == 0) return out;
   out.amplitude = sum / static_cast<double>(periods);
   out.measured = true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <unordered_map>
 
 namespace hf {
@@ -98,7 +99,7 @@ std::vector<CurveFidelity> measureCurveFidelity(const std::vector<CurveGeometry>
                                                 const std::vector<std::int32_t>& curveWisp,
                                                 const FidelityOptions& options) {
   const DirectedNodes nodes(paths, options.tolerance);
-  const double cosAngle = std::cos(options.maxAngleDegrees * 3.14159265358979323846 / 180.0);
+  const double cosAngle = std::cos(options.maxAngleDegrees * std::numbers::pi / 180.0);
   std::vector<std::uint8_t> rootedAtCurve(paths.strandCount(), 0);
   for (std::size_t c = 0; c < curves.size(); ++c) {
     if (curves[c].type == CurveType::Ponytail || c >= curveWisp.size()) continue;

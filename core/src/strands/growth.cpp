@@ -3,10 +3,17 @@
 
 #include <tbb/parallel_for.h>
 
+#include "hf/assert.h"
 #include "hf/exception.h"
 
 namespace hf {
 namespace {
+
+/// Length of the growth direction's part in the tangent plane below which the strand is
+/// stopped (it points straight into the head).
+constexpr double kMinTangentialDirection = 1e-6;
+/// Length (metres) of a pushed-out step below which it has no direction (the strand stops).
+constexpr double kMinPushedStep = 1e-9;
 
 /// One master strand, §1.2.
 StopReason growOne(const VectorField& field, const HeadSamples& samples, const Eigen::Vector3d& root,
@@ -25,7 +32,7 @@ StopReason growOne(const VectorField& field, const HeadSamples& samples, const E
     if (here.signedDistance < l && dir.dot(here.normal) < 0.0) {
       dir -= dir.dot(here.normal) * here.normal;
       const double len = dir.norm();
-      if (len < 1e-6) return StopReason::Collision;
+      if (len < kMinTangentialDirection) return StopReason::Collision;
       dir /= len;
     }
     Eigen::Vector3d q = p + l * dir;
@@ -34,7 +41,7 @@ StopReason growOne(const VectorField& field, const HeadSamples& samples, const E
     if (pushed != q) {
       // Still too close (a concave spot): push out, then keep the segment length l.
       const Eigen::Vector3d d = pushed - p;
-      if (!(d.norm() > 1e-9)) return StopReason::Collision;
+      if (!(d.norm() > kMinPushedStep)) return StopReason::Collision;
       q = p + l * d.normalized();
       if (samples.sampleNearSurface(q).signedDistance < 0.0) return StopReason::Collision;
       if (!field.grid.contains(q)) return StopReason::LeftGrid;
@@ -51,9 +58,10 @@ StrandSet growMasters(const VectorField& field, const HeadSamples& samples,
                       const std::vector<Eigen::Vector3d>& roots,
                       const std::vector<std::int32_t>& wispIds, const GrowOptions& options,
                       ProgressSink* progress) {
-  if (roots.size() != wispIds.size()) throw InvalidInput("growMasters: one wisp id per root");
-  if (!(options.step > 0.0)) throw InvalidInput("growth.step must be positive");
-  if (options.maxNodes < 1) throw InvalidInput("growth.max_nodes must be at least 1");
+  // Preconditions, not user errors: validateDocument checked growth.step and growth.max_nodes.
+  HF_ASSERT(roots.size() == wispIds.size(), "growMasters: one wisp id per root");
+  HF_ASSERT(options.step > 0.0, "growMasters: step must be positive");
+  HF_ASSERT(options.maxNodes >= 1, "growMasters: maxNodes must be at least 1");
   std::vector<std::vector<Eigen::Vector3d>> strands(roots.size());
   std::vector<StopReason> reasons(roots.size(), StopReason::MaxNodes);
   tbb::parallel_for(std::size_t{0}, roots.size(), [&](std::size_t i) {

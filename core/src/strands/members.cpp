@@ -6,14 +6,26 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
+#include "hf/assert.h"
 #include "hf/exception.h"
 
 namespace hf {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+/// Length below which a direction (a frame's tangent or normal, a master's first step along the
+/// scalp, a path to a member node) is taken as none and a fallback is used.
+constexpr double kMinDirection = 1e-12;
+/// Length below which the scalp normal's part across the strand or the master's step along the
+/// scalp is too short to give the first frame's normal or the scalp direction.
+constexpr double kMinAcross = 1e-6;
+/// Squared length below which a segment or reflection vector is zero in the double reflection.
+constexpr double kMinReflectionSquared = 1e-24;
+/// Length below which a blended frame vector has no direction (the node's frame is kept).
+constexpr double kMinBlended = 1e-9;
+
 /// Segments on either side of a node whose mean direction is the frame's tangent there.
 /// Equation (3)'s plane R (through P_k and the midpoint of P_{k-1} and P_{k+1}) takes one on
 /// each side. We take two: where growth slides along the scalp a master can turn by 45 degrees
@@ -53,16 +65,17 @@ Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const E
       for (std::size_t j = i - h; j < i + h; ++j) t += (p[j + 1] - p[j]).normalized();
     }
     const double len = t.norm();
-    f.tangent[i] = len > 1e-12 ? Eigen::Vector3d(t / len) : (i > 0 ? f.tangent[i - 1] : hint.normalized());
+    f.tangent[i] = len > kMinDirection ? Eigen::Vector3d(t / len)
+                                       : (i > 0 ? f.tangent[i - 1] : hint.normalized());
   }
   // Initial normal: the part of `hint` (the scalp normal) across the strand, else any.
   Eigen::Vector3d r = hint - hint.dot(f.tangent[0]) * f.tangent[0];
-  if (r.norm() < 1e-6) r = f.tangent[0].unitOrthogonal();
+  if (r.norm() < kMinAcross) r = f.tangent[0].unitOrthogonal();
   f.normal[0] = r.normalized();
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Eigen::Vector3d v1 = p[i + 1] - p[i];
     const double c1 = v1.squaredNorm();
-    if (c1 < 1e-24) {
+    if (c1 < kMinReflectionSquared) {
       f.normal[i + 1] = f.normal[i];
       continue;
     }
@@ -70,7 +83,8 @@ Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const E
     const Eigen::Vector3d tL = f.tangent[i] - (2.0 / c1) * v1.dot(f.tangent[i]) * v1;
     const Eigen::Vector3d v2 = f.tangent[i + 1] - tL;
     const double c2 = v2.squaredNorm();
-    Eigen::Vector3d next = c2 < 1e-24 ? rL : Eigen::Vector3d(rL - (2.0 / c2) * v2.dot(rL) * v2);
+    Eigen::Vector3d next =
+        c2 < kMinReflectionSquared ? rL : Eigen::Vector3d(rL - (2.0 / c2) * v2.dot(rL) * v2);
     next -= next.dot(f.tangent[i + 1]) * f.tangent[i + 1];
     f.normal[i + 1] = next.normalized();
   }
@@ -85,7 +99,7 @@ Frames rotationMinimisingFrames(const Eigen::Vector3d* p, std::size_t n, const E
 double shallowFraction(const HeadSamples& samples, const Eigen::Vector3d& P,
                        const Eigen::Vector3d& o, double depth) {
   const double length = o.norm();
-  if (!(length > 1e-12)) return 1.0;
+  if (!(length > kMinDirection)) return 1.0;
   const double minStep = 0.25 * depth / length;
   double t = 0.0, d = samples.distance(P);
   if (d < -depth) return 0.0;
@@ -184,7 +198,8 @@ class MasterPath {
     step_ = n > 1 ? length / static_cast<double>(n - 1) : 0.0;
     const Eigen::Vector3d normal = scalpNormal.normalized();
     const Eigen::Vector3d along = frames.tangent[0] - frames.tangent[0].dot(normal) * normal;
-    alongScalp_ = along.norm() > 1e-6 ? Eigen::Vector3d(along.normalized()) : frames.tangent[0];
+    alongScalp_ =
+        along.norm() > kMinAcross ? Eigen::Vector3d(along.normalized()) : frames.tangent[0];
   }
 
   /// Splits `root - P_0`: its part along the scalp in the master's first direction becomes a
@@ -239,11 +254,11 @@ class MasterPath {
     if (!(blend > 0.0)) return out;
     const double g = blend * f + (1.0 - blend) * (f < 0.5 ? 0.0 : 1.0);
     const Eigen::Vector3d t = (1.0 - g) * frames_.tangent[j] + g * frames_.tangent[j + 1];
-    if (t.norm() < 1e-9) return out;
+    if (t.norm() < kMinBlended) return out;
     out.tangent = t.normalized();
     Eigen::Vector3d normal = (1.0 - g) * frames_.normal[j] + g * frames_.normal[j + 1];
     normal -= normal.dot(out.tangent) * out.tangent;
-    if (normal.norm() < 1e-9) return out;
+    if (normal.norm() < kMinBlended) return out;
     out.normal = normal.normalized();
     out.binormal = out.tangent.cross(out.normal);
     return out;
@@ -313,13 +328,12 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        ProgressSink* progress, const std::vector<bool>* onlyWisps,
                        const StrandSet* frameGuides) {
   const std::size_t wisps = masters.strandCount();
-  if (regions.memberOffsets.size() != wisps + 1) {
-    throw InvalidInput("buildMembers: one master per wisp region");
-  }
-  if (options.lengthSpread < 0) throw InvalidInput("wisps.length_spread must not be negative");
-  if (!(options.pushDepth >= 0.0) || !(options.pullRate > 0.0)) {
-    throw InvalidInput("buildMembers: pushDepth must not be negative and pullRate must be positive");
-  }
+  // Preconditions, not user errors: validateDocument checked wisps.length_spread, and pushDepth
+  // and pullRate are not document parameters.
+  HF_ASSERT(regions.memberOffsets.size() == wisps + 1, "buildMembers: one master per wisp region");
+  HF_ASSERT(options.lengthSpread >= 0, "buildMembers: lengthSpread must not be negative");
+  HF_ASSERT(options.pushDepth >= 0.0 && options.pullRate > 0.0,
+            "buildMembers: pushDepth must not be negative and pullRate must be positive");
   // Pass 1 (sequential, cheap): every member's node count, so the output is laid out once and
   // filled in parallel without changing with thread scheduling.
   StrandSet set;
@@ -342,7 +356,7 @@ StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
   firstMember[wisps] = static_cast<std::uint32_t>(set.strandCount());
   set.points.resize(set.offsets.back());
   // Pass 2: equation (3) in a rotation-minimising frame, wisp by wisp.
-  const double twist = options.twistDegrees * kPi / 180.0;
+  const double twist = options.twistDegrees * std::numbers::pi / 180.0;
   tbb::parallel_for(std::size_t{0}, wisps, [&](std::size_t w) {
     if (progress && progress->cancelled()) return;
     if (!wanted(w)) return;

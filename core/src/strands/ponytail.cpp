@@ -12,6 +12,9 @@
 namespace hf {
 namespace {
 
+/// Length (metres) below which a tail segment or direction has none.
+constexpr double kMinSegment = 1e-12;
+
 /// A tie: O, the tail's first direction and an orthonormal basis of the tie plane.
 struct Tie {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -30,7 +33,7 @@ void planeBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& 
 std::optional<Tie> tieOf(const CurveGeometry& curve) {
   if (curve.type != CurveType::Ponytail || curve.points.size() < 2) return std::nullopt;
   const Eigen::Vector3d d = curve.points[1] - curve.points[0];
-  if (!(d.norm() > 1e-12)) return std::nullopt;
+  if (!(d.norm() > kMinSegment)) return std::nullopt;
   Tie tie;
   tie.centre = curve.points[0];
   tie.normal = d.normalized();
@@ -98,7 +101,7 @@ TailFrame tailFrame(const std::vector<Eigen::Vector3d>& tail) {
   TailFrame f;
   for (std::size_t i = 0; i + 1 < tail.size(); ++i) {
     const Eigen::Vector3d d = tail[i + 1] - tail[i];
-    if (!(d.norm() > 1e-12)) continue;
+    if (!(d.norm() > kMinSegment)) continue;
     f.points.push_back(tail[i]);
     f.tangents.push_back(d.normalized());
     f.arc.push_back(f.arc.empty() ? 0.0 : f.arc.back() + (f.points.back() - f.points[f.points.size() - 2]).norm());
@@ -151,7 +154,7 @@ std::vector<Eigen::Vector3d> resampleEvery(std::vector<Eigen::Vector3d> points, 
   if (arc.back() < need) {
     Eigen::Vector3d dir = points.size() > 1 ? Eigen::Vector3d(points.back() - points[points.size() - 2])
                                             : Eigen::Vector3d::UnitY();
-    if (!(dir.norm() > 1e-12)) dir = Eigen::Vector3d::UnitY();
+    if (!(dir.norm() > kMinSegment)) dir = Eigen::Vector3d::UnitY();
     points.push_back(points.back() + (need - arc.back() + step) * dir.normalized());
     arc.push_back(need + step);
   }

@@ -10,10 +10,17 @@
 #include <limits>
 #include <random>
 
-#include "hf/exception.h"
+#include "hf/assert.h"
 
 namespace hf {
 namespace {
+
+/// Relative and absolute slack on a gap bound, so rounding never excludes a point that can
+/// still shrink a gap.
+constexpr double kReachRelativeSlack = 1e-9;
+constexpr double kReachAbsoluteSlack = 1e-24;
+/// Smallest cell (metres) of the Lloyd iterations' lookup grid.
+constexpr double kMinLookupCell = 1e-4;
 
 /// Area-uniform points on the scalp faces.
 class ScalpSampler {
@@ -219,7 +226,8 @@ std::vector<std::size_t> farthestPoints(const std::vector<Eigen::Vector3d>& poin
     if (absorbed == chosen.size()) chosen.push_back(heap.front().id);
     const Eigen::Vector3d last = points[chosen[absorbed++]];
     // Gaps are at most `largest`, so only points within its root (and rounding) can shrink.
-    const double reach = largest < kInf ? largest * (1.0 + 1e-9) + 1e-24 : kInf;
+    const double reach =
+        largest < kInf ? largest * (1.0 + kReachRelativeSlack) + kReachAbsoluteSlack : kInf;
     grid.forEachCellWithin(last, reach, [&](std::size_t c) {
       bool changed = false;
       Best top{-1.0, 0, static_cast<std::uint32_t>(c)};
@@ -271,8 +279,9 @@ void locate(const PointGrid& centres, const PointGrid& order, std::vector<std::i
 }  // namespace
 
 WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) {
-  if (options.count < 1) throw InvalidInput("wisps.count must be at least 1");
-  if (options.membersPerWisp < 0) throw InvalidInput("members per wisp must not be negative");
+  // Preconditions, not user errors: validateDocument checked wisps.count and wisps.strands.
+  HF_ASSERT(options.count >= 1, "partitionScalp: count must be at least 1");
+  HF_ASSERT(options.membersPerWisp >= 0, "partitionScalp: membersPerWisp must not be negative");
   const auto K = static_cast<std::size_t>(options.count);
   std::mt19937_64 rng(options.seed);
   const ScalpSampler sampler(head);
@@ -285,7 +294,8 @@ WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options) 
   // Lloyd iterations over the whole pool: a centroidal Voronoi tessellation of the scalp, cells
   // of about equal area. Grids are sized in region diameters, about sqrt(area / K); their cell
   // sizes change only the time, never a result.
-  const double cell = std::max(1e-4, std::sqrt(head.scalpArea() / static_cast<double>(K)));
+  const double cell =
+      std::max(kMinLookupCell, std::sqrt(head.scalpArea() / static_cast<double>(K)));
   // The curves' roots, on the scalp, are the first centres and stay where they are.
   std::vector<Eigen::Vector3d> centres;
   centres.reserve(K);

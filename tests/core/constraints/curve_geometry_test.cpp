@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "hf/pipeline.h"
 #include "support/builders.h"
 #include "support/scalp_pixel.h"
@@ -77,7 +79,7 @@ TEST(CurveGeometry, CurlFitRecoversAmplitudeAndPeriod) {
   std::vector<Eigen::Vector3d> wave;
   for (int i = 0; i <= 700; ++i) {
     const double t = 0.14 * i / 700.0;
-    wave.emplace_back(A * std::sin(2.0 * M_PI * t / period), 0.3 - t, 0.1);
+    wave.emplace_back(A * std::sin(2.0 * std::numbers::pi * t / period), 0.3 - t, 0.1);
   }
   const auto fit = fitCurl(resampleCurve(wave, 0.001, 1), 0.004);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
@@ -101,7 +103,7 @@ TEST(CurveGeometry, PonytailTiePointSitsAboveTheCircle) {
   HairCurve curve;
   curve.type = CurveType::Ponytail;
   for (int i = 0; i < 12; ++i) {
-    const double a = 2.0 * M_PI * i / 12.0;
+    const double a = 2.0 * std::numbers::pi * i / 12.0;
     curve.circle.push_back(Eigen::Vector3d(0.0, 0.2, 0.0) + 0.1 * Eigen::Vector3d(0.2 * std::cos(a), 0.9, -0.4 + 0.2 * std::sin(a)).normalized());
   }
   curve.points = {{0.0, 0.3, -0.05}, {0.0, 0.2, -0.15}, {0.0, 0.1, -0.15}};
@@ -150,7 +152,7 @@ TEST(CurveGeometry, HangCurlFitOfManyWavesMatchesTheFewWaveFit) {
     const double wavelength = 0.02, amplitude = 0.004;
     for (int i = 0; i <= waves * 200; ++i) {
       const double s = wavelength * i / 200.0;
-      wavy.emplace_back(amplitude * std::sin(2.0 * M_PI * s / wavelength), -s, 0.0);
+      wavy.emplace_back(amplitude * std::sin(2.0 * std::numbers::pi * s / wavelength), -s, 0.0);
     }
     return wavy;
   };
@@ -181,7 +183,7 @@ Stroke circleAround(const Eigen::Vector3d& centre, double radiusPx) {
   Stroke stroke{frontCamera(), {}};
   const Eigen::Vector2d c = projectToPixel(stroke.camera, centre);
   for (int i = 0; i <= 24; ++i) {
-    const double a = 2.0 * M_PI * i / 24.0;
+    const double a = 2.0 * std::numbers::pi * i / 24.0;
     stroke.points.push_back(c + radiusPx * Eigen::Vector2d(std::cos(a), std::sin(a)));
   }
   return stroke;

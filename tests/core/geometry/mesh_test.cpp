@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "hf/exception.h"
 #include "hf/geometry/grid.h"
 #include "support/builders.h"
@@ -16,8 +18,9 @@ TEST(TriangleMesh, SphereVolumeAndAreaApproachAnalytic) {
   const TriangleMesh mesh = test::sphereMesh(1.0, Eigen::Vector3d::Zero(), 4);
   double area = 0.0;
   for (std::size_t f = 0; f < mesh.faceCount(); ++f) area += mesh.faceArea(f);
-  EXPECT_NEAR(area, 4.0 * M_PI, 0.02 * 4.0 * M_PI);
-  EXPECT_NEAR(mesh.signedVolume(), 4.0 / 3.0 * M_PI, 0.02 * 4.0 / 3.0 * M_PI);
+  EXPECT_NEAR(area, 4.0 * std::numbers::pi, 0.02 * 4.0 * std::numbers::pi);
+  EXPECT_NEAR(mesh.signedVolume(), 4.0 / 3.0 * std::numbers::pi,
+              0.02 * 4.0 / 3.0 * std::numbers::pi);
 }
 
 TEST(TriangleMesh, AppendMeshAddsAGroup) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hf/pipeline.h"
 #include "support/builders.h"
@@ -23,7 +24,7 @@ HairCurve backPonytail(const HeadModel& head) {
   const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d t2 = c.normal.cross(t1);
   for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * M_PI * i / 16.0;
+    const double a = 2.0 * std::numbers::pi * i / 16.0;
     pony.circle.push_back(head.closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
   }
   pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "hf/io/document_io.h"
@@ -51,7 +52,8 @@ bool expectCurledAs(const PipelineResult& r, std::size_t w, const CurlParams& pa
   if (!m.measured) return false;  // too short for a whole period
   EXPECT_NEAR(m.amplitude, params.amplitude, amplitudeTolerance * params.amplitude) << what << " wisp " << w;
   EXPECT_NEAR(m.frequency, params.frequency, 0.1 * params.frequency) << what << " wisp " << w;
-  const double bound = 2.0 * M_PI / kCurlSegmentsPerPeriod + 2.0 * sharpestTurn(pointsOf(*r.grownMasters, w)) + 0.1;
+  const double bound = 2.0 * std::numbers::pi / kCurlSegmentsPerPeriod +
+                       2.0 * sharpestTurn(pointsOf(*r.grownMasters, w)) + 0.1;
   EXPECT_LE(sharpestTurn(master), bound) << what << " wisp " << w;
   return true;
 }
@@ -92,7 +94,8 @@ TEST(CurlRealised, TightCurlIsResampledIntoSmoothWavesOfTheSketchedPeriod) {
   for (std::size_t w = 0; w < r->masters->strandCount(); ++w) {
     if ((*r->curlOwner)[w] < 0) continue;
     const double P = r->curves->front().curl.frequency, A = r->curves->front().curl.amplitude;
-    const double helix = std::hypot(1.0, 2.0 * M_PI * P * A);  // a helix' length per length of axis
+    const double helix =
+        std::hypot(1.0, 2.0 * std::numbers::pi * P * A);  // a helix' length per length of axis
     const auto master = pointsOf(*r->masters, w);
     for (std::size_t k = 1; k < master.size(); ++k) {
       // Resampled before curling: the axis' step is at most 1/(8P), the helix' segment a bit more.

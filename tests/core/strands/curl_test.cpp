@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace hf {
@@ -74,7 +75,7 @@ std::vector<Eigen::Vector3d> waveAround(double A, double period, double length, 
       n = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     }
     const Eigen::Vector3d b = t.cross(n);
-    const double phase = 2.0 * M_PI * s / period;
+    const double phase = 2.0 * std::numbers::pi * s / period;
     out.push_back(c + A * std::sin(phase) * n + (planar ? 0.0 : A * std::cos(phase)) * b);
   }
   return out;

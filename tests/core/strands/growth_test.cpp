@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "support/builders.h"
 
 namespace hf {
@@ -55,7 +57,7 @@ TEST(Growth, InwardFieldSlidesOverTheScalpAndNeverEntersIt) {
   std::vector<Eigen::Vector3d> roots;
   std::vector<std::int32_t> ids;
   for (int i = 0; i < 12; ++i) {
-    const double a = 2.0 * M_PI * i / 12.0;
+    const double a = 2.0 * std::numbers::pi * i / 12.0;
     roots.push_back(head->closestScalpPoint(Eigen::Vector3d(0.05 * std::cos(a), 0.4, 0.05 * std::sin(a))).point);
     ids.push_back(i);
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <numbers>
 
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
@@ -29,7 +30,7 @@ struct OneWisp {
     regions.centres = {root};
     regions.centreNormals = {Eigen::Vector3d::UnitY()};
     for (int i = 0; i < 12; ++i) {
-      const double a = 2.0 * M_PI * i / 12.0;
+      const double a = 2.0 * std::numbers::pi * i / 12.0;
       regions.memberRoots.push_back(head->closestScalpPoint(root + 0.01 * Eigen::Vector3d(std::cos(a), 0, std::sin(a))).point);
     }
     regions.memberOffsets = {0, 12};
@@ -152,7 +153,7 @@ TEST(Members, CurledMastersGuidedByTheirPathBeforeCurlingHaveParallelMembers) {
   constexpr int kNodes = 40, kNodesPerTurn = 8;
   std::vector<Eigen::Vector3d> straight, helix;
   for (int k = 0; k < kNodes; ++k) {
-    const double a = 2.0 * M_PI * k / kNodesPerTurn;
+    const double a = 2.0 * std::numbers::pi * k / kNodesPerTurn;
     straight.push_back(root - Eigen::Vector3d(0, kStep * k, 0));
     helix.push_back(straight.back() + kRadius * Eigen::Vector3d(std::cos(a) - 1.0, 0, std::sin(a)));
   }
@@ -194,7 +195,8 @@ TEST(Members, AMemberAheadOfASteepMasterReachesItsPathInStepsOfUnderTwoSegments)
   constexpr double kStep = 0.005;
   std::vector<Eigen::Vector3d> m{root};
   for (int k = 0; k < 30; ++k) {
-    const double a = std::min(90.0, 25.0 * k) * M_PI / 180.0;  // up, then over to +z in 4 nodes
+    const double a =
+        std::min(90.0, 25.0 * k) * std::numbers::pi / 180.0;  // up, then over to +z in 4 nodes
     m.push_back(m.back() + kStep * Eigen::Vector3d(0.3, std::cos(a), std::sin(a)).normalized());
   }
   StrandSet masters;
@@ -247,14 +249,23 @@ TEST(Members, SegmentsStayNearTheStepOverTheFace) {
   EXPECT_EQ(inside, 0u);
 }
 
-TEST(Members, PullOptionsAreChecked) {
+// pushDepth and pullRate are not document parameters: out of range they are a bug in the
+// caller, caught by HF_ASSERT (issue 10: algorithms assert their preconditions).
+TEST(MembersDeathTest, PullOptionsArePreconditions) {
+#if !defined(NDEBUG) || defined(HF_ENABLE_ASSERTS)
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   OneWisp w;
   MemberOptions options;
   options.pullRate = 0.0;
-  EXPECT_THROW(buildMembers(w.masters, w.regions, w.samples, options), InvalidInput);
+  EXPECT_DEATH((void)buildMembers(w.masters, w.regions, w.samples, options),
+               "pullRate must be positive");
   options.pullRate = 0.0025;
   options.pushDepth = -0.001;
-  EXPECT_THROW(buildMembers(w.masters, w.regions, w.samples, options), InvalidInput);
+  EXPECT_DEATH((void)buildMembers(w.masters, w.regions, w.samples, options),
+               "pushDepth must not be negative");
+#else
+  GTEST_SKIP() << "HF_ASSERT is compiled out in this build";
+#endif
 }
 
 TEST(Members, DeviationFunctionIsPiecewiseLinear) {
