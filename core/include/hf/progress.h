@@ -7,8 +7,9 @@ namespace hf {
 
 /// \brief Where a long stage reports progress and learns it should stop.
 ///
-/// Stages call `checkpoint()` once per strand or solver layer; it throws `hf::Cancelled` once
-/// `cancel()` was called (from any thread).
+/// `cancel()` may be called from any thread. Long stages read `cancelled()` once per strand or
+/// solver layer; once it is true they stop early and throw `hf::Cancelled` themselves (the sink
+/// never throws). The field solver also reports `progress()` once per layer.
 class ProgressSink {
  public:
   virtual ~ProgressSink() = default;

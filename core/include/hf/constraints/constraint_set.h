@@ -41,8 +41,9 @@ struct ConstraintSet {
   std::vector<std::int64_t> nodes;       ///< node indices, unique, ascending
   std::vector<Eigen::Vector3f> vectors;  ///< one per node
   std::vector<std::int32_t> curves;      ///< index of the curve that set each node
-  /// Per input curve, the nodes it reached (in the grid, outside the head, within its radius),
-  /// counting those a later curve then overwrote: 0 means the curve constrains nothing.
+  /// Per input curve, how many times it reached a node (in the grid, outside the head, within
+  /// its radius; a node near several points of its walk counts each time), counting nodes where
+  /// another curve's candidate won: 0 means the curve constrains nothing.
   std::vector<std::int64_t> reached;
 };
 
@@ -51,9 +52,12 @@ struct ConstraintSet {
 /// Straight curves (and the centre curves of curl curves) set tangent vectors with magnitude
 /// falling from start to end; a ponytail sets vectors toward its tie point O on every
 /// scalp-adjacent node nearer its O than any other ponytail's, projected onto the tangent plane
-/// where they would point into the head, and its tail acts as a straight curve. Later curves
-/// overwrite earlier ones where they overlap, except that straight curves always win over
-/// ponytail scalp vectors. Nodes inside the head are never constrained.
+/// where they would point into the head, and its tail acts as a straight curve. Where curves
+/// overlap, the candidate nearest the node wins (the distance from the node to the point of the
+/// curve's half-cell walk that reached it; on a tie the later curve), whatever the curves'
+/// order, except that a tangent constraint (straight, curl centre, tail) always wins over a
+/// ponytail scalp vector. Nodes inside the head are never constrained.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.1 (straight), §2.1.2 (ponytail).
 ConstraintSet buildConstraints(const std::vector<CurveGeometry>& curves, const HeadSamples& samples,
                                const ConstraintOptions& options = {});
 

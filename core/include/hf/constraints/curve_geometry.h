@@ -48,6 +48,7 @@ struct CurveGeometry {
 /// scalp at p; every other sample is placed on the plane through p facing the camera.
 /// \returns an error (ErrorCode::BadStroke) naming the failure when the first ray misses the
 ///   scalp, or fewer than two samples are given.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.1.
 Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, const HeadModel& head);
 
 /// \brief Unprojects every sample of a stroke onto the plane facing the camera through
@@ -57,6 +58,7 @@ std::vector<Eigen::Vector3d> unprojectAtDepth(const Stroke& stroke, const Eigen:
 /// \brief Projects every sample of a circle stroke onto the scalp along its eye ray (§2.1.2).
 /// Samples whose rays miss the scalp are dropped.
 /// \returns an error when fewer than three samples hit the scalp.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.2.
 Expected<std::vector<Eigen::Vector3d>> projectStrokeOnScalp(const Stroke& stroke,
                                                             const HeadModel& head);
 
@@ -84,9 +86,13 @@ std::vector<Eigen::Vector3d> resampleCurve(const std::vector<Eigen::Vector3d>& p
 double distanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line);
 
 /// \brief Finds a wavy curve's inflexions and centre curve and fits A and P (§2.1.3).
-/// The centre curve starts at the first point and runs through the midpoints of consecutive
-/// inflexions to the last point.
+/// The centre curve starts at the first point and runs through the inflexions themselves
+/// (the zero crossings of the signed curvature); when the stroke runs on more than a quarter of
+/// `spacing` past the last inflexion, it ends at the stroke's end projected onto the axis of the
+/// last half-wave (from the second-to-last inflexion to the last), otherwise at the last
+/// inflexion.
 /// \returns an error when fewer than two inflexions are found.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.3 (Fig. 5(b)).
 Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double spacing);
 
 /// \brief Checks a finished sketch stroke of a straight or curl curve, or a ponytail's tail,
@@ -94,6 +100,7 @@ Expected<CurveGeometry> fitCurl(const std::vector<Eigen::Vector3d>& wavy, double
 /// scalp, and its unprojected curve is at least one grid cell (`grid.cell`) long.
 /// \returns ErrorCode::BadStroke with one line naming the stroke and the reason
 ///   ("straight stroke: 3 px long, draw at least 8 px").
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.1 (a stroke starts on the scalp).
 Expected<void> checkStroke(const Stroke& stroke, CurveType type, const HeadModel& head,
                            const GridSpec& grid);
 
@@ -129,6 +136,7 @@ CurveReach farthestCurveReach(const Box3& scalp, const std::vector<CurveGeometry
 /// `index` is used in error messages ("curves[2]: ..."). A circle stroke must pass
 /// checkCircleStroke; a curve shorter than `options.minLength` is refused.
 /// \returns BadStroke / BadDocument errors naming the curve.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1 (the three hairstyle curves).
 Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t index,
                                            const HeadModel& head, const FieldSpec& field,
                                            const CurveOptions& options = {});

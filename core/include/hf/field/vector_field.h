@@ -27,6 +27,7 @@ struct VectorField {
   /// \brief v(p) by equation (2) (inverse-distance weights over the 8 surrounding nodes) or
   /// trilinear weights. Blocked and unreached nodes are left out and the weights renormalised;
   /// returns zero outside the grid or when all 8 nodes are left out.
+  /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2, equation (2).
   Eigen::Vector3d sample(const Eigen::Vector3d& p, Sampling sampling) const;
 };
 
@@ -43,7 +44,10 @@ struct FieldOptions {
 /// of its 6-neighbours set in layers 0..k. A layer reads only earlier layers, so the result does
 /// not depend on visiting order. `hops` is the layer index (the 6-connected hop distance from
 /// the nearest constraint through space outside the head).
+/// \pre `options.sigma` in (0, 1] (validateDocument checks field.sigma; HF_ASSERT).
+/// \throws hf::Cancelled when `progress` was cancelled (checked once per layer).
 /// \complexity O(nodes).
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2, equation (1).
 VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samples,
                        const FieldOptions& options, ProgressSink* progress = nullptr);
 
@@ -68,6 +72,7 @@ struct FieldProbe {
 };
 
 /// \brief Samples `field` at `p` and reports the nearest node's provenance.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2, equation (2).
 FieldProbe probeField(const VectorField& field, const Eigen::Vector3d& p, Sampling sampling);
 
 }  // namespace hf

@@ -13,6 +13,7 @@ namespace hf {
 /// \brief A uniform 3D grid of nodes: node (i, j, k) sits at origin + cell * (i, j, k).
 ///
 /// Nodes are stored x fastest: index = i + nx * (j + ny * k).
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2 (the uniform grid).
 struct Grid {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< position of node (0, 0, 0), metres
   double cell = 0.01;                                ///< node spacing, metres

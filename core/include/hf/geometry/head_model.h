@@ -56,6 +56,7 @@ class HeadModel {
   const SpatialIndex& headIndex() const noexcept { return *head_; }
   const SpatialIndex& scalpIndex() const noexcept { return *scalp_; }
   /// \brief Area-weighted centroid of the scalp (the paper's "centric of the scalp", §2.1.3).
+  /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.3 (the UP vector).
   const Eigen::Vector3d& scalpCentroid() const noexcept { return scalpCentroid_; }
   /// \brief Bounding box of the scalp faces.
   const Box3& scalpBounds() const noexcept { return scalpBounds_; }

@@ -29,6 +29,7 @@ class HeadSamples {
   /// \brief Samples `head` at every node of `grid` (TBB-parallel).
   /// \complexity one closest-point query per node on the head and on the scalp trees, and a
   /// face list per cell near the surface (about 45 faces per cell next to it).
+  /// \throws InvalidInput when `head` is null, or as `SpatialIndex::closestPoint`.
   HeadSamples(std::shared_ptr<const HeadModel> head, const Grid& grid);
 
   const Grid& grid() const noexcept { return grid_; }
@@ -70,6 +71,7 @@ class HeadSamples {
   /// judged by the exact
   /// `sampleNearSurface`, so the result is outside the head by the clearance (up to 16 steps;
   /// a point deep in a crease may end nearer, but outside).
+  /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2 (hair-scalp collision).
   Eigen::Vector3d pushOut(const Eigen::Vector3d& p, double clearance) const;
 
   // === Serialisation (for the on-disk cache of hf/io/samples_cache.h)

@@ -31,13 +31,15 @@ struct RayHit {
 
 /// \brief Closest-point, ray and inside queries over a subset of a mesh's faces.
 ///
-/// Backed by a CGAL AABB tree (kept behind a pimpl so CGAL stays in one translation unit).
-/// Queries are const and thread-safe once constructed.
+/// Backed by a CGAL AABB tree, kept behind a pimpl so this header carries no CGAL. CGAL is
+/// compiled in two translation units of core/src/geometry/: spatial_index.cpp (the tree) and
+/// polygon_soup.cpp (CGAL's OFF, PLY and STL readers), both mapping CGAL's failures to ours
+/// through geometry/cgal_errors.h. Queries are const and thread-safe once constructed.
 class SpatialIndex {
  public:
   /// \brief Indexes the faces `faceIds` of `mesh` (all faces when `faceIds` is empty).
   /// Vertex normals and pseudonormals are computed over the indexed faces only.
-  /// \throws InvalidInput when no non-degenerate face remains.
+  /// \throws InvalidInput when no non-degenerate face remains, or CGAL fails to build the tree.
   /// \complexity O(F log F).
   SpatialIndex(const TriangleMesh& mesh, const std::vector<std::int32_t>& faceIds = {});
   ~SpatialIndex();
@@ -47,9 +49,11 @@ class SpatialIndex {
   SpatialIndex& operator=(const SpatialIndex&) = delete;
 
   /// \brief Nearest surface point to `p` with its smooth normal and an inside flag.
+  /// \throws InvalidInput when `p` is not finite or CGAL's search fails (the message names it).
   ClosestPoint closestPoint(const Eigen::Vector3d& p) const;
   /// \brief As `closestPoint`, starting the tree search from `hint` (a nearby query's answer),
   /// which prunes most of the tree when queries are coherent, as on a grid row.
+  /// \throws InvalidInput as `closestPoint(p)`.
   ClosestPoint closestPoint(const Eigen::Vector3d& p, const ClosestPoint& hint) const;
   /// \brief Nearest point to `p` among the mesh faces `faceIds` only (faces not indexed are
   /// skipped), with the same normal and inside rules; `face` is -1 when none applies.
@@ -57,6 +61,7 @@ class SpatialIndex {
   ClosestPoint closestPointAmong(const Eigen::Vector3d& p, const std::int32_t* faceIds,
                                  std::size_t count) const;
   /// \brief First hit of the ray origin + t * direction, t > 0 (`direction` need not be unit).
+  /// \throws InvalidInput when CGAL's ray query fails (the message names it).
   std::optional<RayHit> rayHit(const Eigen::Vector3d& origin,
                                const Eigen::Vector3d& direction) const;
   /// \brief Faces indexed (mesh face ids).

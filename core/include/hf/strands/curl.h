@@ -25,6 +25,7 @@ struct CurlParams {
 /// previous node's x (carried onto this node's plane, weight 0.3 against |UP x z| <= 1), which
 /// keeps the helix' axis from jumping there and barely moves x elsewhere.
 /// The frames are those of the input strand.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.3, equation (4).
 std::vector<Eigen::Vector3d> curlStrand(const std::vector<Eigen::Vector3d>& strand,
                                         const CurlParams& params, const Eigen::Vector3d& upTarget);
 
@@ -64,6 +65,7 @@ struct CurlMeasurement {
 /// axis (the component with the most energy; crossings closer than noise are ignored): a helix
 /// of pitch 1/P and a planar wave of wavelength 1/P both measure P.
 /// \returns `measured` false when fewer than three crossings (one whole period) are found.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.3 (A and 1/P read off a curve).
 CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double period);
 
 /// \brief Fitted and realised curl of a curl curve or a curl edit, for reports.

@@ -34,6 +34,7 @@ struct CurlOwnerOptions {
 /// near its root is; a master with a single node is never curled. With share >= 0.5 there are
 /// no ties.
 /// \complexity O(grid nodes + master nodes).
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.3 (curly hair).
 std::vector<std::int32_t> curlOwners(const VectorField& field, const std::vector<CurveGeometry>& curves,
                                      const StrandSet& masters, const CurlOwnerOptions& options = {});
 

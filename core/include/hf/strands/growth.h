@@ -26,7 +26,12 @@ struct GrowOptions {
 /// would still end up within `clearance` of the head is pushed out along the normal and the
 /// step re-normalised to l. Stops (and records why) when |v(p)| < s, at maxNodes, or when the
 /// next node would leave the grid.
+/// Masters are grown in parallel; the result does not depend on the number of threads.
 /// \param wispIds wisp of each root (the same length as roots).
+/// \pre `wispIds.size() == roots.size()`, `options.step > 0` and `options.maxNodes >= 1`
+///   (validateDocument checks growth.step and growth.max_nodes; HF_ASSERT).
+/// \throws hf::Cancelled when `progress` was cancelled.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2 (growth, hair-scalp collision).
 StrandSet growMasters(const VectorField& field, const HeadSamples& samples,
                       const std::vector<Eigen::Vector3d>& roots,
                       const std::vector<std::int32_t>& wispIds, const GrowOptions& options,

@@ -30,32 +30,33 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 
 /// \brief Builds the member strands of every wisp from its master (§1.3, equation (3)).
 ///
-/// Our reading of equation (3): a rotation-minimising frame (double reflection, Wang et al.
-/// 2008) is carried along the master, its tangent at P_k the mean direction of the two master
-/// segments on either side (the paper's plane R takes one), so a sharp bend of the master turns
-/// the offsets over four nodes. A member's root offset r = root - P_0 is split in two. Its part
-/// along the scalp in the master's first direction (the master's first segment projected onto
-/// the tangent plane) is a shift along the master's path, in segments: member node k is offset
-/// from the path's point at fractional index k + shift. The shift grows in over its own length
-/// in segments while that part of the offset fades out, so a member behind its master walks
-/// along the scalp to the master's root and one ahead catches up with the master's path,
-/// without a jump at the root; where that would make a step of the member longer than 1.75
-/// mean segments (a member well ahead of a master that rises steeply and bends), the shift
-/// grows in over more nodes (up to four times as many), and while it grows in the frames are
-/// blended between nodes, fading to the nearest node's as it ends; a member that would then run past the master's tip has its
-/// indices compressed to end there (no member outgrows its master). The rest of r, written in
-/// the frame at P_0, is the offset of equation (3): carried to that point, scaled by d(s) with
-/// s = k / n (n the master's segment count), and turned about the tangent by θ s. Carrying the
-/// whole of r rigidly instead swings the part along the master out of every bend: a master that
-/// leaves the crown steeply and then lies down along the scalp lifted such members 2 cm above
-/// itself. The member's node count is drawn uniformly from
-/// [n_nodes - L, n_nodes] (at least 1); its root stays exactly on the scalp. Nodes inside the
-/// head are pushed out to the nearest surface point by the precomputed samples; a node deeper
-/// than `pushDepth` is first pulled toward its master node until the path to it is no deeper,
-/// with the pull changing by at most `pullRate` per node along the member, so that members go
-/// round a thin feature (the nose) on their master's side instead of jumping across it.
+/// Our reading of equation (3), for member node k of a master P_0..P_n (n segments):
+/// - **Frame.** A rotation-minimising frame (double reflection, Wang et al. 2008) is carried
+///   along the master. Its tangent at P_k is the mean direction of the master segments on either
+///   side (the paper's plane R takes one), so a sharp bend turns the offsets over four nodes.
+/// - **Root offset.** The member's root offset r = root - P_0 is split in two:
+///   - the part along the scalp in the master's first direction (its first segment projected
+///     onto the tangent plane) becomes a *shift* along the master's path, in segments: node k is
+///     offset from the path's point at fractional index k + shift. The shift grows in over its
+///     own length in segments while that part of r fades out, so the member joins the master's
+///     path without a jump at its root. Where that would make a step longer than 1.75 mean
+///     segments, the shift grows in over more nodes (at most four times as many), and meanwhile
+///     the frames are blended between nodes, fading to the nearest node's as it ends;
+///   - the rest of r, written in the frame at P_0, is equation (3)'s offset: carried along the
+///     frame, scaled by d(s) with s = k / n, and turned about the tangent by θ s. (The part along
+///     the master is not carried rigidly: it would swing out of every bend.)
+/// - **Length.** The node count is drawn uniformly from [n_nodes - L, n_nodes] (at least 1). A
+///   member that would run past the master's tip has its indices compressed to end there, so no
+///   member outgrows its master.
+/// - **Head.** The root stays exactly on the scalp. Nodes inside the head are pushed out to the
+///   nearest surface point by the precomputed samples; a node deeper than `pushDepth` is first
+///   pulled toward its master node until the path to it is no deeper, the pull changing by at
+///   most `pullRate` per node, so members go round a thin feature (the nose) on their master's
+///   side instead of jumping across it.
+///
 /// Deterministic per seed: each wisp draws from its own std::mt19937_64 seeded by (seed, wisp),
 /// so results do not depend on thread scheduling.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.3 (equation (3)).
 /// \param masters one master strand per wisp, in wisp order (strand w is wisp w).
 /// \param onlyWisps when given, members are built for the wisps marked true only (in wisp
 ///   order); a wisp's members do not depend on the others, so they equal a full build's.
@@ -64,8 +65,9 @@ double evaluateDeviation(const std::vector<Eigen::Vector2d>& knots, double s);
 ///   the positions from the master. The offsets then keep their direction round each curl, so
 ///   every member is curled as its master is (§2.1.3 curls the strands of a wisp) instead of
 ///   swinging round it with the helix's frames.
-/// \throws InvalidInput when there is not one master per wisp region, L is negative,
-///   `pushDepth` is negative or `pullRate` is not positive; hf::Cancelled when `progress` was.
+/// \pre one master per wisp region, L >= 0 (validateDocument checks wisps.length_spread),
+///   `pushDepth` >= 0 and `pullRate` > 0 (HF_ASSERT).
+/// \throws hf::Cancelled when `progress` was cancelled.
 StrandSet buildMembers(const StrandSet& masters, const WispRegions& regions,
                        const HeadSamples& samples, const MemberOptions& options,
                        ProgressSink* progress = nullptr, const std::vector<bool>* onlyWisps = nullptr,

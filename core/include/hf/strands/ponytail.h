@@ -72,6 +72,7 @@ std::optional<PlaneCrossing> crossPlane(const Eigen::Vector3d* strand, std::size
 /// pushed out. Masters that do not pass a tie are unchanged; with no ponytail the set is
 /// returned as is. Each master goes to the first tie it passes, in curve order.
 /// \param masters one master per wisp, in wisp order.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.2.
 StrandSet gatherPonytailMasters(const StrandSet& masters, const std::vector<CurveGeometry>& curves,
                                 const HeadSamples& samples, const PonytailOptions& options = {});
 
@@ -87,6 +88,7 @@ StrandSet gatherPonytailMasters(const StrandSet& masters, const std::vector<Curv
 /// masters the members were built from.
 /// \param members members in wisp order (as buildMembers returns them), any subset of wisps.
 /// \param masters one master per wisp, in wisp order.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.3 and §2.1.2.
 StrandSet gatherPonytailMembers(const StrandSet& members, const StrandSet& masters,
                                 const std::vector<CurveGeometry>& curves, const HeadSamples& samples,
                                 const PonytailOptions& options = {});

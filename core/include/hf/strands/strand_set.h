@@ -23,6 +23,7 @@ const char* stopReasonName(StopReason reason);
 
 /// \brief Strands as flat arrays: points of strand i are points[offsets[i] .. offsets[i+1]),
 /// root first.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.1 (hair representation).
 struct StrandSet {
   std::vector<Eigen::Vector3d> points;
   std::vector<std::uint32_t> offsets{0};  ///< strandCount() + 1 entries

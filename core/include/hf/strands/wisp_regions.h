@@ -55,7 +55,9 @@ inline constexpr double kSharedSeedRadius = 0.2;
 ///
 /// Complexity: about K log K for the farthest-point seeds and linear in the samples for each
 /// Lloyd iteration and the member roots (nearest centres through a grid of buckets).
-/// \throws InvalidInput when count < 1 or membersPerWisp < 0.
+/// \pre `options.count >= 1` and `options.membersPerWisp >= 0` (validateDocument checks
+///   wisps.count and wisps.strands; HF_ASSERT).
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.3 (density).
 WispRegions partitionScalp(const HeadModel& head, const RegionOptions& options);
 
 }  // namespace hf
