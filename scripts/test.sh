@@ -97,13 +97,20 @@ format_check() {
 
 # clang-tidy (.clang-tidy) on the changed lines of the changed .cpp files that build dir $1
 # compiles (its compile_commands.json); headers are checked through the files that include them.
+# A file takes clang-tidy about 8 s of CPU (Eigen, TBB, Qt headers), so to stay within a minute
+# on two cores it checks at most HF_TIDY_MAX_FILES (6) files, the most recently modified first,
+# and names the others.
 tidy_check() {
-  local base db files out
+  local base db files out max=${HF_TIDY_MAX_FILES:-6}
   base=$(style_base) || return 1
   db=build/$1/compile_commands.json
   mapfile -t files < <(git diff --name-only --diff-filter=d "$base" -- '*.cpp' |
-    while read -r f; do grep -qF "\"$PWD/$f\"" "$db" && echo "$f"; done)
+    while read -r f; do grep -qF "\"$PWD/$f\"" "$db" && echo "$f"; done | xargs -r ls -t)
   [[ ${#files[@]} -eq 0 ]] && return 0
+  if [[ ${#files[@]} -gt $max ]]; then
+    echo "test.sh: clang-tidy checks $max of ${#files[@]} changed files; not checked: ${files[*]:$max}"
+    files=("${files[@]:0:$max}")
+  fi
   out=$(git diff -U0 "$base" -- "${files[@]}" |
     clang-tidy-diff-14.py -p1 -path "build/$1" -j "$jobs" -quiet 2>&1)
   if grep -E '^[^ ]+:[0-9]+:[0-9]+: (error|warning): ' <<<"$out"; then
