@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <utility>
 
 #include "hf/constraints/curve_geometry.h"
@@ -132,7 +133,8 @@ ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<Slab
 }
 
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg, double drop) {
-  const double az = azimuthDeg * M_PI / 180.0, el = elevationDeg * M_PI / 180.0;
+  const double az = azimuthDeg * std::numbers::pi / 180.0,
+               el = elevationDeg * std::numbers::pi / 180.0;
   const Eigen::Vector3d horizontal(std::sin(az), 0.0, -std::cos(az));
   const Eigen::Vector3d dir = std::cos(el) * horizontal + std::sin(el) * Eigen::Vector3d::UnitY();
   const Eigen::Vector3d c = head.scalpCentroid() - 0.03 * Eigen::Vector3d::UnitY();
@@ -155,7 +157,7 @@ HairCurve backPonytail(const HeadModel& head) {
   const Eigen::Vector3d t1 = c.normal.cross(Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d t2 = c.normal.cross(t1);
   for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * M_PI * i / 16.0;
+    const double a = 2.0 * std::numbers::pi * i / 16.0;
     pony.circle.push_back(head.closestScalpPoint(c.point + 0.015 * (std::cos(a) * t1 + std::sin(a) * t2)).point);
   }
   pony.points = {c.point, c.point + 0.04 * c.normal - 0.03 * Eigen::Vector3d::UnitY(),
@@ -182,7 +184,8 @@ HairCurve wavyCurve(const HairCurve& base, double amplitude, double period) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     if (i > 0) arc += (line[i] - line[i - 1]).norm();
     const Eigen::Vector3d t = (i + 1 < line.size() ? line[i + 1] - line[i] : line[i] - line[i - 1]).normalized();
-    wavy.points.push_back(line[i] + amplitude * std::sin(2.0 * M_PI * arc / period) * t.cross(normal).normalized());
+    wavy.points.push_back(line[i] + amplitude * std::sin(2.0 * std::numbers::pi * arc / period) *
+                                        t.cross(normal).normalized());
   }
   return wavy;
 }

@@ -5,13 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hf/assert.h"
 #include "hf/exception.h"
 
 namespace hf {
 
 VectorField solveField(const ConstraintSet& constraints, const HeadSamples& samples,
                        const FieldOptions& options, ProgressSink* progress) {
-  if (!(options.sigma > 0.0 && options.sigma <= 1.0)) throw InvalidInput("field.sigma must be in (0, 1]");
+  // A precondition, not a user error: validateDocument checked field.sigma.
+  HF_ASSERT(options.sigma > 0.0 && options.sigma <= 1.0, "solveField: sigma must be in (0, 1]");
   const Grid& grid = samples.grid();
   const auto n = static_cast<std::size_t>(grid.nodeCount());
   // Work on a copy padded by one blocked node on every side: neighbours need no bounds checks.

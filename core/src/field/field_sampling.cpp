@@ -6,6 +6,13 @@
 #include <cmath>
 
 namespace hf {
+namespace {
+
+/// Distance (in cells) from a node below which equation (2) takes that node's vector itself
+/// (its weight 1/d would overflow).
+constexpr double kAtNodeCells = 1e-9;
+
+}  // namespace
 
 Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling) const {
   const auto at = grid.locate(p);
@@ -25,7 +32,7 @@ Eigen::Vector3d VectorField::sample(const Eigen::Vector3d& p, Sampling sampling)
     } else {
       // Equation (2): weight inversely proportional to the distance to the node.
       const double d = std::sqrt(ox * ox + oy * oy + oz * oz);
-      if (d < 1e-9) return vectors[idx].cast<double>();
+      if (d < kAtNodeCells) return vectors[idx].cast<double>();
       w = 1.0 / d;
     }
     sum += w * vectors[idx].cast<double>();
