@@ -10,6 +10,8 @@ add_library(hf_core STATIC
   src/geometry/mannequin.cpp
   src/document/hairstyle_document.cpp
   src/document/size_budget.cpp
+  src/document/parameters.cpp
+  src/document/document_changes.cpp
   src/constraints/curve_geometry.cpp
   src/constraints/constraint_set.cpp
   src/field/vector_field.cpp

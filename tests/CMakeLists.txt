@@ -9,6 +9,8 @@ add_executable(hf_core_tests
   core/geometry/head_samples_test.cpp
   core/geometry/mannequin_test.cpp
   core/document/size_budget_test.cpp
+  core/document/parameters_test.cpp
+  core/document/document_changes_test.cpp
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
@@ -36,6 +38,7 @@ target_link_libraries(hf_core_tests PRIVATE hf::core CGAL::CGAL GTest::gtest GTe
 target_compile_features(hf_core_tests PRIVATE cxx_std_20)
 target_compile_definitions(hf_core_tests PRIVATE
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  HF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   HF_SHARED_HEADS_DIR="${HF_SHARED_HEADS_DIR}")
 # Tests named `RealHead...` need the shared real heads (HF_SHARED_HEADS_DIR): labelled `real-heads`,
 # they skip with a one-line reason when the folder is missing (scripts/test.sh fails when any of

@@ -5,6 +5,10 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <variant>
+
+#include "hf/assert.h"
 
 namespace hf {
 namespace {
@@ -119,64 +123,138 @@ const char* editTypeName(EditType type) {
   return "cut";
 }
 
+ParameterValue parameterValue(HairstyleDocument& d, const Parameter& parameter) {
+  const std::string_view key = parameter.key;
+  HairlineRule& rule = d.head.scalp.rule;
+  if (key == params::kHeadMesh.key) return &d.head.mesh;
+  if (key == params::kHeadScale.key) return &d.head.scale;
+  if (key == params::kScalpMesh.key) return &d.head.scalp.mesh;
+  if (key == params::kCrownDepth.key) return &rule.crownDepth;
+  if (key == params::kForeheadDepth.key) return &rule.foreheadDepth;
+  if (key == params::kFaceNormalZ.key) return &rule.faceNormalZ;
+  if (key == params::kGridCell.key) return &d.grid.cell;
+  if (key == params::kGridPadding.key) return &d.grid.padding;
+  if (key == params::kFieldSigma.key) return &d.field.sigma;
+  if (key == params::kFieldSampling.key) return &d.field.sampling;
+  if (key == params::kTieOffset.key) return &d.field.tieOffset;
+  if (key == params::kGrowthStep.key) return &d.growth.step;
+  if (key == params::kGrowthStop.key) return &d.growth.stop;
+  if (key == params::kMaxNodes.key) return &d.growth.maxNodes;
+  if (key == params::kWispCount.key) return &d.wisps.count;
+  if (key == params::kWispStrands.key) return &d.wisps.strands;
+  if (key == params::kWispDensity.key) return &d.wisps.density;
+  if (key == params::kLengthSpread.key) return &d.wisps.lengthSpread;
+  if (key == params::kDeviation.key) return &d.wisps.deviation;
+  if (key == params::kTwist.key) return &d.wisps.twist;
+  HF_ASSERT(key == params::kSeed.key, "a parameter of the table");
+  return &d.seed;
+}
+
+bool sameParameter(const HairstyleDocument& a, const HairstyleDocument& b,
+                   const Parameter& parameter) {
+  // Only read through these: parameterValue takes a mutable document to hand out one binding.
+  const ParameterValue x = parameterValue(const_cast<HairstyleDocument&>(a), parameter);
+  const ParameterValue y = parameterValue(const_cast<HairstyleDocument&>(b), parameter);
+  return std::visit(
+      [&y](auto* p) { return *p == *std::get<decltype(p)>(y); }, x);
+}
+
+double parameterNumber(const HairstyleDocument& d, const Parameter& parameter) {
+  const ParameterValue value = parameterValue(const_cast<HairstyleDocument&>(d), parameter);
+  if (const auto* integer = std::get_if<int*>(&value)) return **integer;
+  HF_ASSERT(std::holds_alternative<double*>(value), "a number or integer parameter");
+  return *std::get<double*>(value);
+}
+
+void setParameterNumber(HairstyleDocument& d, const Parameter& parameter, double value) {
+  const ParameterValue target = parameterValue(d, parameter);
+  if (auto* const* integer = std::get_if<int*>(&target)) {
+    **integer = static_cast<int>(std::lround(value));
+    return;
+  }
+  HF_ASSERT(std::holds_alternative<double*>(target), "a number or integer parameter");
+  *std::get<double*>(target) = value;
+}
+
+namespace {
+
+/// Every number and integer of the table within its range (a number also finite).
+Expected<void> checkRanges(const HairstyleDocument& d) {
+  for (const ParameterSection& section : kParameterSections) {
+    for (const Parameter* p : section.parameters) {
+      if (p->type != ParameterType::Number && p->type != ParameterType::Integer) continue;
+      const double value = parameterNumber(d, *p);
+      if (std::isfinite(value) && p->range.contains(value)) continue;
+      const std::string text = p->type == ParameterType::Integer
+                                   ? std::to_string(static_cast<long long>(value))
+                                   : numberText(value);
+      const bool any = std::isinf(p->range.lo) && std::isinf(p->range.hi);
+      const std::string range = rangeText(*p);
+      const std::string must = any ? "a finite number" : range[0] == '[' || range[0] == '(' ? "in " + range : range;
+      return bad(std::string(p->key), "must be " + must + ", got " + text);
+    }
+  }
+  return {};
+}
+
+Expected<void> checkDeviation(const std::vector<Eigen::Vector2d>& knots) {
+  if (knots.empty()) return bad("wisps.deviation", "needs at least one [s, d] knot");
+  if (knots.size() > kMaxPoints) {
+    return bad("wisps.deviation", "at most " + std::to_string(kMaxPoints) + " knots, got " +
+                                      std::to_string(knots.size()));
+  }
+  const Bound& dRange = params::kDeviation.range;
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    const auto& k = knots[i];
+    const std::string key = "wisps.deviation[" + std::to_string(i) + "]";
+    if (!(std::isfinite(k.x()) && k.x() >= 0.0 && k.x() <= 1.0)) return bad(key, "s must be in [0, 1], got " + show(k.x()));
+    if (!dRange.contains(k.y())) return bad(key, "d must be " + dRange.describe() + ", got " + show(k.y()));
+    if (i > 0 && !(k.x() > knots[i - 1].x())) return bad(key, "s values must ascend strictly");
+  }
+  return {};
+}
+
+Expected<void> checkEdit(const WispEdit& edit, const std::string& key, const GridSpec& grid) {
+  for (std::size_t w = 0; w < edit.wisps.size(); ++w) {
+    if (edit.wisps[w] < 0) return bad(key + ".wisps[" + std::to_string(w) + "]", "must not be negative");
+  }
+  if (!edit.roots.empty()) {
+    if (auto ok = checkPoints(edit.roots, key + ".roots"); !ok) return ok;
+    if (edit.roots.size() != edit.wisps.size()) {
+      return bad(key + ".roots", "needs one root per wisp (" + std::to_string(edit.wisps.size()) + " wisps, " +
+                                     std::to_string(edit.roots.size()) + " roots)");
+    }
+  }
+  if (edit.type == EditType::Drag) {
+    if (edit.node < 0) return bad(key + ".node", "must not be negative");
+    if (!(edit.grab <= 1.0)) return bad(key + ".grab", "must be a fraction in [0, 1], got " + show(edit.grab));
+    if (!(edit.translation.norm() <= kMaxDragLength)) {
+      return bad(key + ".translation", "must be at most " + show(kMaxDragLength) + " m long, got " +
+                                           show(edit.translation.norm()) + " m");
+    }
+  }
+  if (edit.type == EditType::Cut || edit.type == EditType::Curl) {
+    if (auto ok = checkStroke(edit.stroke, key + ".stroke"); !ok) return ok;
+  }
+  if (edit.curves.size() > kMaxCurves) {
+    return bad(key + ".curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(edit.curves.size()));
+  }
+  for (std::size_t c = 0; c < edit.curves.size(); ++c) {
+    if (auto ok = checkCurve(edit.curves[c], key + ".curves[" + std::to_string(c) + "]", grid); !ok) return ok;
+  }
+  return {};
+}
+
+}  // namespace
+
 Expected<void> validateDocument(const HairstyleDocument& d) {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(d.head.scale)) return bad("head.scale", "must be a positive number, got " + show(d.head.scale));
-  if (!positive(d.grid.cell)) return bad("grid.cell", "must be a positive length in metres, got " + show(d.grid.cell));
-  if (!(std::isfinite(d.grid.padding) && d.grid.padding >= 0.0)) {
-    return bad("grid.padding", "must be zero or a positive length in metres, got " + show(d.grid.padding));
-  }
-  if (!(std::isfinite(d.field.sigma) && d.field.sigma > 0.0 && d.field.sigma <= 1.0)) {
-    return bad("field.sigma", "must be in (0, 1], got " + show(d.field.sigma));
-  }
-  if (!(d.field.tieOffset >= 0.0 && d.field.tieOffset <= kMaxTieOffset)) {
-    return bad("field.tie_offset", "must be in [0, " + show(kMaxTieOffset) + "] m, got " + show(d.field.tieOffset));
-  }
-  if (!(std::isfinite(d.growth.step) && d.growth.step >= kMinGrowthStep)) {
-    return bad("growth.step", "must be a length of at least " + show(kMinGrowthStep) + " m, got " + show(d.growth.step));
-  }
-  // Field magnitudes lie in [0, 1] (constraints fall from 1 to growth.stop along a curve).
-  if (!(d.growth.stop >= 0.0 && d.growth.stop <= 1.0)) {
-    return bad("growth.stop", "must be in [0, 1], got " + show(d.growth.stop));
-  }
-  if (d.growth.maxNodes < 1 || d.growth.maxNodes > 100000) {
-    return bad("growth.max_nodes", "must be in [1, 100000], got " + std::to_string(d.growth.maxNodes));
-  }
-  if (d.wisps.count < 1 || d.wisps.count > 100000) {
-    return bad("wisps.count", "must be in [1, 100000], got " + std::to_string(d.wisps.count));
-  }
-  if (d.wisps.strands < 1 || d.wisps.strands > 100000) {
-    return bad("wisps.strands", "must be in [1, 100000], got " + std::to_string(d.wisps.strands));
-  }
+  if (auto ok = checkRanges(d); !ok) return ok;
   if (static_cast<double>(d.wisps.count) * d.wisps.strands > 2.0e6) {
     return bad("wisps", "count x strands must not exceed 2,000,000, got " +
                             std::to_string(static_cast<long long>(d.wisps.count) * d.wisps.strands));
   }
   if (auto fits = checkSizeBudget(d); !fits) return fits;  // memory, before anything is allocated
-  if (!(std::isfinite(d.wisps.density) && d.wisps.density > 0.0 && d.wisps.density <= 1.0)) {
-    return bad("wisps.density", "must be in (0, 1], got " + show(d.wisps.density));
-  }
-  if (d.wisps.lengthSpread < 0) {
-    return bad("wisps.length_spread", "must not be negative, got " + std::to_string(d.wisps.lengthSpread));
-  }
-  if (d.wisps.deviation.empty()) return bad("wisps.deviation", "needs at least one [s, d] knot");
-  if (d.wisps.deviation.size() > kMaxPoints) {
-    return bad("wisps.deviation", "at most " + std::to_string(kMaxPoints) + " knots, got " +
-                                      std::to_string(d.wisps.deviation.size()));
-  }
-  for (std::size_t i = 0; i < d.wisps.deviation.size(); ++i) {
-    const auto& k = d.wisps.deviation[i];
-    const std::string key = "wisps.deviation[" + std::to_string(i) + "]";
-    if (!(std::isfinite(k.x()) && k.x() >= 0.0 && k.x() <= 1.0)) return bad(key, "s must be in [0, 1], got " + show(k.x()));
-    if (!(k.y() >= 0.0 && k.y() <= kMaxDeviation)) {
-      return bad(key, "d must be in [0, " + show(kMaxDeviation) + "], got " + show(k.y()));
-    }
-    if (i > 0 && !(k.x() > d.wisps.deviation[i - 1].x())) return bad(key, "s values must ascend strictly");
-  }
-  if (!(std::abs(d.wisps.twist) <= kMaxTwistDegrees)) {
-    return bad("wisps.twist", "must be an angle in [-" + show(kMaxTwistDegrees) + ", " + show(kMaxTwistDegrees) +
-                                  "] degrees, got " + show(d.wisps.twist));
-  }
+  if (auto ok = checkDeviation(d.wisps.deviation); !ok) return ok;
   if (d.curves.size() > kMaxCurves) {
     return bad("curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(d.curves.size()));
   }
@@ -187,35 +265,7 @@ Expected<void> validateDocument(const HairstyleDocument& d) {
     if (auto ok = checkCurve(d.curves[c], "curves[" + std::to_string(c) + "]", d.grid); !ok) return ok;
   }
   for (std::size_t e = 0; e < d.edits.size(); ++e) {
-    const WispEdit& edit = d.edits[e];
-    const std::string key = "edits[" + std::to_string(e) + "]";
-    for (std::size_t w = 0; w < edit.wisps.size(); ++w) {
-      if (edit.wisps[w] < 0) return bad(key + ".wisps[" + std::to_string(w) + "]", "must not be negative");
-    }
-    if (!edit.roots.empty()) {
-      if (auto ok = checkPoints(edit.roots, key + ".roots"); !ok) return ok;
-      if (edit.roots.size() != edit.wisps.size()) {
-        return bad(key + ".roots", "needs one root per wisp (" + std::to_string(edit.wisps.size()) + " wisps, " +
-                                       std::to_string(edit.roots.size()) + " roots)");
-      }
-    }
-    if (edit.type == EditType::Drag) {
-      if (edit.node < 0) return bad(key + ".node", "must not be negative");
-      if (!(edit.grab <= 1.0)) return bad(key + ".grab", "must be a fraction in [0, 1], got " + show(edit.grab));
-      if (!(edit.translation.norm() <= kMaxDragLength)) {
-        return bad(key + ".translation", "must be at most " + show(kMaxDragLength) + " m long, got " +
-                                             show(edit.translation.norm()) + " m");
-      }
-    }
-    if (edit.type == EditType::Cut || edit.type == EditType::Curl) {
-      if (auto ok = checkStroke(edit.stroke, key + ".stroke"); !ok) return ok;
-    }
-    if (edit.curves.size() > kMaxCurves) {
-      return bad(key + ".curves", "at most " + std::to_string(kMaxCurves) + " curves, got " + std::to_string(edit.curves.size()));
-    }
-    for (std::size_t c = 0; c < edit.curves.size(); ++c) {
-      if (auto ok = checkCurve(edit.curves[c], key + ".curves[" + std::to_string(c) + "]", d.grid); !ok) return ok;
-    }
+    if (auto ok = checkEdit(d.edits[e], "edits[" + std::to_string(e) + "]", d.grid); !ok) return ok;
   }
   return {};
 }

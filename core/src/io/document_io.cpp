@@ -11,10 +11,13 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <variant>
+#include <vector>
 
 #include "hf/assert.h"
 #include "hf/error_text.h"
@@ -34,8 +37,6 @@ namespace {
 // names the first typo in file order and edits come back with their keys as the user wrote them.
 using Json = nlohmann::ordered_json;
 
-constexpr std::int64_t kMaxCount = 100000;
-
 // === Paths and messages
 
 /// The key path of `key` inside `parent`; a key the user wrote is escaped so that the message
@@ -51,13 +52,6 @@ std::string indexPath(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-/// Shortest text that reads back as `value` ("0.5", "180", "1e-05").
-std::string shortNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
 /// A JSON value as it appears in an error message: its text, shortened if long.
 std::string quoteValue(const Json& value) {
   std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -66,40 +60,14 @@ std::string quoteValue(const Json& value) {
   return printable(text);
 }
 
-/// The closed or open interval a number must lie in; infinite ends are unbounded.
-struct Bound {
-  double lo = -std::numeric_limits<double>::infinity();
-  bool loOpen = true;
-  double hi = std::numeric_limits<double>::infinity();
-  bool hiOpen = true;
-
-  bool contains(double x) const {
-    const bool aboveLo = loOpen ? x > lo : x >= lo;
-    const bool belowHi = hiOpen ? x < hi : x <= hi;
-    return aboveLo && belowHi;
-  }
-  std::string describe() const {
-    if (std::isinf(hi)) return std::string(loOpen ? "> " : ">= ") + shortNumber(lo);
-    if (std::isinf(lo)) return std::string(hiOpen ? "< " : "<= ") + shortNumber(hi);
-    return std::string("in ") + (loOpen ? "(" : "[") + shortNumber(lo) + ", " + shortNumber(hi) +
-           (hiOpen ? ")" : "]");
-  }
-};
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-const Bound kAnyNumber{};
-const Bound kPositive{0.0, true, kInf, true};
-const Bound kNonNegative{0.0, false, kInf, true};
-const Bound kUnitOpenClosed{0.0, true, 1.0, false};
-const Bound kUnitClosed{0.0, false, 1.0, false};  // growth.stop: field magnitudes lie in [0, 1]
-const Bound kViewAngle{0.0, true, 180.0, true};
-const Bound kCoordinate{-kMaxCoordinate, false, kMaxCoordinate, false};
-const Bound kPixel{-kMaxStrokePixel, false, kMaxStrokePixel, false};
-const Bound kStep{kMinGrowthStep, false, kInf, true};
-const Bound kTieOffset{0.0, false, kMaxTieOffset, false};
-const Bound kTwist{-kMaxTwistDegrees, false, kMaxTwistDegrees, false};
-const Bound kDeviation{0.0, false, kMaxDeviation, false};
-const Bound kDeviationSlope{-kMaxDeviation, false, kMaxDeviation, false};
+// Ranges of values that are not parameters of the table (hf/document/parameters.h holds those).
+constexpr Bound kAnyNumber{};
+constexpr Bound kUnitClosed{0.0, false, 1.0, false};  // an edit's grab
+constexpr Bound kViewAngle{0.0, true, 180.0, true};
+constexpr Bound kCoordinate{-kMaxCoordinate, false, kMaxCoordinate, false};
+constexpr Bound kPixel{-kMaxStrokePixel, false, kMaxStrokePixel, false};
+constexpr Bound kDeviationSlope{-kMaxDeviation, false, kMaxDeviation, false};
+const Bound& kDeviationRange = params::kDeviation.range;
 
 // === Reading: every function returns false after recording the first error in `Reader`
 
@@ -115,6 +83,10 @@ class Reader {
   /// Checks that `value` is an object whose keys are all in `allowed`.
   bool object(const Json& value, const std::string& path,
               std::initializer_list<std::string_view> allowed) {
+    return object(value, path, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
+
+  bool object(const Json& value, const std::string& path, std::span<const std::string_view> allowed) {
     if (!value.is_object()) {
       return fail(path, std::string("expected an object, got ") + value.type_name());
     }
@@ -266,72 +238,108 @@ bool optionalInteger(Reader& reader, const Json& object, const std::string& path
   return value == nullptr || reader.integer(*value, childPath(path, key), lo, hi, out);
 }
 
-bool optionalString(Reader& reader, const Json& object, const std::string& path,
-                    std::string_view key, std::string& out) {
-  const Json* value = member(object, key);
-  return value == nullptr || reader.string(*value, childPath(path, key), out);
-}
-
 bool optionalVector3(Reader& reader, const Json& object, const std::string& path,
                      std::string_view key, Eigen::Vector3d& out) {
   const Json* value = member(object, key);
   return value == nullptr || reader.vector<3>(*value, childPath(path, key), out);
 }
 
-bool readHead(Reader& reader, const Json& value, const std::string& path, HeadSpec& head) {
-  if (!reader.object(value, path, {"mesh", "scale", "scalp"})) return false;
-  if (!optionalString(reader, value, path, "mesh", head.mesh)) return false;
-  if (!optionalNumber(reader, value, path, "scale", kPositive, head.scale)) return false;
-  const Json* scalp = member(value, "scalp");
-  if (scalp == nullptr) return true;
-  const std::string scalpPath = childPath(path, "scalp");
-  if (!reader.object(*scalp, scalpPath, {"mesh", "hairline"})) return false;
-  if (!optionalString(reader, *scalp, scalpPath, "mesh", head.scalp.mesh)) return false;
-  const Json* hairline = member(*scalp, "hairline");
-  if (hairline == nullptr) return true;
-  const std::string rulePath = childPath(scalpPath, "hairline");
-  HairlineRule& rule = head.scalp.rule;
-  return reader.object(*hairline, rulePath, {"crown_depth", "forehead_depth", "face_normal_z"}) &&
-         optionalNumber(reader, *hairline, rulePath, "crown_depth", kPositive, rule.crownDepth) &&
-         optionalNumber(reader, *hairline, rulePath, "forehead_depth", kNonNegative,
-                        rule.foreheadDepth) &&
-         optionalNumber(reader, *hairline, rulePath, "face_normal_z", kAnyNumber,
-                        rule.faceNormalZ);
+bool readDeviation(Reader& reader, const Json& value, const std::string& path,
+                   std::vector<Eigen::Vector2d>& deviation);
+
+/// The keys of `parameters` inside their object ("cell", "padding").
+std::vector<std::string_view> names(std::span<const Parameter* const> parameters) {
+  std::vector<std::string_view> out;
+  for (const Parameter* p : parameters) out.push_back(p->name());
+  return out;
 }
 
-bool readGrid(Reader& reader, const Json& value, const std::string& path, GridSpec& grid) {
-  return reader.object(value, path, {"cell", "padding"}) &&
-         optionalNumber(reader, value, path, "cell", kPositive, grid.cell) &&
-         optionalNumber(reader, value, path, "padding", kNonNegative, grid.padding);
-}
-
-bool readField(Reader& reader, const Json& value, const std::string& path, FieldSpec& field) {
-  if (!reader.object(value, path, {"sigma", "sampling", "tie_offset"})) return false;
-  if (!optionalNumber(reader, value, path, "sigma", kUnitOpenClosed, field.sigma)) return false;
-  if (!optionalNumber(reader, value, path, "tie_offset", kTieOffset, field.tieOffset)) {
-    return false;
+/// The document's seed: any integer in [0, 2^64 - 1].
+bool readSeed(Reader& reader, const Json& value, const std::string& path, std::uint64_t& seed) {
+  std::int64_t signedSeed = 0;
+  if (value.is_number_unsigned()) {
+    seed = value.get<std::uint64_t>();
+    return true;
   }
-  std::string sampling;
-  const Json* samplingValue = member(value, "sampling");
-  if (samplingValue == nullptr) return true;
-  const std::string samplingPath = childPath(path, "sampling");
-  if (!reader.string(*samplingValue, samplingPath, sampling)) return false;
-  if (sampling == "idw") {
-    field.sampling = Sampling::InverseDistance;
-  } else if (sampling == "trilinear") {
-    field.sampling = Sampling::Trilinear;
-  } else {
-    return reader.fail(samplingPath, "unknown sampling " + quoteValue(*samplingValue) +
-                                         " (expected idw or trilinear)");
+  if (!reader.integer(value, path, 0, std::numeric_limits<std::int64_t>::max(), signedSeed)) return false;
+  seed = static_cast<std::uint64_t>(signedSeed);
+  return true;
+}
+
+/// Reads `parameter` from `object` (its key is the parameter's name) into `document` when
+/// present, checking its type and range; absent keys keep their default.
+bool optionalParameter(Reader& reader, const Json& object, const std::string& parent,
+                       const Parameter& parameter, HairstyleDocument& document) {
+  const Json* value = member(object, parameter.name());
+  if (value == nullptr) return true;
+  const std::string path = childPath(parent, parameter.name());
+  const ParameterValue target = parameterValue(document, parameter);
+  switch (parameter.type) {
+    case ParameterType::Number: return reader.number(*value, path, parameter.range, *std::get<double*>(target));
+    case ParameterType::Integer: {
+      // An unbounded end is the int's limit; the message then names only the end passed.
+      const Bound& range = parameter.range;
+      const auto lo = static_cast<std::int64_t>(std::isinf(range.lo) ? std::numeric_limits<int>::min() : range.lo);
+      const auto hi = static_cast<std::int64_t>(std::isinf(range.hi) ? std::numeric_limits<int>::max() : range.hi);
+      return reader.integer(*value, path, lo, hi, *std::get<int*>(target));
+    }
+    case ParameterType::Seed: return readSeed(reader, *value, path, *std::get<std::uint64_t*>(target));
+    case ParameterType::Text: return reader.string(*value, path, *std::get<std::string*>(target));
+    case ParameterType::Choice: {
+      std::string name;
+      if (!reader.string(*value, path, name)) return false;
+      for (std::size_t i = 0; i < parameter.choices.size(); ++i) {
+        if (name != parameter.choices[i]) continue;
+        *std::get<Sampling*>(target) = static_cast<Sampling>(i);  // the only choice: field.sampling
+        return true;
+      }
+      return reader.fail(path, "unknown sampling " + quoteValue(*value) + " (expected " + rangeText(parameter) + ")");
+    }
+    case ParameterType::Knots:
+      return readDeviation(reader, *value, path, *std::get<std::vector<Eigen::Vector2d>*>(target));
   }
   return true;
 }
 
-bool readGrowth(Reader& reader, const Json& value, const std::string& path, GrowthSpec& growth) {
-  return reader.object(value, path, {"step", "stop", "max_nodes"}) &&
-         optionalNumber(reader, value, path, "step", kStep, growth.step) &&
-         optionalNumber(reader, value, path, "stop", kUnitClosed, growth.stop) &&
-         optionalInteger(reader, value, path, "max_nodes", 1, kMaxCount, growth.maxNodes);
+/// A section of plain parameters (grid, field, growth, wisps): an object of its table's keys.
+bool readSection(Reader& reader, const Json& value, const ParameterSection& section,
+                 HairstyleDocument& document) {
+  const std::string path(section.name);
+  const std::vector<std::string_view> keys = names(section.parameters);
+  if (!reader.object(value, path, keys)) return false;
+  for (const Parameter* parameter : section.parameters) {
+    if (!optionalParameter(reader, value, path, *parameter, document)) return false;
+  }
+  return true;
+}
+
+/// The head: its mesh and scale, and the nested scalp {mesh, hairline {...}}.
+bool readHead(Reader& reader, const Json& value, HairstyleDocument& document) {
+  const std::string path = "head";
+  using namespace params;
+  const std::array<std::string_view, 3> headKeys{kHeadMesh.name(), kHeadScale.name(), "scalp"};
+  if (!reader.object(value, path, headKeys) ||
+      !optionalParameter(reader, value, path, kHeadMesh, document) ||
+      !optionalParameter(reader, value, path, kHeadScale, document)) {
+    return false;
+  }
+  const Json* scalp = member(value, "scalp");
+  if (scalp == nullptr) return true;
+  const std::string scalpPath = childPath(path, "scalp");
+  const std::array<std::string_view, 2> scalpKeys{kScalpMesh.name(), "hairline"};
+  if (!reader.object(*scalp, scalpPath, scalpKeys) ||
+      !optionalParameter(reader, *scalp, scalpPath, kScalpMesh, document)) {
+    return false;
+  }
+  const Json* hairline = member(*scalp, "hairline");
+  if (hairline == nullptr) return true;
+  const std::string rulePath = childPath(scalpPath, "hairline");
+  const std::array<const Parameter*, 3> rule{&kCrownDepth, &kForeheadDepth, &kFaceNormalZ};
+  if (!reader.object(*hairline, rulePath, names(rule))) return false;
+  for (const Parameter* parameter : rule) {
+    if (!optionalParameter(reader, *hairline, rulePath, *parameter, document)) return false;
+  }
+  return true;
 }
 
 /// d(s) as knots [[s, d], ...] or as the line {"a": a, "b": b}, d(s) = a s + b.
@@ -343,12 +351,12 @@ bool readDeviation(Reader& reader, const Json& value, const std::string& path,
     double b = 1.0;
     if (!reader.object(value, path, {"a", "b"}) ||
         !optionalNumber(reader, value, path, "a", kDeviationSlope, a) ||
-        !optionalNumber(reader, value, path, "b", kDeviation, b)) {
+        !optionalNumber(reader, value, path, "b", kDeviationRange, b)) {
       return false;
     }
-    if (!kDeviation.contains(a + b)) {
-      return reader.fail(path, "d(1) = a + b must be " + kDeviation.describe() + ", got " +
-                                   shortNumber(a + b));
+    if (!kDeviationRange.contains(a + b)) {
+      return reader.fail(path, "d(1) = a + b must be " + kDeviationRange.describe() + ", got " +
+                                   numberText(a + b));
     }
     deviation = {{0.0, b}, {1.0, a + b}};
     return true;
@@ -378,38 +386,20 @@ bool readDeviation(Reader& reader, const Json& value, const std::string& path,
       return false;
     }
     if (s < 0.0 || s > 1.0) {
-      return reader.fail(knotPath, "s = " + shortNumber(s) + " is outside [0, 1]");
+      return reader.fail(knotPath, "s = " + numberText(s) + " is outside [0, 1]");
     }
     if (i > 0 && !(s > knots[i - 1].x())) {
-      return reader.fail(knotPath, "s = " + shortNumber(s) +
+      return reader.fail(knotPath, "s = " + numberText(s) +
                                        " must be greater than the previous knot's s = " +
-                                       shortNumber(knots[i - 1].x()));
+                                       numberText(knots[i - 1].x()));
     }
-    if (!kDeviation.contains(d)) {
-      return reader.fail(knotPath, "d = " + shortNumber(d) + " must be " + kDeviation.describe());
+    if (!kDeviationRange.contains(d)) {
+      return reader.fail(knotPath, "d = " + numberText(d) + " must be " + kDeviationRange.describe());
     }
     knots[i] = {s, d};
   }
   deviation = std::move(knots);
   return true;
-}
-
-bool readWisps(Reader& reader, const Json& value, const std::string& path, WispSpec& wisps) {
-  if (!reader.object(value, path,
-                     {"count", "strands", "density", "length_spread", "deviation", "twist"})) {
-    return false;
-  }
-  if (!optionalInteger(reader, value, path, "count", 1, kMaxCount, wisps.count) ||
-      !optionalInteger(reader, value, path, "strands", 1, kMaxCount, wisps.strands) ||
-      !optionalNumber(reader, value, path, "density", kUnitOpenClosed, wisps.density) ||
-      !optionalInteger(reader, value, path, "length_spread", 0,
-                       std::numeric_limits<int>::max(), wisps.lengthSpread) ||
-      !optionalNumber(reader, value, path, "twist", kTwist, wisps.twist)) {
-    return false;
-  }
-  const Json* deviation = member(value, "deviation");
-  return deviation == nullptr ||
-         readDeviation(reader, *deviation, childPath(path, "deviation"), wisps.deviation);
 }
 
 bool readCamera(Reader& reader, const Json& value, const std::string& path, Camera& camera) {
@@ -569,8 +559,8 @@ bool readEdit(Reader& reader, const Json& value, const std::string& path, WispEd
     if (!reader.vector<3>(*translation, childPath(path, "translation"), edit.translation)) return false;
     if (!(edit.translation.norm() <= kMaxDragLength)) {
       return reader.fail(childPath(path, "translation"),
-                         "must be at most " + shortNumber(kMaxDragLength) + " m long, got " +
-                             shortNumber(edit.translation.norm()) + " m");
+                         "must be at most " + numberText(kMaxDragLength) + " m long, got " +
+                             numberText(edit.translation.norm()) + " m");
     }
   } else if (member(value, "node") != nullptr || member(value, "translation") != nullptr ||
              member(value, "grab") != nullptr) {
@@ -618,29 +608,12 @@ bool readDocumentJson(Reader& reader, const Json& root, HairstyleDocument& docum
                                 "curves", "edits"})) {
     return false;
   }
-  if (const Json* v = member(root, "head"); v && !readHead(reader, *v, "head", document.head)) {
-    return false;
-  }
-  if (const Json* v = member(root, "grid"); v && !readGrid(reader, *v, "grid", document.grid)) {
-    return false;
-  }
-  if (const Json* v = member(root, "field"); v && !readField(reader, *v, "field", document.field)) {
-    return false;
-  }
-  if (const Json* v = member(root, "growth");
-      v && !readGrowth(reader, *v, "growth", document.growth)) {
-    return false;
-  }
-  if (const Json* v = member(root, "wisps"); v && !readWisps(reader, *v, "wisps", document.wisps)) {
-    return false;
-  }
-  if (const Json* v = member(root, "seed")) {
-    std::int64_t seed = 0;
-    if (v->is_number_unsigned()) {
-      document.seed = v->get<std::uint64_t>();
-    } else if (reader.integer(*v, "seed", 0, std::numeric_limits<std::int64_t>::max(), seed)) {
-      document.seed = static_cast<std::uint64_t>(seed);
-    } else {
+  if (const Json* v = member(root, "head"); v && !readHead(reader, *v, document)) return false;
+  for (const ParameterSection& section : kParameterSections) {
+    if (section.name == "head") continue;
+    if (section.name == params::kSeed.key) {
+      if (!optionalParameter(reader, root, "", params::kSeed, document)) return false;
+    } else if (const Json* v = member(root, section.name); v && !readSection(reader, *v, section, document)) {
       return false;
     }
   }

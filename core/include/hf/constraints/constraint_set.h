@@ -21,7 +21,7 @@ struct ConstraintOptions {
   double startMagnitude = 1.0;
   /// Magnitude at a straight curve's end: the growth stop threshold s, so hair grown from
   /// near the start stops near the end.
-  double endMagnitude = 0.05;
+  double endMagnitude = params::kGrowthStop.defaultValue;
   /// Uniform magnitude of the ponytail's scalp constraints (§2.1.2).
   double ponytailMagnitude = 1.0;
   /// Nodes within this distance of the scalp (metres) are the ponytail's "neighbouring grid

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "hf/document/parameters.h"
 #include "hf/expected.h"
 #include "hf/geometry/head_model.h"
 
@@ -92,41 +94,48 @@ struct ScalpSpec {
 
 struct HeadSpec {
   std::string mesh;    ///< path relative to the document; empty: the built-in mannequin head
-  double scale = 1.0;  ///< multiplies the file's coordinates to give metres
+  double scale = params::kHeadScale.defaultValue;  ///< multiplies the file's coordinates to give metres
   ScalpSpec scalp;
   bool operator==(const HeadSpec&) const = default;
 };
 
 struct GridSpec {
-  double cell = 0.008;     ///< node spacing, metres
-  double padding = 0.12;   ///< added to each side of the scalp's bounding box, metres
+  double cell = params::kGridCell.defaultValue;        ///< node spacing, metres
+  double padding = params::kGridPadding.defaultValue;  ///< added to each side of the scalp's bounding box, metres
   bool operator==(const GridSpec&) const = default;
 };
 
 enum class Sampling { InverseDistance, Trilinear };
 
 struct FieldSpec {
-  double sigma = 0.985;                        ///< decrease parameter of equation (1)
+  double sigma = params::kFieldSigma.defaultValue;  ///< decrease parameter of equation (1)
   Sampling sampling = Sampling::InverseDistance;  ///< equation (2), or trilinear
-  double tieOffset = 0.03;                     ///< ponytail tie point O above the scalp, metres
+  double tieOffset = params::kTieOffset.defaultValue;  ///< ponytail tie point O above the scalp, metres
   bool operator==(const FieldSpec&) const = default;
 };
 
 struct GrowthSpec {
-  double step = 0.005;  ///< segment length l, metres
-  double stop = 0.05;   ///< growth stops where |v(p)| < s
-  int maxNodes = 120;   ///< most nodes per strand, root included
+  double step = params::kGrowthStep.defaultValue;  ///< segment length l, metres
+  double stop = params::kGrowthStop.defaultValue;   ///< growth stops where |v(p)| < s
+  int maxNodes = params::kMaxNodes.defaultInt();    ///< most nodes per strand, root included
   bool operator==(const GrowthSpec&) const = default;
 };
 
+/// \brief The default d(s) knots of `wisps.deviation` (kDefaultDeviation).
+inline std::vector<Eigen::Vector2d> defaultDeviation() {
+  std::vector<Eigen::Vector2d> knots;
+  for (const auto& [s, d] : kDefaultDeviation) knots.emplace_back(s, d);
+  return knots;
+}
+
 struct WispSpec {
-  int count = 100;            ///< K, scalp regions and wisps
-  int strands = 100;          ///< N, most roots per wisp (master included)
-  double density = 1.0;       ///< fraction of N actually grown, (0, 1]
-  int lengthSpread = 10;      ///< L: member node counts are uniform in [n - L, n]
+  int count = params::kWispCount.defaultInt();        ///< K, scalp regions and wisps
+  int strands = params::kWispStrands.defaultInt();    ///< N, most roots per wisp (master included)
+  double density = params::kWispDensity.defaultValue;  ///< fraction of N actually grown, (0, 1]
+  int lengthSpread = params::kLengthSpread.defaultInt();  ///< L: member node counts are uniform in [n - L, n]
   /// d(s): piecewise-linear deviation, (s, d) knots with s ascending in [0, 1].
-  std::vector<Eigen::Vector2d> deviation{{0.0, 1.0}, {1.0, 2.0}};
-  double twist = 0.0;         ///< θ, degrees of rotation about the master at the tip
+  std::vector<Eigen::Vector2d> deviation = defaultDeviation();
+  double twist = params::kTwist.defaultValue;  ///< θ, degrees of rotation about the master at the tip
   bool operator==(const WispSpec&) const = default;
 };
 
@@ -139,7 +148,7 @@ struct HairstyleDocument {
   FieldSpec field;
   GrowthSpec growth;
   WispSpec wisps;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = static_cast<std::uint64_t>(params::kSeed.defaultValue);
   std::vector<HairCurve> curves;
   /// Wisp edits (§2.2), replayed in order after growth.
   std::vector<WispEdit> edits;
@@ -167,15 +176,6 @@ constexpr double kMinStrokePixels = 8.0;
 double strokePixelLength(const Stroke& stroke);
 /// \brief Length of a polyline, in its units.
 double polylineLength(const std::vector<Eigen::Vector3d>& points);
-/// \brief Shortest `growth.step`, metres: below it successive nodes are no longer distinct.
-constexpr double kMinGrowthStep = 1.0e-5;
-/// \brief Largest `field.tie_offset`, metres.
-constexpr double kMaxTieOffset = 1.0;
-/// \brief Largest |`wisps.twist`|, degrees (ten turns).
-constexpr double kMaxTwistDegrees = 3600.0;
-/// \brief Largest d of `wisps.deviation`: members at most this many times their root offset
-/// from the master.
-constexpr double kMaxDeviation = 100.0;
 /// \brief Largest |translation| of a drag edit, metres.
 constexpr double kMaxDragLength = 10.0;
 
@@ -186,11 +186,28 @@ constexpr std::size_t kMaxEdits = 1000;
 /// \brief Most points in one point list or stroke, and most knots of `wisps.deviation`.
 constexpr std::size_t kMaxPoints = 100000;
 
-/// \brief Checks every parameter's range; the error names the key path at fault
-/// ("grid.cell: must be positive, got -1"). Curve strokes shorter than kMinStrokePixels and
+/// \brief Checks every parameter's range (the table of hf/document/parameters.h); the error
+/// names the key path at fault ("grid.cell: must be > 0, got -1"). Curve strokes shorter than kMinStrokePixels and
 /// curves given as points shorter than `grid.cell` are refused ("curves[2].stroke: 3 px long,
 /// draw at least 8 px"); curves given as strokes are measured in head space when they run
 /// (buildCurveGeometry).
 Expected<void> validateDocument(const HairstyleDocument& document);
+
+// === Parameter values: the one place each parameter key is bound to its member
+
+/// \brief The member of a document that holds one parameter of the table.
+using ParameterValue = std::variant<double*, int*, std::uint64_t*, std::string*, Sampling*,
+                                    std::vector<Eigen::Vector2d>*>;
+/// \brief Where `document` holds `parameter`.
+ParameterValue parameterValue(HairstyleDocument& document, const Parameter& parameter);
+/// \brief Whether `a` and `b` hold the same value of `parameter`.
+bool sameParameter(const HairstyleDocument& a, const HairstyleDocument& b,
+                   const Parameter& parameter);
+/// \brief The value of a Number or Integer parameter.
+/// \pre `parameter.type` is Number or Integer.
+double parameterNumber(const HairstyleDocument& document, const Parameter& parameter);
+/// \brief Sets a Number or Integer parameter (an Integer's value is rounded).
+/// \pre `parameter.type` is Number or Integer.
+void setParameterNumber(HairstyleDocument& document, const Parameter& parameter, double value);
 
 }  // namespace hf

@@ -33,7 +33,7 @@ struct VectorField {
 // === Fill
 
 struct FieldOptions {
-  double sigma = 0.985;  ///< σ of equation (1), in (0, 1]
+  double sigma = params::kFieldSigma.defaultValue;  ///< σ of equation (1), in (0, 1]
 };
 
 /// \brief Fills the field from its constraints by equation (1), layer by layer.

@@ -12,9 +12,9 @@
 namespace hf {
 
 struct GrowOptions {
-  double step = 0.005;  ///< l, metres
-  double stop = 0.05;   ///< s
-  int maxNodes = 120;   ///< root included
+  double step = params::kGrowthStep.defaultValue;  ///< l, metres
+  double stop = params::kGrowthStop.defaultValue;   ///< s
+  int maxNodes = params::kMaxNodes.defaultInt();    ///< root included
   Sampling sampling = Sampling::InverseDistance;
   double clearance = 0.0005;  ///< least distance kept between a node and the head, metres
 };

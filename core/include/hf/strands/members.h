@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hf/document/hairstyle_document.h"  // the document defaults
 #include "hf/geometry/head_samples.h"
 #include "hf/progress.h"
 #include "hf/strands/strand_set.h"
@@ -13,10 +14,10 @@
 namespace hf {
 
 struct MemberOptions {
-  int lengthSpread = 10;  ///< L
-  std::vector<Eigen::Vector2d> deviation{{0.0, 1.0}, {1.0, 2.0}};  ///< d(s) knots
-  double twistDegrees = 0.0;  ///< θ at the tip
-  std::uint64_t seed = 1;
+  int lengthSpread = params::kLengthSpread.defaultInt();  ///< L
+  std::vector<Eigen::Vector2d> deviation = defaultDeviation();  ///< d(s) knots
+  double twistDegrees = params::kTwist.defaultValue;  ///< θ at the tip
+  std::uint64_t seed = static_cast<std::uint64_t>(params::kSeed.defaultValue);
   double clearance = 0.0005;  ///< metres
   /// Deepest (metres) a member node may lie inside the head and still be pushed out to its
   /// nearest surface point; deeper nodes are first pulled toward their master node.

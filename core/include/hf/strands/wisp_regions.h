@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hf/document/parameters.h"  // the document defaults
 #include "hf/geometry/head_model.h"
 
 namespace hf {
@@ -26,9 +27,9 @@ struct WispRegions {
 };
 
 struct RegionOptions {
-  int count = 100;             ///< K
-  int membersPerWisp = 99;     ///< member roots per region (density * N - 1)
-  std::uint64_t seed = 1;
+  int count = params::kWispCount.defaultInt();  ///< K
+  int membersPerWisp = params::kWispStrands.defaultInt() - 1;  ///< member roots per region (density * N - 1)
+  std::uint64_t seed = static_cast<std::uint64_t>(params::kSeed.defaultValue);
   int lloydIterations = 6;
   int samplesPerRegion = 24;   ///< area-uniform scalp samples per region for the partition
   /// The curves' roots, one per document curve (for a ponytail, its circle's centre): each,
