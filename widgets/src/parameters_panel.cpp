@@ -24,6 +24,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -115,62 +116,217 @@ QGroupBox* group(const QString& title, QFormLayout** form) {
 
 QString formatKnot(double value) { return QString::number(value, 'g', 6); }
 
+// === How each parameter of the table (hf/document/parameters.h) is shown
+
+/// The form's presentation of one number or integer parameter; its range, unit and meaning come
+/// from the table.
+struct Row {
+  const Parameter* parameter;
+  const char* label;
+  int decimals = 0;   ///< shown decimals (numbers)
+  double step = 1.0;  ///< arrow step, in shown units
+};
+
+const std::array<Row, 4> kHeadRows{{
+    {&params::kHeadScale, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Scale"), 4, 0.001},
+    {&params::kCrownDepth, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Crown depth"), 1, 1.0},
+    {&params::kForeheadDepth, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Forehead depth"), 1, 1.0},
+    {&params::kFaceNormalZ, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Face normal z"), 3, 0.05},
+}};
+const std::array<Row, 2> kGridRows{{
+    {&params::kGridCell, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Cell size"), 2, 0.5},
+    {&params::kGridPadding, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Padding"), 1, 5.0},
+}};
+const std::array<Row, 1> kSigmaRows{{
+    {&params::kFieldSigma, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Decrease σ"), 4, 0.001},
+}};
+const std::array<Row, 1> kTieRows{{
+    {&params::kTieOffset, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Tie offset"), 1, 1.0},
+}};
+const std::array<Row, 3> kGrowthRows{{
+    {&params::kGrowthStep, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Segment l"), 2, 0.5},
+    {&params::kGrowthStop, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Stop s"), 3, 0.01},
+    {&params::kMaxNodes, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Max nodes")},
+}};
+const std::array<Row, 5> kWispRows{{
+    {&params::kWispCount, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Wisps K")},
+    {&params::kWispStrands, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Strands N")},
+    {&params::kWispDensity, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Density"), 3, 0.05},
+    {&params::kLengthSpread, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Length spread L")},
+    {&params::kTwist, QT_TRANSLATE_NOOP("hf::widgets::ParametersPanel", "Twist θ"), 1, 5.0},
+}};
+
+/// A spin box that says when it refuses typed text (out of range, not a number) instead of
+/// silently restoring its value, and whose size hint ignores a huge (unbounded) range.
+template <class Base>
+class RangeBox : public Base {
+ public:
+  std::function<void(const QString&)> refused;
+
+  void fixup(QString& input) const override {
+    if (refused) refused(input);
+    Base::fixup(input);
+  }
+  QSize sizeHint() const override { return {96, Base::sizeHint().height()}; }
+  QSize minimumSizeHint() const override { return {64, Base::minimumSizeHint().height()}; }
+};
+
+double shownScale(const Parameter& parameter) {
+  return parameter.unit == Unit::Metres ? 1000.0 : 1.0;
+}
+
+QString shownUnit(const Parameter& parameter) {
+  switch (parameter.unit) {
+    case Unit::Metres: return ParametersPanel::tr("mm");
+    case Unit::Degrees: return QStringLiteral("°");
+    case Unit::None: break;
+  }
+  return {};
+}
+
+QString shownRange(const Parameter& parameter) {
+  if (parameter.type != ParameterType::Number) {
+    return QString::fromStdString(rangeText(parameter));
+  }
+  const QString text = QString::fromStdString(parameter.range.scaled(shownScale(parameter)).text());
+  const QString unit = shownUnit(parameter);
+  return unit.isEmpty() || text == QStringLiteral("any") ? text : text + QStringLiteral(" ") + unit;
+}
+
+QString parameterToolTip(const Parameter& parameter) {
+  QString tip = QString::fromUtf8(parameter.meaning.data(), static_cast<int>(parameter.meaning.size()));
+  const QString range = shownRange(parameter);
+  if (!range.isEmpty()) tip += QStringLiteral("\n") + ParametersPanel::tr("Range: %1").arg(range);
+  return tip + QStringLiteral("\n\n") +
+         ParametersPanel::tr("Document key: %1")
+             .arg(QString::fromUtf8(parameter.key.data(), static_cast<int>(parameter.key.size())));
+}
+
 }  // namespace
 
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   auto* content = new QWidget;
   auto* column = new QVBoxLayout(content);
   column->setContentsMargins(4, 4, 4, 4);
-
-  // Spin boxes report a value only when editing is finished (Enter, focus out) or on an arrow
-  // step, never per keystroke, and ignore the wheel unless focused (the panel scrolls).
-  auto prepare = [this](QAbstractSpinBox* box, const char* key, const QString& tip) {
-    box->setObjectName(QStringLiteral("param.") + key);
-    box->setKeyboardTracking(false);
-    box->setFocusPolicy(Qt::StrongFocus);
-    box->installEventFilter(this);
-    box->setToolTip(tip + QStringLiteral("\n\n") + tr("Document key: %1").arg(key));
-    box->setAlignment(Qt::AlignRight);
-    // The range's longest text sets the size hint; let the dock be narrower than that.
-    box->setMinimumWidth(64);
-  };
-  using Get = std::function<double(const HairstyleDocument&)>;
-  using Set = std::function<void(HairstyleDocument&, double)>;
-  // `scale` converts stored units into shown ones (1000: metres shown as millimetres).
-  auto addDouble = [&](QFormLayout* form, const char* key, const QString& label, const QString& tip,
-                       double lo, double hi, int decimals, double step, double scale,
-                       const QString& suffix, Get get, Set set) {
-    auto* box = new QDoubleSpinBox;
-    prepare(box, key, tip);
-    box->setRange(lo, hi);
-    box->setDecimals(decimals);
-    box->setSingleStep(step);
-    if (!suffix.isEmpty()) box->setSuffix(QStringLiteral(" ") + suffix);
-    form->addRow(label, box);
-    fillers_.push_back([this, box, get, scale] { box->setValue(get(document_) * scale); });
-    connect(
-        box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-        [this, set, scale](double v) { edit([&](HairstyleDocument& d) { set(d, v / scale); }); });
-    return box;
-  };
-  using GetInt = std::function<int(const HairstyleDocument&)>;
-  using SetInt = std::function<void(HairstyleDocument&, int)>;
-  auto addInt = [&](QFormLayout* form, const char* key, const QString& label, const QString& tip,
-                    int lo, int hi, GetInt get, SetInt set) {
-    auto* box = new QSpinBox;
-    prepare(box, key, tip);
-    box->setRange(lo, hi);
-    form->addRow(label, box);
-    fillers_.push_back([this, box, get] { box->setValue(get(document_)); });
-    connect(box, qOverload<int>(&QSpinBox::valueChanged), this,
-            [this, set](int v) { edit([&](HairstyleDocument& d) { set(d, v); }); });
-    return box;
-  };
-  const QString mm = tr("mm");
-
-  // --- Head
   QFormLayout* form = nullptr;
   column->addWidget(group(tr("Head"), &form));
+  addHeadRows(form);
+  column->addWidget(group(tr("Grid (§1.2)"), &form));
+  addRows(form, kGridRows);
+  column->addWidget(group(tr("Field (equations 1, 2)"), &form));
+  addRows(form, kSigmaRows);
+  addSampling(form);
+  addRows(form, kTieRows);
+  column->addWidget(group(tr("Growth (§1.2)"), &form));
+  addRows(form, kGrowthRows);
+  column->addWidget(group(tr("Wisps (§1.3)"), &form));
+  addRows(form, kWispRows);
+  addDeviation(form);
+  column->addWidget(group(tr("Randomness"), &form));
+  addSeed(form);
+  column->addStretch(1);
+  alignLabels(content);
+
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  // Above the scrolled form, so the one-line message is seen wherever the form is scrolled to.
+  message_ = new QLabel;
+  message_->setObjectName("param.message");
+  message_->setWordWrap(true);
+  message_->setContentsMargins(4, 2, 4, 2);
+  message_->setStyleSheet(QStringLiteral("color: #b00020;"));
+  message_->hide();
+  layout->addWidget(message_);
+  layout->addWidget(scroll);
+
+  setDocument(document_);
+}
+
+void ParametersPanel::prepare(QWidget* editor, const Parameter& parameter, bool ignoreWheel) {
+  editor->setObjectName(QStringLiteral("param.") +
+                        QString::fromUtf8(parameter.key.data(), static_cast<int>(parameter.key.size())));
+  editor->setToolTip(parameterToolTip(parameter));
+  if (!ignoreWheel) return;
+  // Editors ignore the wheel unless focused (the panel scrolls).
+  editor->setFocusPolicy(Qt::StrongFocus);
+  editor->installEventFilter(this);
+}
+
+template <class Rows>
+void ParametersPanel::addRows(QFormLayout* form, const Rows& rows) {
+  for (const Row& row : rows) {
+    if (row.parameter->type == ParameterType::Integer) {
+      addInteger(form, *row.parameter, tr(row.label));
+    } else {
+      addNumber(form, *row.parameter, tr(row.label), row.decimals, row.step);
+    }
+  }
+}
+
+void ParametersPanel::refuse(const Parameter& parameter, const QString& input, const QString& kept) {
+  QString value = input.trimmed();
+  const QString unit = shownUnit(parameter);
+  if (!unit.isEmpty() && value.endsWith(unit)) value.chop(unit.size());
+  value = value.trimmed();
+  const QString key = QString::fromUtf8(parameter.key.data(), static_cast<int>(parameter.key.size()));
+  const QString what = value.isEmpty() ? tr("an empty value") : QStringLiteral("%1 %2").arg(value, unit).trimmed();
+  showMessage(tr("%1: %2 is out of range (%3); kept %4").arg(key, what, shownRange(parameter), kept));
+}
+
+void ParametersPanel::addNumber(QFormLayout* form, const Parameter& parameter, const QString& label,
+                                int decimals, double step) {
+  auto* box = new RangeBox<QDoubleSpinBox>;
+  prepare(box, parameter);
+  // Spin boxes report a value only when editing is finished (Enter, focus out) or on an arrow
+  // step, never per keystroke.
+  box->setKeyboardTracking(false);
+  box->setAlignment(Qt::AlignRight);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  // The table's range in shown units: an open end is the nearest shown value inside it.
+  const double scale = shownScale(parameter);
+  const Bound range = parameter.range.scaled(scale);
+  const double tick = std::pow(10.0, -decimals);
+  const double huge = std::numeric_limits<double>::max();
+  const double lo = std::isinf(range.lo) ? -huge : range.lo + (range.loOpen ? tick : 0.0);
+  const double hi = std::isinf(range.hi) ? huge : range.hi - (range.hiOpen ? tick : 0.0);
+  box->setRange(lo, hi);
+  const QString unit = shownUnit(parameter);
+  if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
+  box->refused = [this, box, &parameter](const QString& input) {
+    refuse(parameter, input, box->textFromValue(box->value()) + box->suffix());
+  };
+  form->addRow(label, box);
+  fillers_.push_back([this, box, &parameter, scale] { box->setValue(parameterNumber(document_, parameter) * scale); });
+  connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, &parameter, scale](double v) {
+    edit([&](HairstyleDocument& d) { setParameterNumber(d, parameter, v / scale); });
+  });
+}
+
+void ParametersPanel::addInteger(QFormLayout* form, const Parameter& parameter, const QString& label) {
+  auto* box = new RangeBox<QSpinBox>;
+  prepare(box, parameter);
+  box->setKeyboardTracking(false);
+  box->setAlignment(Qt::AlignRight);
+  const Bound& range = parameter.range;
+  box->setRange(std::isinf(range.lo) ? std::numeric_limits<int>::min() : static_cast<int>(range.lo),
+                std::isinf(range.hi) ? std::numeric_limits<int>::max() : static_cast<int>(range.hi));
+  box->refused = [this, box, &parameter](const QString& input) {
+    refuse(parameter, input, QString::number(box->value()));
+  };
+  form->addRow(label, box);
+  fillers_.push_back([this, box, &parameter] { box->setValue(static_cast<int>(parameterNumber(document_, parameter))); });
+  connect(box, qOverload<int>(&QSpinBox::valueChanged), this, [this, &parameter](int v) {
+    edit([&](HairstyleDocument& d) { setParameterNumber(d, parameter, v); });
+  });
+}
+
+void ParametersPanel::addHeadRows(QFormLayout* form) {
   headMesh_ = new QLabel;
   headMesh_->setObjectName("param.head.mesh");
   headMesh_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -188,57 +344,16 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     headMesh_->setText(path.isEmpty() ? tr("Built-in mannequin") : QFileInfo(path).fileName());
     headMesh_->setToolTip(path.isEmpty() ? tr("The mannequin head generated by HairFlow") : path);
   });
-  addDouble(
-      form, "head.scale", tr("Scale"), tr("Multiplies the mesh file's coordinates to give metres"),
-      1e-4, 1000.0, 4, 0.001, 1.0, {}, [](const HairstyleDocument& d) { return d.head.scale; },
-      [](HairstyleDocument& d, double v) { d.head.scale = v; });
-  addDouble(
-      form, "head.scalp.hairline.crown_depth", tr("Crown depth"),
-      tr("Hairline rule: faces within this depth below the top of the head are scalp"), 0.1, 1000.0,
-      1, 1.0, 1000.0, mm, [](const HairstyleDocument& d) { return d.head.scalp.rule.crownDepth; },
-      [](HairstyleDocument& d, double v) { d.head.scalp.rule.crownDepth = v; });
-  addDouble(
-      form, "head.scalp.hairline.forehead_depth", tr("Forehead depth"),
-      tr("Hairline rule: forward-facing faces are scalp only within this depth of the top"), 0.0,
-      1000.0, 1, 1.0, 1000.0, mm,
-      [](const HairstyleDocument& d) { return d.head.scalp.rule.foreheadDepth; },
-      [](HairstyleDocument& d, double v) { d.head.scalp.rule.foreheadDepth = v; });
-  addDouble(
-      form, "head.scalp.hairline.face_normal_z", tr("Face normal z"),
-      tr("Hairline rule: faces whose normal's z exceeds this count as forward-facing"), -1.0, 2.0,
-      3, 0.05, 1.0, {}, [](const HairstyleDocument& d) { return d.head.scalp.rule.faceNormalZ; },
-      [](HairstyleDocument& d, double v) { d.head.scalp.rule.faceNormalZ = v; });
+  addRows(form, kHeadRows);
+}
 
-  // --- Grid
-  column->addWidget(group(tr("Grid (§1.2)"), &form));
-  addDouble(
-      form, "grid.cell", tr("Cell size"),
-      tr("Node spacing of the field grid; cost grows with its inverse cube"), 0.5, 100.0, 2, 0.5,
-      1000.0, mm, [](const HairstyleDocument& d) { return d.grid.cell; },
-      [](HairstyleDocument& d, double v) { d.grid.cell = v; });
-  addDouble(
-      form, "grid.padding", tr("Padding"),
-      tr("Margin around the scalp's bounding box; hair cannot grow beyond the grid"), 0.0, 2000.0,
-      1, 5.0, 1000.0, mm, [](const HairstyleDocument& d) { return d.grid.padding; },
-      [](HairstyleDocument& d, double v) { d.grid.padding = v; });
-
-  // --- Field
-  column->addWidget(group(tr("Field (equations 1, 2)"), &form));
-  addDouble(
-      form, "field.sigma", tr("Decrease σ"),
-      tr("Each diffusion layer scales the mean of its neighbours by σ (equation 1)"), 0.0001, 1.0,
-      4, 0.001, 1.0, {}, [](const HairstyleDocument& d) { return d.field.sigma; },
-      [](HairstyleDocument& d, double v) { d.field.sigma = v; });
+void ParametersPanel::addSampling(QFormLayout* form) {
   auto* sampling = new QComboBox;
-  sampling->setObjectName("param.field.sampling");
+  prepare(sampling, params::kFieldSampling);
   sampling->addItem(tr("Inverse distance (eq. 2)"), static_cast<int>(Sampling::InverseDistance));
   sampling->addItem(tr("Trilinear"), static_cast<int>(Sampling::Trilinear));
   sampling->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   sampling->setMinimumContentsLength(8);
-  sampling->setFocusPolicy(Qt::StrongFocus);
-  sampling->installEventFilter(this);
-  sampling->setToolTip(
-      tr("How v(p) is interpolated from the 8 surrounding nodes\n\nDocument key: field.sampling"));
   form->addRow(tr("Sampling"), sampling);
   fillers_.push_back([this, sampling] {
     sampling->setCurrentIndex(sampling->findData(static_cast<int>(document_.field.sampling)));
@@ -248,74 +363,30 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       d.field.sampling = static_cast<Sampling>(sampling->currentData().toInt());
     });
   });
-  addDouble(
-      form, "field.tie_offset", tr("Tie offset"),
-      tr("Height of a ponytail's tie point O above the scalp (§2.1.2)"), 0.0, 1000.0, 1, 1.0,
-      1000.0, mm, [](const HairstyleDocument& d) { return d.field.tieOffset; },
-      [](HairstyleDocument& d, double v) { d.field.tieOffset = v; });
+}
 
-  // --- Growth
-  column->addWidget(group(tr("Growth (§1.2)"), &form));
-  addDouble(
-      form, "growth.step", tr("Segment l"), tr("Length of each strand segment"), 0.1, 100.0, 2, 0.5,
-      1000.0, mm, [](const HairstyleDocument& d) { return d.growth.step; },
-      [](HairstyleDocument& d, double v) { d.growth.step = v; });
-  addDouble(
-      form, "growth.stop", tr("Stop s"),
-      tr("Growth stops where |v(p)| < s: larger s, shorter hair"), 0.0, 100.0, 3, 0.01, 1.0, {},
-      [](const HairstyleDocument& d) { return d.growth.stop; },
-      [](HairstyleDocument& d, double v) { d.growth.stop = v; });
-  addInt(
-      form, "growth.max_nodes", tr("Max nodes"), tr("Most nodes per strand, root included"), 1,
-      100000, [](const HairstyleDocument& d) { return d.growth.maxNodes; },
-      [](HairstyleDocument& d, int v) { d.growth.maxNodes = v; });
-
-  // --- Wisps
-  column->addWidget(group(tr("Wisps (§1.3)"), &form));
-  addInt(
-      form, "wisps.count", tr("Wisps K"),
-      tr("Scalp regions, each growing one wisp around a master strand"), 1, 100000,
-      [](const HairstyleDocument& d) { return d.wisps.count; },
-      [](HairstyleDocument& d, int v) { d.wisps.count = v; });
-  addInt(
-      form, "wisps.strands", tr("Strands N"), tr("Most roots per wisp, master included"), 1, 100000,
-      [](const HairstyleDocument& d) { return d.wisps.strands; },
-      [](HairstyleDocument& d, int v) { d.wisps.strands = v; });
-  addDouble(
-      form, "wisps.density", tr("Density"), tr("Fraction of N actually grown"), 0.001, 1.0, 3, 0.05,
-      1.0, {}, [](const HairstyleDocument& d) { return d.wisps.density; },
-      [](HairstyleDocument& d, double v) { d.wisps.density = v; });
-  addInt(
-      form, "wisps.length_spread", tr("Length spread L"),
-      tr("Member node counts are drawn uniformly from [n - L, n], n the master's"), 0, 100000,
-      [](const HairstyleDocument& d) { return d.wisps.lengthSpread; },
-      [](HairstyleDocument& d, int v) { d.wisps.lengthSpread = v; });
-  addDouble(
-      form, "wisps.twist", tr("Twist θ"),
-      tr("Rotation of the members about the master, reached at the tip"), -3600.0, 3600.0, 1, 5.0,
-      1.0, QStringLiteral("°"), [](const HairstyleDocument& d) { return d.wisps.twist; },
-      [](HairstyleDocument& d, double v) { d.wisps.twist = v; });
-
+void ParametersPanel::addDeviation(QFormLayout* form) {
   // d(s): knots in a table, a line a·s + b, and a plot.
   plot_ = new DeviationPlot;
-  auto* deviationLabel = new QLabel(tr("Deviation d(s)"));
-  form->addRow(deviationLabel);
+  form->addRow(new QLabel(tr("Deviation d(s)")));
   form->addRow(plot_);
   knots_ = new QTableWidget(0, 2);
-  knots_->setObjectName("param.wisps.deviation");
+  prepare(knots_, params::kDeviation, false);
   knots_->setHorizontalHeaderLabels({"s", "d"});
   knots_->verticalHeader()->setVisible(false);
   knots_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   knots_->verticalHeader()->setDefaultSectionSize(knots_->fontMetrics().height() + 6);
   knots_->setMaximumHeight(5 * (knots_->fontMetrics().height() + 6) + 4);
   knots_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  knots_->setToolTip(
-      tr("Knots (s, d): s in [0, 1] strictly ascending, d >= 0; linear between knots\n\nDocument "
-         "key: wisps.deviation"));
   form->addRow(knots_);
   connect(knots_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem*) {
     if (!filling_) readDeviationTable();
   });
+  form->addRow(deviationButtons());
+  fillers_.push_back([this] { fillDeviation(); });
+}
+
+QLayout* ParametersPanel::deviationButtons() {
   auto* addKnot = new QToolButton;
   addKnot->setText(QStringLiteral("+"));
   addKnot->setToolTip(tr("Add a knot"));
@@ -324,22 +395,25 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   removeKnot->setToolTip(tr("Remove the selected knot"));
   lineA_ = new QDoubleSpinBox;
   lineB_ = new QDoubleSpinBox;
+  // d(1) = a + b and d(0) = b lie in the range of d, so a spans its width either way.
+  const Bound& dRange = params::kDeviation.range;
+  lineA_->setRange(-dRange.hi, dRange.hi);
+  lineB_->setRange(dRange.lo, dRange.hi);
   for (auto* box : {lineA_, lineB_}) {
-    box->setRange(-100.0, 100.0);
     box->setDecimals(3);
     box->setSingleStep(0.1);
     box->setFocusPolicy(Qt::StrongFocus);
     box->installEventFilter(this);
+    box->setMinimumWidth(56);
   }
   lineA_->setObjectName("param.wisps.deviation.a");
   lineB_->setObjectName("param.wisps.deviation.b");
-  lineA_->setToolTip(tr("Slope a of d(s) = a·s + b"));
-  lineB_->setToolTip(tr("Offset b of d(s) = a·s + b"));
+  lineA_->setToolTip(tr("Slope a of d(s) = a·s + b, in [%1, %2]").arg(-dRange.hi).arg(dRange.hi));
+  lineB_->setToolTip(tr("Offset b of d(s) = a·s + b, in [%1, %2]").arg(dRange.lo).arg(dRange.hi));
   auto* useLine = new QPushButton(tr("Set"));
   useLine->setObjectName("param.wisps.deviation.line");
   useLine->setToolTip(
       tr("Replace the knots by the line d(s) = a·s + b (the paper uses d(s) = s + 1)"));
-  for (auto* box : {lineA_, lineB_}) box->setMinimumWidth(56);
   auto* knotRow = new QHBoxLayout;
   knotRow->addWidget(addKnot);
   knotRow->addWidget(removeKnot);
@@ -349,22 +423,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   knotRow->addWidget(new QLabel("b"));
   knotRow->addWidget(lineB_, 1);
   knotRow->addWidget(useLine);
-  form->addRow(knotRow);
-  connect(addKnot, &QToolButton::clicked, this, [this] {
-    edit([](HairstyleDocument& d) {
-      auto& k = d.wisps.deviation;
-      if (k.empty()) {
-        k.emplace_back(0.0, 1.0);
-      } else if (k.back().x() < 1.0) {
-        k.emplace_back(1.0, k.back().y());
-      } else if (k.size() >= 2) {
-        const Eigen::Vector2d mid = 0.5 * (k[k.size() - 2] + k.back());
-        k.insert(k.end() - 1, mid);
-      } else {
-        k.insert(k.begin(), Eigen::Vector2d(0.0, k.front().y()));
-      }
-    });
-  });
+  connect(addKnot, &QToolButton::clicked, this, [this] { edit(addKnotTo); });
   connect(removeKnot, &QToolButton::clicked, this, [this] {
     const int row = knots_->currentRow();
     if (row < 0 || document_.wisps.deviation.size() <= 1) return;
@@ -373,18 +432,30 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   connect(useLine, &QPushButton::clicked, this, [this] {
     const double a = lineA_->value();
     const double b = lineB_->value();
-    edit([a, b](HairstyleDocument& d) { d.wisps.deviation = {{0.0, b}, {1.0, a + b}}; });
+    edit([a, b](HairstyleDocument& doc) { doc.wisps.deviation = {{0.0, b}, {1.0, a + b}}; });
   });
-  fillers_.push_back([this] { fillDeviation(); });
+  return knotRow;
+}
 
-  // --- Seed
-  column->addWidget(group(tr("Randomness"), &form));
+void ParametersPanel::addKnotTo(HairstyleDocument& d) {
+  auto& k = d.wisps.deviation;
+  if (k.empty()) {
+    k.emplace_back(0.0, 1.0);
+  } else if (k.back().x() < 1.0) {
+    k.emplace_back(1.0, k.back().y());
+  } else if (k.size() >= 2) {
+    const Eigen::Vector2d mid = 0.5 * (k[k.size() - 2] + k.back());
+    k.insert(k.end() - 1, mid);
+  } else {
+    k.insert(k.begin(), Eigen::Vector2d(0.0, k.front().y()));
+  }
+}
+
+void ParametersPanel::addSeed(QFormLayout* form) {
   seed_ = new QLineEdit;
-  seed_->setObjectName("param.seed");
+  prepare(seed_, params::kSeed, false);
   seed_->setValidator(new QRegularExpressionValidator(QRegularExpression("[0-9]{1,20}"), seed_));
   seed_->setAlignment(Qt::AlignRight);
-  seed_->setToolTip(
-      tr("Seed of every random step (root sampling, member lengths)\n\nDocument key: seed"));
   auto* reseed = new QToolButton;
   reseed->setText(tr("New"));
   reseed->setToolTip(tr("Draw a new random seed"));
@@ -397,6 +468,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     bool ok = false;
     const qulonglong value = seed_->text().toULongLong(&ok);
     if (!ok) {
+      showMessage(tr("seed: %1 is not an integer in %2; kept %3")
+                      .arg(seed_->text(), QString::fromStdString(rangeText(params::kSeed)))
+                      .arg(document_.seed));
       seed_->setText(QString::number(document_.seed));
       return;
     }
@@ -406,8 +480,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     const std::uint64_t value = QRandomGenerator::global()->bounded(1U << 30);
     edit([value](HairstyleDocument& d) { d.seed = value; });
   });
-  column->addStretch(1);
+}
 
+void ParametersPanel::alignLabels(QWidget* content) {
   // One label column for every group, so the fields line up down the whole panel.
   int labelWidth = 0;
   const auto forms = content->findChildren<QFormLayout*>();
@@ -425,18 +500,14 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       }
     }
   }
-
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(scroll);
-
-  setDocument(document_);
 }
+
+void ParametersPanel::showMessage(const QString& text) {
+  message_->setText(text);
+  message_->setVisible(!text.isEmpty());
+}
+
+QString ParametersPanel::message() const { return message_->text(); }
 
 ParametersPanel::~ParametersPanel() = default;
 
@@ -450,6 +521,10 @@ void ParametersPanel::setDocument(const HairstyleDocument& document) {
   for (QWidget* child : children) blockers.push_back(std::make_unique<QSignalBlocker>(child));
   for (const auto& fill : fillers_) fill();
   filling_ = false;
+  // What core refuses beyond a key's own range (count x strands, the memory budget, a curve
+  // shorter than a cell) is said here in one line, not left to a silent failure.
+  const auto valid = validateDocument(document_);
+  showMessage(valid ? QString() : QString::fromStdString(valid.error().message));
 }
 
 void ParametersPanel::edit(const std::function<void(HairstyleDocument&)>& change) {

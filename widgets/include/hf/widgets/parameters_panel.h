@@ -8,7 +8,9 @@
 #include "hf/document/hairstyle_document.h"
 
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QTableWidget;
 
@@ -21,7 +23,12 @@ namespace hf::widgets {
 /// the ponytail tie offset), growth (l, s, maximum nodes), wisps (K, N, density, L, the
 /// deviation d(s) as editable knots or an a·s + b line, twist θ) and the seed.
 ///
-/// Lengths are shown in millimetres and stored in metres. It holds a copy of the document only
+/// Every editor's range, unit and tooltip (meaning, range, key) come from the parameter table
+/// (hf/document/parameters.h); a spin box's range is the table's (an open end is the nearest
+/// shown value inside it). Lengths are shown in millimetres and stored in metres. Nothing is
+/// reverted silently: typed text a box refuses, and a document core would refuse beyond a key's
+/// own range (validateDocument), are said in one line at the top (`message()`).
+/// It holds a copy of the document only
 /// to build edited copies: each finished edit (Enter, focus out, an arrow step) emits
 /// `documentEdited` with a copy in which only that parameter changed, and the application decides
 /// whether to apply it. Each editor's objectName is `param.<document key>` ("param.grid.cell").
@@ -37,6 +44,9 @@ class ParametersPanel : public QWidget {
   void setDocument(const HairstyleDocument& document);
   /// \brief The document the form shows.
   const HairstyleDocument& document() const noexcept { return document_; }
+  /// \brief The one-line message the form shows (a refused value, or why core would refuse the
+  /// document), or empty.
+  QString message() const;
 
  signals:
   /// \brief The user finished editing one parameter; `document` is the edited copy.
@@ -49,6 +59,21 @@ class ParametersPanel : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  void prepare(QWidget* editor, const Parameter& parameter, bool ignoreWheel = true);
+  template <class Rows>
+  void addRows(QFormLayout* form, const Rows& rows);
+  void addNumber(QFormLayout* form, const Parameter& parameter, const QString& label, int decimals,
+                 double step);
+  void addInteger(QFormLayout* form, const Parameter& parameter, const QString& label);
+  void addHeadRows(QFormLayout* form);
+  void addSampling(QFormLayout* form);
+  void addDeviation(QFormLayout* form);
+  QLayout* deviationButtons();
+  static void addKnotTo(HairstyleDocument& document);
+  void addSeed(QFormLayout* form);
+  void alignLabels(QWidget* content);
+  void refuse(const Parameter& parameter, const QString& input, const QString& kept);
+  void showMessage(const QString& text);
   void edit(const std::function<void(HairstyleDocument&)>& change);
   void fillDeviation();
   void readDeviationTable();
@@ -56,6 +81,7 @@ class ParametersPanel : public QWidget {
   HairstyleDocument document_;
   std::vector<std::function<void()>> fillers_;
   bool filling_ = false;
+  QLabel* message_ = nullptr;
   QLabel* headMesh_ = nullptr;
   QTableWidget* knots_ = nullptr;
   QWidget* plot_ = nullptr;
