@@ -29,6 +29,7 @@ add_library(hf_core STATIC
   src/io/document_io.cpp
   src/io/atomic_file.cpp
   src/io/strand_export.cpp
+  src/io/strand_import.cpp
   src/io/head_io.cpp
   src/io/samples_cache.cpp
   src/io/report.cpp

@@ -12,6 +12,7 @@ add_executable(hf_core_tests
   core/io/mesh_io_test.cpp
   core/io/document_io_test.cpp
   core/io/strand_export_test.cpp
+  core/io/strand_import_test.cpp
   core/io/samples_cache_test.cpp
   core/io/atomic_file_test.cpp
   core/io/report_test.cpp
