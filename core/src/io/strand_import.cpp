@@ -31,10 +31,17 @@ Unexpected bad(const std::string& name, const std::string& what) {
 }
 
 Unexpected badLine(const std::string& name, std::size_t line, const std::string& what) {
-  return makeError(ErrorCode::BadFormat, printable(name) + ":" + std::to_string(line) + ": " + what);
+  return makeError(ErrorCode::BadFormat,
+                   printable(name) + ":" + std::to_string(line) + ": " + what);
 }
 
 std::string str(std::uint64_t value) { return std::to_string(value); }
+
+/// A value from the file as a message shows it: printable, and cut after 40 bytes.
+std::string shown(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  return printable(text.substr(0, kShown)) + (text.size() > kShown ? "..." : "");
+}
 
 bool parseDouble(std::string_view token, double& value) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
@@ -50,11 +57,15 @@ bool parseInteger(std::string_view token, long long& value) {
   return !token.empty() && result.ec == std::errc() && result.ptr == end;
 }
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
 
 /// The next token of `rest` split at whitespace and at any of `separators`; empty at the end.
 std::string_view nextToken(std::string_view& rest, std::string_view separators = {}) {
-  auto separates = [&](char c) { return isSpace(c) || separators.find(c) != std::string_view::npos; };
+  auto separates = [&](char c) {
+    return isSpace(c) || separators.find(c) != std::string_view::npos;
+  };
   std::size_t i = 0;
   while (i < rest.size() && separates(rest[i])) ++i;
   std::size_t j = i;
@@ -169,7 +180,8 @@ Expected<StrandImport> parseHair(std::string_view bytes, const std::string& name
   if (bytes.size() < kHairHeaderBytes) {
     return bad(name, str(bytes.size()) + " bytes, shorter than the 128-byte .hair header");
   }
-  if (bytes.substr(0, 4) != "HAIR") return bad(name, "not a .hair file (it does not start with HAIR)");
+  if (bytes.substr(0, 4) != "HAIR")
+    return bad(name, "not a .hair file (it does not start with HAIR)");
   if (auto problem = checkHairSizes(bytes, name)) return *problem;
   const auto hairs = loadLittleEndian<std::uint32_t>(bytes.data() + 4);
   const auto points = loadLittleEndian<std::uint32_t>(bytes.data() + 8);
@@ -184,7 +196,8 @@ Expected<StrandImport> parseHair(std::string_view bytes, const std::string& name
   for (std::uint32_t h = 0; h < hairs; ++h) {
     const std::uint64_t n =
         (hasSegments ? loadLittleEndian<std::uint16_t>(segment + 2 * std::size_t{h})
-                     : defaultSegments) + std::uint64_t{1};
+                     : defaultSegments) +
+        std::uint64_t{1};
     for (std::uint64_t k = 0; k < n; ++k, ++index, p += 12) {
       const Eigen::Vector3d q(loadLittleEndian<float>(p), loadLittleEndian<float>(p + 4),
                               loadLittleEndian<float>(p + 8));
@@ -219,7 +232,7 @@ std::optional<std::string> readObjLine(std::string_view rest, ObjRecords& record
   for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest)) {
     const std::string_view vertex = token.substr(0, token.find('/'));
     long long index = 0;
-    if (!parseInteger(vertex, index)) return "bad vertex index '" + printable(token) + "'";
+    if (!parseInteger(vertex, index)) return "bad vertex index '" + shown(token) + "'";
     const auto count = static_cast<long long>(records.vertices.size());
     if (index == 0) return std::string("vertex index 0 (OBJ indices count from 1)");
     if (index < 0 && index < -count) {
@@ -248,7 +261,7 @@ Expected<ObjRecords> readObjRecords(std::string_view text, const std::string& na
         const std::string_view token = nextToken(rest);
         if (token.empty()) return badLine(name, lineNumber, "vertex needs 3 coordinates");
         if (!parseDouble(token, p[a])) {
-          return badLine(name, lineNumber, "bad vertex coordinate '" + printable(token) + "'");
+          return badLine(name, lineNumber, "bad vertex coordinate '" + shown(token) + "'");
         }
       }
       if (!finite(p)) return badLine(name, lineNumber, "vertex coordinate is not finite");
@@ -276,9 +289,9 @@ Expected<StrandImport> parseObj(std::string_view text, const std::string& name) 
     for (std::size_t k = line.begin; k < line.end; ++k) {
       const long long index = records.indices[k];
       if (index >= static_cast<long long>(records.vertices.size())) {
-        return badLine(name, line.line, "vertex index " + std::to_string(index + 1) +
-                                            " is past the last vertex (" +
-                                            str(records.vertices.size()) + ")");
+        return badLine(name, line.line,
+                       "vertex index " + std::to_string(index + 1) + " is past the last vertex (" +
+                           str(records.vertices.size()) + ")");
       }
     }
   }
@@ -391,15 +404,23 @@ std::optional<std::string> decodeBase64(std::string_view text) {
   for (const char c : text) {
     if (isSpace(c)) continue;
     int value = -1;
-    if (c >= 'A' && c <= 'Z') value = c - 'A';
-    else if (c >= 'a' && c <= 'z') value = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') value = c - '0' + 52;
-    else if (c == '+') value = 62;
-    else if (c == '/') value = 63;
-    else if (c == '=') value = 0;
+    if (c >= 'A' && c <= 'Z')
+      value = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      value = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      value = c - '0' + 52;
+    else if (c == '+')
+      value = 62;
+    else if (c == '/')
+      value = 63;
+    else if (c == '=')
+      value = 0;
     if (value < 0) return std::nullopt;
-    if (c == '=') ++padding;
-    else if (padding > 0) return std::nullopt;  // data after padding inside one quantum
+    if (c == '=')
+      ++padding;
+    else if (padding > 0)
+      return std::nullopt;  // data after padding inside one quantum
     quantum = quantum << 6 | static_cast<std::uint32_t>(value);
     if (++have == 4) {
       if (padding > 2) return std::nullopt;
@@ -440,7 +461,8 @@ std::optional<ScalarType> scalarType(std::string_view type) {
 template <class T>
 bool binaryValue(const char* p, const ScalarType& type, T& value) {
   if (type.floating) {
-    value = static_cast<T>(type.size == 4 ? loadLittleEndian<float>(p) : loadLittleEndian<double>(p));
+    value =
+        static_cast<T>(type.size == 4 ? loadLittleEndian<float>(p) : loadLittleEndian<double>(p));
     return true;
   }
   if (!type.isSigned && type.size == 8) {
@@ -463,7 +485,9 @@ bool binaryValue(const char* p, const ScalarType& type, T& value) {
       v = type.isSigned ? static_cast<long long>(loadLittleEndian<std::int32_t>(p))
                         : static_cast<long long>(loadLittleEndian<std::uint32_t>(p));
       break;
-    default: v = loadLittleEndian<std::int64_t>(p); break;
+    default:
+      v = loadLittleEndian<std::int64_t>(p);
+      break;
   }
   value = static_cast<T>(v);
   return true;
@@ -475,11 +499,11 @@ template <class T>
 Expected<std::vector<T>> decodeArray(const XmlElement& array, std::size_t headerBytes,
                                      const std::string& name) {
   const std::string label =
-      "DataArray \"" + printable(attribute(array.tag, "Name").value_or("")) + "\"";
+      "DataArray \"" + shown(attribute(array.tag, "Name").value_or("")) + "\"";
   if (!array.closed) return bad(name, label + " is not closed");
   const std::string_view typeName = attribute(array.tag, "type").value_or("");
   const auto type = scalarType(typeName);
-  if (!type) return bad(name, label + ": type '" + printable(typeName) + "' is not read");
+  if (!type) return bad(name, label + ": type '" + shown(typeName) + "' is not read");
   if (std::is_integral_v<T> && type->floating) {
     return bad(name, label + ": expected an integer type, not " + std::string(typeName));
   }
@@ -495,22 +519,24 @@ Expected<std::vector<T>> decodeArray(const XmlElement& array, std::size_t header
       } else {
         ok = parseDouble(token, value);
       }
-      if (!ok) return bad(name, label + ": bad value '" + printable(token.substr(0, 40)) + "'");
+      if (!ok) return bad(name, label + ": bad value '" + shown(token) + "'");
       values.push_back(value);
     }
     return values;
   }
-  if (format == "appended") return bad(name, label + ": appended data is not read (write inline data)");
-  if (format != "binary") return bad(name, label + ": unknown format '" + printable(format) + "'");
+  if (format == "appended")
+    return bad(name, label + ": appended data is not read (write inline data)");
+  if (format != "binary") return bad(name, label + ": unknown format '" + shown(format) + "'");
   const auto bytes = decodeBase64(array.content);
   if (!bytes) return bad(name, label + ": bad base64 data");
-  if (bytes->size() < headerBytes) return bad(name, label + ": binary data shorter than its header");
+  if (bytes->size() < headerBytes)
+    return bad(name, label + ": binary data shorter than its header");
   const std::uint64_t declared = headerBytes == 8 ? loadLittleEndian<std::uint64_t>(bytes->data())
                                                   : loadLittleEndian<std::uint32_t>(bytes->data());
   const std::uint64_t held = bytes->size() - headerBytes;
   if (declared > held) {
-    return bad(name, label + ": header says " + str(declared) + " bytes but the array holds " +
-                         str(held));
+    return bad(
+        name, label + ": header says " + str(declared) + " bytes but the array holds " + str(held));
   }
   if (declared % type->size != 0) {
     return bad(name, label + ": " + str(declared) + " bytes is not a whole number of " +
@@ -550,7 +576,8 @@ Expected<std::vector<StrandTags>> readCellTags(const std::optional<XmlElement>& 
     if (!values) return Unexpected{values.error()};
     const std::string label = std::string("cell array \"") + key + "\"";
     if (values->size() != lines) {
-      return bad(name, label + " has " + str(values->size()) + " values for " + str(lines) + " lines");
+      return bad(name,
+                 label + " has " + str(values->size()) + " values for " + str(lines) + " lines");
     }
     for (std::size_t i = 0; i < lines; ++i) {
       const long long v = (*values)[i];
@@ -637,12 +664,13 @@ Expected<std::pair<std::vector<long long>, std::vector<long long>>> readVtpLines
     previous = end;
   }
   if (static_cast<std::uint64_t>(previous) != connectivity.size()) {
-    return bad(name, "Lines offsets end at " + std::to_string(previous) + " but connectivity holds " +
-                         str(connectivity.size()) + " indices");
+    return bad(name, "Lines offsets end at " + std::to_string(previous) +
+                         " but connectivity holds " + str(connectivity.size()) + " indices");
   }
   for (const long long index : connectivity) {
     if (index < 0 || static_cast<std::uint64_t>(index) >= points) {
-      return bad(name, "Lines connectivity index " + std::to_string(index) + " is not a point (0 to " +
+      return bad(name, "Lines connectivity index " + std::to_string(index) +
+                           " is not a point (0 to " +
                            std::to_string(static_cast<long long>(points) - 1) + ")");
     }
   }
@@ -679,10 +707,11 @@ Expected<StrandImport> parseVtp(std::string_view text, const std::string& name) 
   if (!file->closed) return bad(name, "<VTKFile> is not closed (the file is cut short?)");
   const std::string_view type = attribute(file->tag, "type").value_or("");
   if (type != "PolyData") {
-    return bad(name, "a VTK XML " + printable(type) + " file, not PolyData");
+    return bad(name, "a VTK XML " + shown(type) + " file, not PolyData");
   }
-  if (const auto compressor = attribute(file->tag, "compressor"); compressor && !compressor->empty()) {
-    return bad(name, "compressed data (" + printable(*compressor) +
+  if (const auto compressor = attribute(file->tag, "compressor");
+      compressor && !compressor->empty()) {
+    return bad(name, "compressed data (" + shown(*compressor) +
                          ") is not read: save the .vtp uncompressed");
   }
   if (attribute(file->tag, "byte_order").value_or("LittleEndian") != "LittleEndian") {
@@ -690,7 +719,7 @@ Expected<StrandImport> parseVtp(std::string_view text, const std::string& name) 
   }
   const std::string_view header = attribute(file->tag, "header_type").value_or("UInt32");
   if (header != "UInt32" && header != "UInt64") {
-    return bad(name, "header_type '" + printable(header) + "' is not read (UInt32 or UInt64)");
+    return bad(name, "header_type '" + shown(header) + "' is not read (UInt32 or UInt64)");
   }
   if (findTag(file->content, "AppendedData", 0) != std::string_view::npos) {
     return bad(name, "appended data is not read: save the .vtp with inline data (ascii or binary)");
@@ -759,7 +788,8 @@ Expected<std::optional<std::string_view>> arrayValue(std::string_view body, std:
   std::size_t i = valueAfter(body, key);
   if (i == std::string_view::npos) return std::optional<std::string_view>{};
   while (i < body.size() && isSpace(body[i])) ++i;
-  if (i >= body.size() || body[i] != '[') return bad(context, std::string(key) + " is not an array");
+  if (i >= body.size() || body[i] != '[')
+    return bad(context, std::string(key) + " is not an array");
   const std::size_t close = body.find(']', i);
   if (close == std::string_view::npos) return bad(context, std::string(key) + " has no closing ]");
   return std::optional<std::string_view>{body.substr(i + 1, close - i - 1)};
@@ -768,10 +798,11 @@ Expected<std::optional<std::string_view>> arrayValue(std::string_view body, std:
 Expected<std::vector<long long>> intArray(std::string_view text, std::string_view key,
                                           const std::string& context) {
   std::vector<long long> values;
-  for (std::string_view token = nextToken(text, ","); !token.empty(); token = nextToken(text, ",")) {
+  for (std::string_view token = nextToken(text, ","); !token.empty();
+       token = nextToken(text, ",")) {
     long long value = 0;
     if (!parseInteger(token, value)) {
-      return bad(context, std::string(key) + ": bad integer '" + printable(token.substr(0, 40)) + "'");
+      return bad(context, std::string(key) + ": bad integer '" + shown(token) + "'");
     }
     values.push_back(value);
   }
@@ -822,11 +853,10 @@ Expected<std::vector<StrandTags>> readUsdTags(std::string_view body, std::size_t
     const std::string which = key;
     for (std::size_t i = 0; i < curves; ++i) {
       const long long v = (*values)[i];
-      const bool ok = which == "primvars:wisp"
-                          ? v >= std::numeric_limits<std::int32_t>::min() &&
-                                v <= std::numeric_limits<std::int32_t>::max()
-                          : which == "primvars:master" ? v == 0 || v == 1
-                                                       : v >= 0 && v < kStopReasonCount;
+      const bool ok = which == "primvars:wisp" ? v >= std::numeric_limits<std::int32_t>::min() &&
+                                                     v <= std::numeric_limits<std::int32_t>::max()
+                      : which == "primvars:master" ? v == 0 || v == 1
+                                                   : v >= 0 && v < kStopReasonCount;
       if (!ok) return bad(context, which + ": value " + std::to_string(v) + " is out of range");
       if (which == "primvars:wisp") tags[i].wisp = static_cast<std::int32_t>(v);
       if (which == "primvars:master") tags[i].master = static_cast<std::uint8_t>(v);
@@ -847,11 +877,11 @@ std::optional<std::string_view> tokenValue(std::string_view body, std::string_vi
   return body.substr(i + 1, close - i - 1);
 }
 
-std::optional<Unexpected> readCurves(std::string_view body, double scale, const std::string& context,
-                                     Collector& collector) {
+std::optional<Unexpected> readCurves(std::string_view body, double scale,
+                                     const std::string& context, Collector& collector) {
   const std::string_view type = tokenValue(body, "type").value_or("cubic");
   if (type != "linear") {
-    return bad(context, "curve type \"" + printable(type) +
+    return bad(context, "curve type \"" + shown(type) +
                             "\" is not read (linear BasisCurves only; cubic is USD's default)");
   }
   const auto countsText = arrayValue(body, "curveVertexCounts", context);
@@ -900,8 +930,8 @@ std::size_t nextBasisCurves(std::string_view text, std::size_t from) {
 
 /// The layer's metersPerUnit (1 when unset), read from its metadata before the first prim.
 Expected<double> metersPerUnit(std::string_view text, const std::string& name) {
-  const std::size_t firstPrim = std::min({text.find("\ndef "), text.find("\nover "),
-                                          text.find("\nclass ")});
+  const std::size_t firstPrim =
+      std::min({text.find("\ndef "), text.find("\nover "), text.find("\nclass ")});
   const std::string_view metadata = text.substr(0, firstPrim);
   std::size_t i = valueAfter(metadata, "metersPerUnit");
   if (i == std::string_view::npos) return 1.0;
@@ -915,9 +945,11 @@ Expected<double> metersPerUnit(std::string_view text, const std::string& name) {
 
 Expected<StrandImport> parseUsda(std::string_view text, const std::string& name) {
   if (text.substr(0, 8) == "PXR-USDC") {
-    return bad(name, "binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
+    return bad(name,
+               "binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
   }
-  if (text.substr(0, 5) != "#usda") return bad(name, "not a USD text file (it does not start with #usda)");
+  if (text.substr(0, 5) != "#usda")
+    return bad(name, "not a USD text file (it does not start with #usda)");
   const auto scale = metersPerUnit(text, name);
   if (!scale) return Unexpected{scale.error()};
   Collector collector;
@@ -925,13 +957,17 @@ Expected<StrandImport> parseUsda(std::string_view text, const std::string& name)
   for (std::size_t at = nextBasisCurves(text, 0); at != std::string_view::npos;
        at = nextBasisCurves(text, at)) {
     const std::size_t quote = text.find('"', at);
-    const std::size_t quoteEnd = quote == std::string_view::npos ? quote : text.find('"', quote + 1);
-    const std::size_t open = quoteEnd == std::string_view::npos ? quoteEnd : text.find('{', quoteEnd);
-    if (open == std::string_view::npos) return bad(name, "a BasisCurves prim without a name or body");
+    const std::size_t quoteEnd =
+        quote == std::string_view::npos ? quote : text.find('"', quote + 1);
+    const std::size_t open =
+        quoteEnd == std::string_view::npos ? quoteEnd : text.find('{', quoteEnd);
+    if (open == std::string_view::npos)
+      return bad(name, "a BasisCurves prim without a name or body");
     const std::string context =
-        name + ": prim \"" + std::string(text.substr(quote + 1, quoteEnd - quote - 1)) + "\"";
+        name + ": prim \"" + shown(text.substr(quote + 1, quoteEnd - quote - 1)) + "\"";
     const std::size_t close = matchingBrace(text, open);
-    if (close == std::string_view::npos) return makeError(ErrorCode::BadFormat, printable(context) + " is not closed");
+    if (close == std::string_view::npos)
+      return makeError(ErrorCode::BadFormat, printable(context) + " is not closed");
     if (auto problem = readCurves(text.substr(open, close - open), *scale, context, collector)) {
       return *problem;
     }
@@ -960,18 +996,21 @@ Expected<ExportFormat> importFormatFor(const std::filesystem::path& path) {
   const std::string file = printable(path);
   if (extension == ".usdc") {
     return makeError(ErrorCode::BadFormat,
-                     file + ": binary USD (usdc) is not read: convert it to text with usdcat FILE "
-                            "-o FILE.usda");
+                     file +
+                         ": binary USD (usdc) is not read: convert it to text with usdcat FILE "
+                         "-o FILE.usda");
   }
   if (extension == ".vti") {
     return makeError(ErrorCode::BadFormat,
-                     file + ": .vti holds a vector field, not strands (expected .hair, .obj, .vtp "
-                            "or .usda)");
+                     file +
+                         ": .vti holds a vector field, not strands (expected .hair, .obj, .vtp "
+                         "or .usda)");
   }
   if (extension.empty()) {
     return makeError(ErrorCode::BadFormat,
-                     file + ": no extension to tell the strand format (expected .hair, .obj, .vtp "
-                            "or .usda)");
+                     file +
+                         ": no extension to tell the strand format (expected .hair, .obj, .vtp "
+                         "or .usda)");
   }
   return makeError(ErrorCode::BadFormat, file + ": unknown strand format '" + printable(extension) +
                                              "' (expected .hair, .obj, .vtp or .usda)");
@@ -980,11 +1019,16 @@ Expected<ExportFormat> importFormatFor(const std::filesystem::path& path) {
 Expected<StrandImport> parseStrandImport(std::string_view bytes, ExportFormat format,
                                          const std::string& name) {
   switch (format) {
-    case ExportFormat::Hair: return parseHair(bytes, name);
-    case ExportFormat::Obj: return parseObj(bytes, name);
-    case ExportFormat::Vtp: return parseVtp(bytes, name);
-    case ExportFormat::Usda: return parseUsda(bytes, name);
-    case ExportFormat::Vti: break;
+    case ExportFormat::Hair:
+      return parseHair(bytes, name);
+    case ExportFormat::Obj:
+      return parseObj(bytes, name);
+    case ExportFormat::Vtp:
+      return parseVtp(bytes, name);
+    case ExportFormat::Usda:
+      return parseUsda(bytes, name);
+    case ExportFormat::Vti:
+      break;
   }
   return bad(name, ".vti holds a vector field, not strands (expected .hair, .obj, .vtp or .usda)");
 }
@@ -998,8 +1042,8 @@ Expected<StrandImport> importStrands(const std::filesystem::path& path) {
   }
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
-    const std::string reason = std::filesystem::exists(path, ec) ? "permission denied or unreadable"
-                                                                  : "no such file";
+    const std::string reason =
+        std::filesystem::exists(path, ec) ? "permission denied or unreadable" : "no such file";
     return makeError(ErrorCode::FileNotFound, printable(path) + ": cannot open (" + reason + ")");
   }
   std::ostringstream bytes;

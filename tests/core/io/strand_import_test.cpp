@@ -103,7 +103,8 @@ std::string base64(const std::string& bytes) {
   std::string out;
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
     std::uint32_t triple = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) triple |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (i + 1 < bytes.size())
+      triple |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
     if (i + 2 < bytes.size()) triple |= static_cast<unsigned char>(bytes[i + 2]);
     out += kAlphabet[(triple >> 18) & 63U];
     out += kAlphabet[(triple >> 12) & 63U];
@@ -226,7 +227,8 @@ TEST(StrandImport, BinaryVtpWithUInt32HeadersEncodedApartFromTheirData) {
     return base64(header) + base64(raw);
   };
   std::string points;
-  for (const float v : {0.F, 0.F, 0.F, 0.F, 1.F, 0.F, 2.F, 0.F, 0.F, 2.F, 1.5F, 0.F}) appendRaw(points, v);
+  for (const float v : {0.F, 0.F, 0.F, 0.F, 1.F, 0.F, 2.F, 0.F, 0.F, 2.F, 1.5F, 0.F})
+    appendRaw(points, v);
   std::string connectivity;
   std::string offsets;
   for (const std::int64_t i : {0, 1, 2, 3}) appendRaw(connectivity, i);
@@ -236,10 +238,15 @@ TEST(StrandImport, BinaryVtpWithUInt32HeadersEncodedApartFromTheirData) {
   const std::string vtp =
       "<VTKFile type=\"PolyData\" byte_order=\"LittleEndian\" header_type=\"UInt32\"><PolyData>\n"
       "<Piece NumberOfPoints=\"4\" NumberOfLines=\"2\"><CellData>\n"
-      "<DataArray type=\"UInt8\" Name=\"stop\" format=\"binary\">" + block(stop) + "</DataArray>\n"
-      "</CellData><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">\n" +
-      block(points) + "\n</DataArray></Points><Lines>\n"
-      "<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">" + block(offsets) +
+      "<DataArray type=\"UInt8\" Name=\"stop\" format=\"binary\">" +
+      block(stop) +
+      "</DataArray>\n"
+      "</CellData><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" "
+      "format=\"binary\">\n" +
+      block(points) +
+      "\n</DataArray></Points><Lines>\n"
+      "<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">" +
+      block(offsets) +
       "</DataArray><DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">" +
       block(connectivity) + "</DataArray></Lines></Piece></PolyData></VTKFile>\n";
   const auto read = parseStrandImport(vtp, ExportFormat::Vtp, "b.vtp");
@@ -258,7 +265,7 @@ TEST(StrandImport, ObjWithNegativeIndicesFacesAndOtherRecords) {
       "l -3 -2 -1\n"
       "v 5 5 5\nv 6 6 6\n"
       "l 7/1 8/1\n"
-      "l 8\n"          // one point: skipped
+      "l 8\n"  // one point: skipped
       "usemtl hair\ns off\n";
   const auto read = parseStrandImport(obj, ExportFormat::Obj, "h.obj");
   ASSERT_TRUE(read) << read.error().message;
@@ -346,6 +353,48 @@ def Xform "Groom"
   EXPECT_EQ(s.wisp, (std::vector<std::int32_t>{-1, -1, 5}));
 }
 
+TEST(StrandImport, UsdaWrittenByUsdCoreParses) {
+  // Written by usd-core 26.11 (pxr.UsdGeom.BasisCurves, metersPerUnit 0.01): attribute order,
+  // blank lines and metadata blocks as pxr writes them.
+  const std::string usda = R"(#usda 1.0
+(
+    metersPerUnit = 0.01
+    upAxis = "Y"
+)
+
+def Xform "Groom"
+{
+    def BasisCurves "Front"
+    {
+        int[] curveVertexCounts = [3, 2]
+        point3f[] points = [(0, 0, 0), (0, 10, 0), (0, 20, 1.5), (5, 0, 0), (5, -10, 0.25)]
+        int[] primvars:wisp = [3, 4] (
+            interpolation = "uniform"
+        )
+        uniform token type = "linear"
+        float[] widths = [0.1]
+    }
+
+    def BasisCurves "Back"
+    {
+        int[] curveVertexCounts = [2]
+        point3f[] points = [(0.001, 2500000, -7), (1, 2, 3)]
+        uniform token type = "linear"
+    }
+}
+
+)";
+  const auto read = parseStrandImport(usda, ExportFormat::Usda, "pxr.usda");
+  ASSERT_TRUE(read) << read.error().message;
+  const StrandSet& s = read->strands;
+  EXPECT_EQ(s.offsets, (std::vector<std::uint32_t>{0, 3, 5, 7}));
+  EXPECT_EQ(s.wisp, (std::vector<std::int32_t>{3, 4, -1}));
+  EXPECT_NEAR(s.points[2].z(), 0.015, kFloatTolerance);
+  EXPECT_NEAR(s.points[4].y(), -0.1, kFloatTolerance);
+  EXPECT_NEAR(s.points[5].y(), 25000.0, kFloatTolerance);
+  EXPECT_NEAR(s.points[5].x(), 1e-5, kFloatTolerance);
+}
+
 // === Refusals, each in one exact line
 
 TEST(StrandImport, MalformedHairFilesAreRefusedInOneLine) {
@@ -379,7 +428,8 @@ TEST(StrandImport, MalformedObjFilesAreRefusedInOneLineNamingTheLine) {
   const ExportFormat obj = ExportFormat::Obj;
   EXPECT_EQ(errorOf("v 0 0\n", obj, "x.obj"), "x.obj:1: vertex needs 3 coordinates");
   EXPECT_EQ(errorOf("v 0 0 zero\n", obj, "x.obj"), "x.obj:1: bad vertex coordinate 'zero'");
-  EXPECT_EQ(errorOf("v 0 0 0\nv 0 nan 0\n", obj, "x.obj"), "x.obj:2: vertex coordinate is not finite");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 0 nan 0\n", obj, "x.obj"),
+            "x.obj:2: vertex coordinate is not finite");
   EXPECT_EQ(errorOf("v 0 0 0\nl 0 1\n", obj, "x.obj"),
             "x.obj:2: vertex index 0 (OBJ indices count from 1)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nl 1 2\nl 2 3\n", obj, "x.obj"),
@@ -387,6 +437,8 @@ TEST(StrandImport, MalformedObjFilesAreRefusedInOneLineNamingTheLine) {
   EXPECT_EQ(errorOf("v 0 0 0\nl -1 -2\n", obj, "x.obj"),
             "x.obj:2: vertex index -2 reaches before the first vertex");
   EXPECT_EQ(errorOf("v 0 0 0\nl 1 x\n", obj, "x.obj"), "x.obj:2: bad vertex index 'x'");
+  EXPECT_EQ(errorOf("v 0 0 " + std::string(100, 'x') + "\x1b\n", obj, "x\n.obj"),
+            "x\\n.obj:1: bad vertex coordinate '" + std::string(40, 'x') + "...'");
   EXPECT_EQ(errorOf("v 0 0 0\nl\n", obj, "x.obj"), "x.obj:2: l record without vertex indices");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", obj, "x.obj"),
             "x.obj: 3 vertices but no line (l) records: a mesh, not strands");
@@ -404,11 +456,13 @@ TEST(StrandImport, MalformedVtpFilesAreRefusedInOneLine) {
   EXPECT_EQ(errorOf("{}", vtp, "x.vtp"), "x.vtp: not a VTK XML file (no <VTKFile> element)");
   EXPECT_EQ(errorOf(with("PolyData\" version", "ImageData\" version"), vtp, "x.vtp"),
             "x.vtp: a VTK XML ImageData file, not PolyData");
-  EXPECT_EQ(errorOf(with("byte_order", "compressor=\"vtkZLibDataCompressor\" byte_order"), vtp, "x.vtp"),
-            "x.vtp: compressed data (vtkZLibDataCompressor) is not read: save the .vtp uncompressed");
-  EXPECT_EQ(errorOf(with("</PolyData>", "</PolyData><AppendedData encoding=\"raw\">_</AppendedData>"),
-                    vtp, "x.vtp"),
-            "x.vtp: appended data is not read: save the .vtp with inline data (ascii or binary)");
+  EXPECT_EQ(
+      errorOf(with("byte_order", "compressor=\"vtkZLibDataCompressor\" byte_order"), vtp, "x.vtp"),
+      "x.vtp: compressed data (vtkZLibDataCompressor) is not read: save the .vtp uncompressed");
+  EXPECT_EQ(
+      errorOf(with("</PolyData>", "</PolyData><AppendedData encoding=\"raw\">_</AppendedData>"),
+              vtp, "x.vtp"),
+      "x.vtp: appended data is not read: save the .vtp with inline data (ascii or binary)");
   EXPECT_EQ(errorOf(with("LittleEndian", "BigEndian"), vtp, "x.vtp"),
             "x.vtp: big-endian data is not read: save the .vtp little-endian");
   EXPECT_EQ(errorOf(good.substr(0, good.find("</Lines>")), vtp, "x.vtp"),
@@ -421,20 +475,23 @@ TEST(StrandImport, MalformedVtpFilesAreRefusedInOneLine) {
             "x.vtp: Lines offsets end at 7 but connectivity holds 6 indices");
   EXPECT_EQ(errorOf(with("3 5 6", "5 3 6"), vtp, "x.vtp"), "x.vtp: Lines offsets decrease (3)");
   EXPECT_EQ(errorOf(with("9 9 9", "9 nan 9"), vtp, "x.vtp"), "x.vtp: point 5 is not finite");
-  EXPECT_EQ(errorOf(with("</Lines>",
-                         "</Lines><CellData><DataArray type=\"UInt8\" Name=\"stop\" format=\"ascii\">"
-                         "0 9 1</DataArray></CellData>"),
-                    vtp, "x.vtp"),
-            "x.vtp: cell array \"stop\": value 9 is not a stop reason (0 to 5)");
-  EXPECT_EQ(errorOf(with("format=\"ascii\">0 1", "format=\"appended\" offset=\"0\">0 1"), vtp, "x.vtp"),
-            "x.vtp: DataArray \"connectivity\": appended data is not read (write inline data)");
+  EXPECT_EQ(
+      errorOf(with("</Lines>",
+                   "</Lines><CellData><DataArray type=\"UInt8\" Name=\"stop\" format=\"ascii\">"
+                   "0 9 1</DataArray></CellData>"),
+              vtp, "x.vtp"),
+      "x.vtp: cell array \"stop\": value 9 is not a stop reason (0 to 5)");
+  EXPECT_EQ(
+      errorOf(with("format=\"ascii\">0 1", "format=\"appended\" offset=\"0\">0 1"), vtp, "x.vtp"),
+      "x.vtp: DataArray \"connectivity\": appended data is not read (write inline data)");
   // (with the default UInt32 header the first 4 bytes are the byte count)
   std::string lying;
   appendRaw(lying, std::uint32_t{0xFFFFFFF0U});
   appendRaw(lying, std::int64_t{0});
-  EXPECT_EQ(errorOf(with("format=\"ascii\">0 1 2 3 4 5", "format=\"binary\">" + base64(lying)), vtp,
-                    "x.vtp"),
-            "x.vtp: DataArray \"connectivity\": header says 4294967280 bytes but the array holds 8");
+  EXPECT_EQ(
+      errorOf(with("format=\"ascii\">0 1 2 3 4 5", "format=\"binary\">" + base64(lying)), vtp,
+              "x.vtp"),
+      "x.vtp: DataArray \"connectivity\": header says 4294967280 bytes but the array holds 8");
   EXPECT_EQ(errorOf(with("type=\"Int32\" Name=\"offsets\"", "type=\"Float32\" Name=\"offsets\""),
                     vtp, "x.vtp"),
             "x.vtp: DataArray \"offsets\": expected an integer type, not Float32");
@@ -442,29 +499,37 @@ TEST(StrandImport, MalformedVtpFilesAreRefusedInOneLine) {
 
 TEST(StrandImport, MalformedUsdaFilesAreRefusedInOneLine) {
   const ExportFormat usda = ExportFormat::Usda;
-  const std::string head = "#usda 1.0\ndef BasisCurves \"H\"\n{\n    uniform token type = \"linear\"\n";
-  EXPECT_EQ(errorOf("PXR-USDC\x01\x02", usda, "x.usd"),
-            "x.usd: binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
+  const std::string head =
+      "#usda 1.0\ndef BasisCurves \"H\"\n{\n    uniform token type = \"linear\"\n";
+  EXPECT_EQ(
+      errorOf("PXR-USDC\x01\x02", usda, "x.usd"),
+      "x.usd: binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
   EXPECT_EQ(errorOf("hello", usda, "x.usda"),
             "x.usda: not a USD text file (it does not start with #usda)");
-  EXPECT_EQ(errorOf("#usda 1.0\ndef Xform \"X\" {}\n", usda, "x.usda"), "x.usda: no BasisCurves prim");
-  EXPECT_EQ(errorOf("#usda 1.0\ndef BasisCurves \"H\" { int[] curveVertexCounts = [2]\n"
-                    "point3f[] points = [(0,0,0), (1,1,1)] }\n",
-                    usda, "x.usda"),
-            "x.usda: prim \"H\": curve type \"cubic\" is not read (linear BasisCurves only; cubic is "
-            "USD's default)");
-  EXPECT_EQ(errorOf(head + "int[] curveVertexCounts = [3]\npoint3f[] points = [(0,0,0), (1,1,1)]\n}\n",
-                    usda, "x.usda"),
-            "x.usda: prim \"H\": curveVertexCounts value 3 is out of range");
-  EXPECT_EQ(errorOf(head + "int[] curveVertexCounts = [1]\npoint3f[] points = [(0,0,0), (1,1,1)]\n}\n",
-                    usda, "x.usda"),
-            "x.usda: prim \"H\": curveVertexCounts add up to 1 points but points holds 2");
-  EXPECT_EQ(errorOf(head + "int[] curveVertexCounts = [2]\npoint3f[] points = [(0,0,0), (1,inf,1)]\n}\n",
-                    usda, "x.usda"),
-            "x.usda: prim \"H\": points[1] is not finite");
-  EXPECT_EQ(errorOf(head + "int[] curveVertexCounts = [2]\npoint3f[] points = [(0,0,0), (1,1)]\n}\n",
-                    usda, "x.usda"),
-            "x.usda: prim \"H\": points[1] is not an (x, y, z) tuple");
+  EXPECT_EQ(errorOf("#usda 1.0\ndef Xform \"X\" {}\n", usda, "x.usda"),
+            "x.usda: no BasisCurves prim");
+  EXPECT_EQ(
+      errorOf("#usda 1.0\ndef BasisCurves \"H\" { int[] curveVertexCounts = [2]\n"
+              "point3f[] points = [(0,0,0), (1,1,1)] }\n",
+              usda, "x.usda"),
+      "x.usda: prim \"H\": curve type \"cubic\" is not read (linear BasisCurves only; cubic is "
+      "USD's default)");
+  EXPECT_EQ(
+      errorOf(head + "int[] curveVertexCounts = [3]\npoint3f[] points = [(0,0,0), (1,1,1)]\n}\n",
+              usda, "x.usda"),
+      "x.usda: prim \"H\": curveVertexCounts value 3 is out of range");
+  EXPECT_EQ(
+      errorOf(head + "int[] curveVertexCounts = [1]\npoint3f[] points = [(0,0,0), (1,1,1)]\n}\n",
+              usda, "x.usda"),
+      "x.usda: prim \"H\": curveVertexCounts add up to 1 points but points holds 2");
+  EXPECT_EQ(
+      errorOf(head + "int[] curveVertexCounts = [2]\npoint3f[] points = [(0,0,0), (1,inf,1)]\n}\n",
+              usda, "x.usda"),
+      "x.usda: prim \"H\": points[1] is not finite");
+  EXPECT_EQ(
+      errorOf(head + "int[] curveVertexCounts = [2]\npoint3f[] points = [(0,0,0), (1,1)]\n}\n",
+              usda, "x.usda"),
+      "x.usda: prim \"H\": points[1] is not an (x, y, z) tuple");
   EXPECT_EQ(errorOf(head + "int[] curveVertexCounts = [2]\npoint3f[] points = [(0,0,0), (1,1,1)]\n"
                            "int[] primvars:stop = [8]\n}\n",
                     usda, "x.usda"),
@@ -481,20 +546,23 @@ TEST(StrandImport, FileErrorsNameThePath) {
             "a/b.ply: unknown strand format '.ply' (expected .hair, .obj, .vtp or .usda)");
   EXPECT_EQ(importFormatFor("b").error().message,
             "b: no extension to tell the strand format (expected .hair, .obj, .vtp or .usda)");
-  EXPECT_EQ(importFormatFor("b.usdc").error().message,
-            "b.usdc: binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
+  EXPECT_EQ(
+      importFormatFor("b.usdc").error().message,
+      "b.usdc: binary USD (usdc) is not read: convert it to text with usdcat FILE -o FILE.usda");
   EXPECT_EQ(importFormatFor("f.vti").error().message,
             "f.vti: .vti holds a vector field, not strands (expected .hair, .obj, .vtp or .usda)");
   EXPECT_EQ(*importFormatFor("x.USD"), ExportFormat::Usda);
   const auto missing = dir.path() / "none.hair";
-  EXPECT_EQ(readStrands(missing).error().message, missing.string() + ": cannot open (no such file)");
+  EXPECT_EQ(readStrands(missing).error().message,
+            missing.string() + ": cannot open (no such file)");
   std::filesystem::create_directories(dir.path() / "d.obj");
   EXPECT_EQ(readStrands(dir.path() / "d.obj").error().message,
             (dir.path() / "d.obj").string() + ": cannot open (is a directory)");
   const auto usdc = dir.file("bin.usd", "PXR-USDC\x01\x02");
   EXPECT_EQ(readStrands(usdc).error().message,
-            usdc.string() + ": binary USD (usdc) is not read: convert it to text with usdcat FILE "
-                            "-o FILE.usda");
+            usdc.string() +
+                ": binary USD (usdc) is not read: convert it to text with usdcat FILE "
+                "-o FILE.usda");
   EXPECT_EQ(parseStrands("", ExportFormat::Vti, "f.vti").error().message,
             "f.vti: .vti holds a vector field, not strands (expected .hair, .obj, .vtp or .usda)");
 }
@@ -538,21 +606,27 @@ std::string mutate(const std::string& bytes, std::mt19937& random) {
   const std::size_t at = position(out.size());
   const std::size_t length = std::min<std::size_t>(position(64), out.size() - at);
   switch (kind) {
-    case 0: out.resize(at); break;
+    case 0:
+      out.resize(at);
+      break;
     case 1:
       for (int k = 0; k < 8 && !out.empty(); ++k) {
         out[position(out.size() - 1)] = static_cast<char>(random() & 0xFF);
       }
       break;
     case 2: {
-      static const char* const kLarge[] = {"\xff\xff\xff\xff", "\xff\xff\xff\x7f", "\x00\x00\x00\x80",
-                                           "9999", "-999", "1e30"};
+      static const char* const kLarge[] = {
+          "\xff\xff\xff\xff", "\xff\xff\xff\x7f", "\x00\x00\x00\x80", "9999", "-999", "1e30"};
       const std::string large(kLarge[random() % 6], 4);
       out.replace(at, std::min<std::size_t>(4, out.size() - at), large);
       break;
     }
-    case 3: out.erase(at, length); break;
-    case 4: out.insert(position(out.size()), out.substr(at, length)); break;
+    case 3:
+      out.erase(at, length);
+      break;
+    case 4:
+      out.insert(position(out.size()), out.substr(at, length));
+      break;
     default: {
       std::string noise(position(16), '\0');
       for (char& c : noise) c = static_cast<char>(random() & 0xFF);
