@@ -649,6 +649,7 @@ Expected<std::pair<std::vector<long long>, std::vector<long long>>> readVtpLines
   for (auto* target : {&connectivity, &offsets}) {
     const char* key = target == &connectivity ? "connectivity" : "offsets";
     const auto array = findArray(section->content, key);
+    if (!array && lines == 0) return std::pair{connectivity, offsets};
     if (!array) return bad(name, std::string("<Lines> has no \"") + key + "\" DataArray");
     auto values = decodeArray<long long>(*array, headerBytes, name);
     if (!values) return Unexpected{values.error()};
@@ -683,6 +684,10 @@ std::optional<Unexpected> readVtpPiece(const XmlElement& piece, std::size_t head
   const auto points = countAttribute(piece.tag, "NumberOfPoints");
   const auto lines = countAttribute(piece.tag, "NumberOfLines");
   if (!points || !lines) return bad(name, "bad NumberOfPoints or NumberOfLines in <Piece>");
+  if (*lines == 0 && *points > 0) {
+    // A mesh or a point cloud: refused rather than read as no strands.
+    return bad(name, "a Piece of " + str(*points) + " points but no lines: not strands");
+  }
   const auto coordinates = readVtpPoints(piece, *points, headerBytes, name);
   if (!coordinates) return Unexpected{coordinates.error()};
   const auto cells = readVtpLines(piece, *lines, *points, headerBytes, name);

@@ -179,7 +179,10 @@ TEST(StrandImport, EmptyStrandSetsRoundTripInEveryFormat) {
       {ExportFormat::Vtp, formatVtp(empty)},
       {ExportFormat::Obj, formatObj(empty)},
       {ExportFormat::Hair, formatHair(empty)},
-      {ExportFormat::Usda, formatUsda(empty)}};
+      {ExportFormat::Usda, formatUsda(empty)},
+      {ExportFormat::Vtp,
+       "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"0\" NumberOfLines=\"0\">"
+       "<Lines/></Piece></PolyData></VTKFile>"}};
   for (const auto& [format, bytes] : files) {
     const auto read = parseStrandImport(bytes, format, "empty");
     ASSERT_TRUE(read) << read.error().message;
@@ -469,6 +472,8 @@ TEST(StrandImport, MalformedVtpFilesAreRefusedInOneLine) {
             "x.vtp: <VTKFile> is not closed (the file is cut short?)");
   EXPECT_EQ(errorOf(with("NumberOfPoints=\"6\"", "NumberOfPoints=\"7\""), vtp, "x.vtp"),
             "x.vtp: Points holds 18 values but NumberOfPoints=\"7\" needs 3 per point");
+  EXPECT_EQ(errorOf(with("NumberOfLines=\"3\"", "NumberOfLines=\"0\""), vtp, "x.vtp"),
+            "x.vtp: a Piece of 6 points but no lines: not strands");
   EXPECT_EQ(errorOf(with("0 1 2 3 4 5", "0 1 2 3 4 6"), vtp, "x.vtp"),
             "x.vtp: Lines connectivity index 6 is not a point (0 to 5)");
   EXPECT_EQ(errorOf(with("3 5 6", "3 5 7"), vtp, "x.vtp"),
