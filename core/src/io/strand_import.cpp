@@ -508,9 +508,11 @@ Expected<std::vector<T>> decodeArray(const XmlElement& array, std::size_t header
     return bad(name, label + ": expected an integer type, not " + std::string(typeName));
   }
   const std::string_view format = attribute(array.tag, "format").value_or("ascii");
+  // The values end where a nested element begins (VTK writes an <InformationKey> after them).
+  const std::string_view data = array.content.substr(0, array.content.find('<'));
   std::vector<T> values;
   if (format == "ascii") {
-    std::string_view rest = array.content;
+    std::string_view rest = data;
     for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest)) {
       T value{};
       bool ok = false;
@@ -527,7 +529,7 @@ Expected<std::vector<T>> decodeArray(const XmlElement& array, std::size_t header
   if (format == "appended")
     return bad(name, label + ": appended data is not read (write inline data)");
   if (format != "binary") return bad(name, label + ": unknown format '" + shown(format) + "'");
-  const auto bytes = decodeBase64(array.content);
+  const auto bytes = decodeBase64(data);
   if (!bytes) return bad(name, label + ": bad base64 data");
   if (bytes->size() < headerBytes)
     return bad(name, label + ": binary data shorter than its header");

@@ -138,6 +138,72 @@ std::string asciiVtp() {
 )";
 }
 
+/// Written by VTK 9.1's vtkXMLPolyDataWriter (binary, uncompressed): two polylines of 3 and 2
+/// points, a cell array `wisp` (4, -2), empty Verts, Strips and Polys, and the <InformationKey>
+/// VTK nests inside the Points DataArray after its values (it does so in ascii files too).
+std::string vtkWrittenVtp() {
+  return R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian" header_type="UInt32">
+  <PolyData>
+    <Piece NumberOfPoints="5" NumberOfVerts="0" NumberOfLines="2" NumberOfStrips="0" NumberOfPolys="0">
+      <PointData>
+      </PointData>
+      <CellData>
+        <DataArray type="Int32" Name="wisp" format="binary" RangeMin="-2" RangeMax="4">
+          CAAAAAQAAAD+////
+        </DataArray>
+      </CellData>
+      <Points>
+        <DataArray type="Float32" Name="Points" NumberOfComponents="3" format="binary" RangeMin="0" RangeMax="1.030776891475597">
+          PAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA/AAAAAAAAAAAAAIA/AACAPgAAgD8AAAAAAAAAAAAAgD8AAIC+bxKDOg==
+          <InformationKey name="L2_NORM_RANGE" location="vtkDataArray" length="2">
+            <Value index="0">
+              0
+            </Value>
+            <Value index="1">
+              1.0307768915
+            </Value>
+          </InformationKey>
+        </DataArray>
+      </Points>
+      <Verts>
+        <DataArray type="Int64" Name="connectivity" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+        <DataArray type="Int64" Name="offsets" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+      </Verts>
+      <Lines>
+        <DataArray type="Int64" Name="connectivity" format="binary" RangeMin="0" RangeMax="4">
+          KAAAAAAAAAAAAAAAAQAAAAAAAAACAAAAAAAAAAMAAAAAAAAABAAAAAAAAAA=
+        </DataArray>
+        <DataArray type="Int64" Name="offsets" format="binary" RangeMin="3" RangeMax="5">
+          EAAAAAMAAAAAAAAABQAAAAAAAAA=
+        </DataArray>
+      </Lines>
+      <Strips>
+        <DataArray type="Int64" Name="connectivity" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+        <DataArray type="Int64" Name="offsets" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+      </Strips>
+      <Polys>
+        <DataArray type="Int64" Name="connectivity" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+        <DataArray type="Int64" Name="offsets" format="binary" RangeMin="1e+299" RangeMax="-1e+299">
+          AAAAAA==
+        </DataArray>
+      </Polys>
+    </Piece>
+  </PolyData>
+</VTKFile>
+)";
+}
+
 // === Round trips through our own writers
 
 TEST(StrandImport, VtpRoundTripKeepsPointsAndPerStrandValues) {
@@ -258,6 +324,16 @@ TEST(StrandImport, BinaryVtpWithUInt32HeadersEncodedApartFromTheirData) {
   EXPECT_NEAR(read->strands.points[3].y(), 1.5, kFloatTolerance);
   EXPECT_EQ(read->strands.stop, (std::vector<StopReason>{StopReason::Collision, StopReason::Cut}));
   EXPECT_EQ(read->strands.wisp, (std::vector<std::int32_t>{-1, -1}));
+}
+
+TEST(StrandImport, VtpWrittenByVtkParses) {
+  const auto read = parseStrandImport(vtkWrittenVtp(), ExportFormat::Vtp, "vtk.vtp");
+  ASSERT_TRUE(read) << read.error().message;
+  const StrandSet& s = read->strands;
+  EXPECT_EQ(s.offsets, (std::vector<std::uint32_t>{0, 3, 5}));
+  EXPECT_EQ(s.wisp, (std::vector<std::int32_t>{4, -2}));
+  EXPECT_NEAR(s.points[2].z(), 0.25, kFloatTolerance);
+  EXPECT_NEAR(s.points[4].z(), 0.001, kFloatTolerance);
 }
 
 TEST(StrandImport, ObjWithNegativeIndicesFacesAndOtherRecords) {
@@ -647,6 +723,7 @@ TEST(StrandImport, DamagedFilesOfEveryFormatAreReadOrRefusedInOneLine) {
   const std::vector<std::pair<ExportFormat, std::string>> sources = {
       {ExportFormat::Vtp, formatVtp(strands)},
       {ExportFormat::Vtp, asciiVtp()},
+      {ExportFormat::Vtp, vtkWrittenVtp()},
       {ExportFormat::Obj, formatObj(strands)},
       {ExportFormat::Obj, formatObj(strands, ObjOptions{true})},
       {ExportFormat::Hair, formatHair(strands)},
