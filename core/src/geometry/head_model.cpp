@@ -64,14 +64,7 @@ HeadModel::HeadModel(TriangleMesh mesh, std::vector<std::int32_t> scalpFaces)
 
 HeadModel HeadModel::withScalpGroupOrRule(TriangleMesh mesh, const HairlineRule& rule) {
   checkMesh(mesh);
-  std::vector<std::int32_t> scalp;
-  const int group = mesh.groupIndex("scalp");
-  if (group >= 0) {
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      if (f < mesh.groups.size() && mesh.groups[f] == group) scalp.push_back(static_cast<std::int32_t>(f));
-    }
-  }
-  if (scalp.empty()) scalp = scalpFacesByRule(mesh, rule);
+  std::vector<std::int32_t> scalp = scalpFacesOf(mesh, rule);
   if (scalp.empty()) throw InvalidInput("the hairline rule selects no scalp face on this mesh");
   return HeadModel(std::move(mesh), std::move(scalp));
 }
@@ -86,6 +79,21 @@ std::optional<RayHit> HeadModel::scalpRayHit(const Eigen::Vector3d& origin,
   const auto hit = head_->rayHit(origin, direction);
   if (!hit || !isScalp_[static_cast<std::size_t>(hit->face)]) return std::nullopt;
   return hit;
+}
+
+std::vector<std::int32_t> scalpGroupFaces(const TriangleMesh& mesh) {
+  std::vector<std::int32_t> scalp;
+  const int group = mesh.groupIndex("scalp");
+  if (group < 0) return scalp;
+  for (std::size_t f = 0; f < mesh.faces.size() && f < mesh.groups.size(); ++f) {
+    if (mesh.groups[f] == group) scalp.push_back(static_cast<std::int32_t>(f));
+  }
+  return scalp;
+}
+
+std::vector<std::int32_t> scalpFacesOf(const TriangleMesh& mesh, const HairlineRule& rule) {
+  std::vector<std::int32_t> scalp = scalpGroupFaces(mesh);
+  return scalp.empty() ? scalpFacesByRule(mesh, rule) : scalp;
 }
 
 std::vector<std::int32_t> scalpFacesByRule(const TriangleMesh& mesh, const HairlineRule& rule) {

@@ -45,28 +45,17 @@ Expected<std::shared_ptr<const HeadModel>> loadHead(const HeadSpec& spec,
     source = printable(path);
   }
 
-  std::vector<std::int32_t> scalpFaces;
-  if (const int group = mesh.groupIndex("scalp"); group >= 0) {
-    for (std::size_t f = 0; f < mesh.groups.size(); ++f) {
-      if (mesh.groups[f] == group) scalpFaces.push_back(static_cast<std::int32_t>(f));
-    }
-  }
-  if (scalpFaces.empty() && !spec.scalp.mesh.empty()) {
+  // A scalp mesh is used only when the head has no scalp group: its faces become that group.
+  if (scalpGroupFaces(mesh).empty() && !spec.scalp.mesh.empty()) {
     const std::filesystem::path path = resolve(spec.scalp.mesh, baseDir);
     auto scalp = readMesh(path, spec.scale);
     if (!scalp) return withKey("head.scalp.mesh", scalp.error());
-    const auto first = static_cast<std::int32_t>(mesh.faces.size());
     appendMesh(mesh, scalp.value(), "scalp");
-    for (auto f = first; f < static_cast<std::int32_t>(mesh.faces.size()); ++f) {
-      scalpFaces.push_back(f);
-    }
   }
+  std::vector<std::int32_t> scalpFaces = scalpFacesOf(mesh, spec.scalp.rule);
   if (scalpFaces.empty()) {
-    scalpFaces = scalpFacesByRule(mesh, spec.scalp.rule);
-    if (scalpFaces.empty()) {
-      return makeError(ErrorCode::BadMesh,
-                       "head.mesh: " + source + ": the hairline rule selects no scalp face");
-    }
+    return makeError(ErrorCode::BadMesh,
+                     "head.mesh: " + source + ": the hairline rule selects no scalp face");
   }
 
   try {

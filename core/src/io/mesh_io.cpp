@@ -20,18 +20,12 @@
 
 #include "geometry/polygon_soup.h"
 #include "hf/error_text.h"
+#include "hf/file_extension.h"
 
 namespace hf {
 namespace {
 
 constexpr std::string_view kDefaultGroup = "default";
-
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
@@ -79,99 +73,110 @@ struct ObjFace {
   std::int32_t group;
 };
 
-Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(ErrorCode::FileNotFound, printable(path) + ": no such readable file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-
+/// What an OBJ read has gathered so far: vertices and groups in `mesh`, triangles in `faces`
+/// until every vertex is known.
+struct ObjRead {
+  explicit ObjRead(const std::filesystem::path& file) : path(file) {}
+  const std::filesystem::path& path;
   TriangleMesh mesh;
   std::vector<ObjFace> faces;
-  std::string currentGroup(kDefaultGroup);
-  std::int32_t currentGroupIndex = -1;  // resolved lazily so unused names leave no empty group
-  std::vector<long long> polygon;
+  std::string currentGroup = std::string(kDefaultGroup);
+  std::int32_t currentGroupIndex = -1;  ///< resolved lazily so unused names leave no empty group
+  std::vector<long long> polygon;       ///< the face being read, reused across lines
+};
 
-  std::size_t lineNumber = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t eol = text.find('\n', pos);
-    if (eol == std::string::npos) eol = text.size();
-    std::string_view rest(text.data() + pos, eol - pos);
-    pos = eol + 1;
-    ++lineNumber;
-
-    if (const auto hash = rest.find('#'); hash != std::string_view::npos) {
-      rest = rest.substr(0, hash);
+/// `v x y z`: an optional w (or vertex colour) is ignored.
+Expected<void> readObjVertex(ObjRead& read, std::string_view rest, std::size_t lineNumber) {
+  Eigen::Vector3d p;
+  for (int k = 0; k < 3; ++k) {
+    const std::string_view token = nextToken(rest);
+    if (token.empty()) {
+      return lineError(ErrorCode::BadFormat, read.path, lineNumber, "vertex needs 3 coordinates");
     }
-    const std::string_view keyword = nextToken(rest);
-    if (keyword.empty()) continue;
-
-    if (keyword == "v") {
-      Eigen::Vector3d p;
-      for (int k = 0; k < 3; ++k) {
-        const std::string_view token = nextToken(rest);
-        if (token.empty()) {
-          return lineError(ErrorCode::BadFormat, path, lineNumber, "vertex needs 3 coordinates");
-        }
-        if (!parseDouble(token, p[k])) {
-          return lineError(ErrorCode::BadFormat, path, lineNumber,
-                           "bad vertex coordinate '" + printable(token) + "'");
-        }
-      }
-      if (!p.allFinite()) {
-        return lineError(ErrorCode::BadMesh, path, lineNumber, "non-finite vertex coordinate");
-      }
-      mesh.vertices.push_back(p);  // an optional w (or vertex colour) is ignored
-    } else if (keyword == "f") {
-      polygon.clear();
-      for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest)) {
-        // v, v/vt, v//vn or v/vt/vn: only the position index matters here.
-        const std::string_view position = token.substr(0, token.find('/'));
-        long long index = 0;
-        if (!parseIndex(position, index) || index == 0) {
-          return lineError(ErrorCode::BadFormat, path, lineNumber,
-                           "bad face vertex '" + printable(token) + "'");
-        }
-        // Negative indices count back from the latest vertex.
-        const long long resolved =
-            index > 0 ? index - 1 : static_cast<long long>(mesh.vertices.size()) + index;
-        if (resolved < 0) {
-          return lineError(ErrorCode::BadMesh, path, lineNumber,
-                           "vertex index " + std::to_string(index) + " out of range");
-        }
-        polygon.push_back(resolved);
-      }
-      if (polygon.size() < 3) {
-        return lineError(ErrorCode::BadFormat, path, lineNumber, "face needs at least 3 vertices");
-      }
-      if (currentGroupIndex < 0) {
-        currentGroupIndex = mesh.groupIndex(currentGroup);
-        if (currentGroupIndex < 0) {
-          currentGroupIndex = static_cast<std::int32_t>(mesh.groupNames.size());
-          mesh.groupNames.push_back(currentGroup);
-        }
-      }
-      for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {  // fan triangulation
-        faces.push_back({{polygon[0], polygon[k], polygon[k + 1]}, lineNumber, currentGroupIndex});
-      }
-    } else if (keyword == "g" || keyword == "o") {
-      // A later `g` overrides an `o`, so `o` names the faces only when no `g` follows it.
-      const std::string_view name = trim(rest);
-      currentGroup = name.empty() ? std::string(kDefaultGroup) : std::string(name);
-      currentGroupIndex = -1;
+    if (!parseDouble(token, p[k])) {
+      return lineError(ErrorCode::BadFormat, read.path, lineNumber,
+                       "bad vertex coordinate '" + printable(token) + "'");
     }
-    // vt, vn, vp, s, l, p, usemtl, mtllib and other records carry nothing a head needs.
   }
+  if (!p.allFinite()) {
+    return lineError(ErrorCode::BadMesh, read.path, lineNumber, "non-finite vertex coordinate");
+  }
+  read.mesh.vertices.push_back(p);
+  return {};
+}
 
+/// The group of the next face, added to the mesh the first time a face uses it.
+std::int32_t currentObjGroup(ObjRead& read) {
+  if (read.currentGroupIndex < 0) {
+    read.currentGroupIndex = read.mesh.groupIndex(read.currentGroup);
+    if (read.currentGroupIndex < 0) {
+      read.currentGroupIndex = static_cast<std::int32_t>(read.mesh.groupNames.size());
+      read.mesh.groupNames.push_back(read.currentGroup);
+    }
+  }
+  return read.currentGroupIndex;
+}
+
+/// `f v1 v2 v3 ...`: a polygon, fan-triangulated.
+Expected<void> readObjFace(ObjRead& read, std::string_view rest, std::size_t lineNumber) {
+  std::vector<long long>& polygon = read.polygon;
+  polygon.clear();
+  for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest)) {
+    // v, v/vt, v//vn or v/vt/vn: only the position index matters here.
+    const std::string_view position = token.substr(0, token.find('/'));
+    long long index = 0;
+    if (!parseIndex(position, index) || index == 0) {
+      return lineError(ErrorCode::BadFormat, read.path, lineNumber,
+                       "bad face vertex '" + printable(token) + "'");
+    }
+    // Negative indices count back from the latest vertex.
+    const long long resolved =
+        index > 0 ? index - 1 : static_cast<long long>(read.mesh.vertices.size()) + index;
+    if (resolved < 0) {
+      return lineError(ErrorCode::BadMesh, read.path, lineNumber,
+                       "vertex index " + std::to_string(index) + " out of range");
+    }
+    polygon.push_back(resolved);
+  }
+  if (polygon.size() < 3) {
+    return lineError(ErrorCode::BadFormat, read.path, lineNumber, "face needs at least 3 vertices");
+  }
+  const std::int32_t group = currentObjGroup(read);
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {  // fan triangulation
+    read.faces.push_back({{polygon[0], polygon[k], polygon[k + 1]}, lineNumber, group});
+  }
+  return {};
+}
+
+/// One line of an OBJ file.
+Expected<void> readObjLine(ObjRead& read, std::string_view rest, std::size_t lineNumber) {
+  if (const auto hash = rest.find('#'); hash != std::string_view::npos) {
+    rest = rest.substr(0, hash);
+  }
+  const std::string_view keyword = nextToken(rest);
+  if (keyword == "v") return readObjVertex(read, rest, lineNumber);
+  if (keyword == "f") return readObjFace(read, rest, lineNumber);
+  if (keyword == "g" || keyword == "o") {
+    // A later `g` overrides an `o`, so `o` names the faces only when no `g` follows it.
+    const std::string_view name = trim(rest);
+    read.currentGroup = name.empty() ? std::string(kDefaultGroup) : std::string(name);
+    read.currentGroupIndex = -1;
+  }
+  // vt, vn, vp, s, l, p, usemtl, mtllib and other records carry nothing a head needs.
+  return {};
+}
+
+/// Moves the triangles into the mesh once every vertex is known, checking their indices.
+Expected<TriangleMesh> finishObj(ObjRead& read) {
+  TriangleMesh& mesh = read.mesh;
   const auto vertexCount = static_cast<long long>(mesh.vertices.size());
-  mesh.faces.reserve(faces.size());
-  mesh.groups.reserve(faces.size());
-  for (const ObjFace& f : faces) {
+  mesh.faces.reserve(read.faces.size());
+  mesh.groups.reserve(read.faces.size());
+  for (const ObjFace& f : read.faces) {
     std::array<std::int32_t, 3> t{};
     for (std::size_t k = 0; k < 3; ++k) {
       if (f.corners[k] >= vertexCount) {
-        return lineError(ErrorCode::BadMesh, path, f.line,
+        return lineError(ErrorCode::BadMesh, read.path, f.line,
                          "vertex index " + std::to_string(f.corners[k] + 1) + " out of range (" +
                              std::to_string(vertexCount) + " vertices)");
       }
@@ -180,7 +185,28 @@ Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
     mesh.faces.push_back(t);
     mesh.groups.push_back(f.group);
   }
-  return mesh;
+  return std::move(mesh);
+}
+
+Expected<TriangleMesh> readObj(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(ErrorCode::FileNotFound, printable(path) + ": no such readable file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+
+  ObjRead read(path);
+  std::size_t lineNumber = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    const std::string_view line(text.data() + pos, eol - pos);
+    pos = eol + 1;
+    ++lineNumber;
+    if (auto ok = readObjLine(read, line, lineNumber); !ok) return Unexpected{ok.error()};
+  }
+  return finishObj(read);
 }
 
 // === PLY, OFF, STL

@@ -17,6 +17,7 @@
 
 #include "hf/assert.h"
 #include "hf/exception.h"
+#include "hf/file_extension.h"
 #include "hf/io/atomic_file.h"
 
 namespace hf {
@@ -185,13 +186,6 @@ std::optional<std::string> hairProblem(const StrandSet& strands) {
     return std::string("too many strands or points for the .hair format");
   }
   return std::nullopt;
-}
-
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
 }
 
 }  // namespace

@@ -61,6 +61,26 @@ TEST(HeadModel, HairlineRuleSelectsTheCrownOnly) {
   }
 }
 
+TEST(HeadModel, ScalpGroupWinsOverTheRuleAndAnEmptyGroupFallsBackToIt) {
+  TriangleMesh mesh = test::sphereMesh(0.1, Eigen::Vector3d(0.0, 0.2, 0.0), 3);
+  const std::vector<std::int32_t> rule = scalpFacesByRule(mesh, HairlineRule{});
+  ASSERT_FALSE(rule.empty());
+  // No group named scalp: the rule's faces.
+  EXPECT_TRUE(scalpGroupFaces(mesh).empty());
+  EXPECT_EQ(scalpFacesOf(mesh, HairlineRule{}), rule);
+  // A scalp group with no face: still the rule.
+  mesh.groupNames = {"skin", "scalp"};
+  mesh.groups.assign(mesh.faces.size(), 0);
+  EXPECT_TRUE(scalpGroupFaces(mesh).empty());
+  EXPECT_EQ(scalpFacesOf(mesh, HairlineRule{}), rule);
+  // Faces 2, 5 and 7 in the scalp group: exactly those, in face order, whatever the rule says.
+  for (const std::size_t f : {7u, 2u, 5u}) mesh.groups[f] = 1;
+  const std::vector<std::int32_t> grouped{2, 5, 7};
+  EXPECT_EQ(scalpGroupFaces(mesh), grouped);
+  EXPECT_EQ(scalpFacesOf(mesh, HairlineRule{}), grouped);
+  EXPECT_EQ(HeadModel::withScalpGroupOrRule(mesh).scalpFaces(), grouped);
+}
+
 /// Just above the scalp is outside, just below is inside, and the middle of the skull is inside.
 void expectScalpAndWorkingInsideTest(const HeadModel& head) {
   EXPECT_GT(head.scalpFaces().size(), 100u);

@@ -47,7 +47,8 @@ class HeadModel {
   ///   indices, or no scalp face.
   HeadModel(TriangleMesh mesh, std::vector<std::int32_t> scalpFaces);
 
-  /// \brief Scalp from the mesh's group called `scalp` if present, else from `rule`.
+  /// \brief Scalp from the mesh's group called `scalp` if present, else from `rule`
+  /// (scalpFacesOf).
   /// \throws InvalidInput as the constructor, or when the rule selects no face.
   static HeadModel withScalpGroupOrRule(TriangleMesh mesh, const HairlineRule& rule = {});
 
@@ -88,7 +89,17 @@ class HeadModel {
   Box3 scalpBounds_;
 };
 
+// === Scalp selection
+
 /// \brief Faces of `mesh` the hairline rule selects as scalp.
 std::vector<std::int32_t> scalpFacesByRule(const TriangleMesh& mesh, const HairlineRule& rule);
+
+/// \brief Faces of `mesh` in its group named `scalp`, in face order; empty when it has no such
+/// group or the group has no face.
+std::vector<std::int32_t> scalpGroupFaces(const TriangleMesh& mesh);
+
+/// \brief The scalp of `mesh`: its `scalp` group (scalpGroupFaces) when that has a face, else
+/// the faces `rule` selects (scalpFacesByRule); empty when neither selects any.
+std::vector<std::int32_t> scalpFacesOf(const TriangleMesh& mesh, const HairlineRule& rule);
 
 }  // namespace hf
