@@ -3,12 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <initializer_list>
 #include <iostream>
+#include <optional>
+#include <ostream>
 #include <string_view>
 #include <system_error>
 
@@ -18,7 +20,9 @@
 #include "hf/io/document_io.h"
 #include "hf/io/mesh_io.h"
 #include "hf/error_text.h"
+#include "hf/file_extension.h"
 #include "hf/io/report.h"
+#include "hf/io/statistics.h"
 #include "hf/io/strand_export.h"
 
 namespace hf::app {
@@ -43,12 +47,6 @@ std::string prefixedOnce(const std::string& path, const std::string& message) {
   return path + ": " + message;
 }
 
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension;
-}
-
 /// `--seed`: the document's range, [0, 2^64 - 1], digits only (CLI11 would wrap "-1").
 CLI::Validator unsignedSeed() {
   return CLI::Validator(
@@ -62,6 +60,222 @@ CLI::Validator unsignedSeed() {
         return {};
       },
       "UINT64");
+}
+
+
+// === The three commands' arguments
+
+struct GenerateArgs {
+  std::string document;
+  std::vector<std::string> outputs;
+  std::string report;
+  bool objSegments = false;
+  GenerateOverrides overrides;
+  std::string cacheDir = defaultCacheDir().string();
+  bool noCache = false;
+};
+
+struct RenderArgs {
+  std::string document;
+  std::string png;
+  std::string view = "front";
+  int width = 1200;
+  int height = 900;
+};
+
+struct HeadArgs {
+  std::string out;
+};
+
+CLI::App* addGenerate(CLI::App& cli, GenerateArgs& args) {
+  auto* generate = cli.add_subcommand("generate", "Grow the hairstyle of a document and write strands and field");
+  generate->add_option("document", args.document, "Hairstyle document (.json)")->required();
+  generate->add_option("--out,-o", args.outputs, "Output files: .vtp .obj .hair .usda (strands), .vti (field)");
+  generate->add_option("--report", args.report, "Write a JSON report (.json, or - for standard output): counts, stop reasons, stage times");
+  generate->add_flag("--obj-segments", args.objSegments,
+                     "Write .obj strands as one 2-vertex line per segment (for Blender 3.4's importer)");
+  generate->add_option("--wisps", args.overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
+  generate->add_option("--strands", args.overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
+  generate->add_option("--seed", args.overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+  generate->add_option("--cache-dir", args.cacheDir,
+                       "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
+  generate->add_flag("--no-cache", args.noCache, "Build the head samples without reading or writing the cache");
+  return generate;
+}
+
+CLI::App* addRender(CLI::App& cli, RenderArgs& args) {
+  auto* renderCmd = cli.add_subcommand("render", "Render head and hair offscreen to a PNG");
+  renderCmd->add_option("document", args.document, "Hairstyle document (.json)")->required();
+  renderCmd->add_option("--out,-o", args.png, "PNG file to write")->required();
+  renderCmd->add_option("--view", args.view, "front, side, back or top")
+      ->check(CLI::IsMember({"front", "side", "back", "top"}));
+  renderCmd->add_option("--width", args.width, "Image width in pixels")->check(CLI::Range(16, 8192));
+  renderCmd->add_option("--height", args.height, "Image height in pixels")->check(CLI::Range(16, 8192));
+  return renderCmd;
+}
+
+CLI::App* addHead(CLI::App& cli, HeadArgs& args) {
+  auto* headCmd = cli.add_subcommand("head", "Write the built-in mannequin head as OBJ (groups scalp, skin)");
+  headCmd->add_option("--out,-o", args.out, "OBJ file to write")->required();
+  return headCmd;
+}
+
+/// The first word of the command line that names none of `commands`, if it is not an option.
+/// (CLI11 answers an unknown first word with "A subcommand is required": this names it instead.)
+std::optional<std::string> unknownCommand(int argc, char** argv,
+                                          std::initializer_list<CLI::App*> commands) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    if (std::none_of(commands.begin(), commands.end(), [&word](CLI::App* sub) { return sub->check_name(word); })) {
+      return word;
+    }
+    break;
+  }
+  return std::nullopt;
+}
+
+// === generate
+
+using Targets = std::vector<std::pair<std::filesystem::path, ExportFormat>>;
+
+/// Every `--out` checked before any work, so a typo costs no pipeline run: its format, its
+/// folder, and that no file is given twice.
+Expected<Targets> checkedTargets(const std::vector<std::string>& outputs) {
+  Targets targets;
+  for (const auto& o : outputs) {
+    auto format = exportFormatFor(o);
+    if (!format) return Unexpected{format.error()};
+    if (auto ok = checkWritableTarget(o); !ok) return Unexpected{ok.error()};
+    for (const auto& [earlier, unused] : targets) {
+      if (earlier.lexically_normal() == std::filesystem::path(o).lexically_normal()) {
+        return makeError(ErrorCode::BadParameter, o + ": given twice to --out");
+      }
+    }
+    targets.emplace_back(o, *format);
+  }
+  return targets;
+}
+
+/// A `--report` file must be JSON, writable, and not the document itself.
+Expected<void> checkReportTarget(const std::string& report, const std::string& document) {
+  if (lowerExtension(report) != ".json") {
+    return makeError(ErrorCode::BadParameter,
+                     report + ": the report is JSON: give a .json file name, or - for standard output");
+  }
+  if (auto ok = checkWritableTarget(report); !ok) return ok;
+  std::error_code ec;
+  if (std::filesystem::equivalent(report, document, ec)) {
+    return makeError(ErrorCode::BadParameter, report + ": is the document itself (not replaced by the report)");
+  }
+  return {};
+}
+
+/// Every output goes to its temporary first; the targets are replaced only once all are
+/// written, so a failure (or a signal) leaves every previous file as it was. `reportFile` is
+/// empty when no report file is written.
+Expected<void> writeOutputs(const PipelineResult& result, const StrandSet& all, const Targets& targets,
+                            const ExportOptions& exportOptions, const std::string& reportFile,
+                            const std::string& reportText) {
+  std::vector<StagedFile> staged;
+  for (const auto& [path, format] : targets) {
+    auto bytes = format == ExportFormat::Vti ? Expected<std::string>(formatVti(*result.field))
+                                             : formatStrands(all, format, path, exportOptions);
+    if (!bytes) return Unexpected{bytes.error()};
+    auto file = StagedFile::create(path, *bytes, Durability::Atomic);
+    if (!file) return Unexpected{file.error()};
+    staged.push_back(std::move(*file));
+  }
+  if (!reportFile.empty()) {
+    auto file = StagedFile::create(reportFile, reportText, Durability::Atomic);
+    if (!file) return Unexpected{file.error()};
+    staged.push_back(std::move(*file));
+  }
+  for (auto& file : staged) {
+    if (auto ok = file.commit(); !ok) return ok;
+  }
+  return {};
+}
+
+/// The one-line summary of a run on `summary`, then notes on stderr about strands the strand
+/// files leave out and masters that never grew.
+void printSummary(const RunStatistics& stats, const Targets& targets, const HairstyleDocument& used,
+                  std::ostream& summary) {
+  summary << "hairflow: " << stats.masters << " wisps, " << stats.strands << " strands, " << stats.nodes
+          << " nodes";
+  for (const auto& [path, format] : targets) summary << "; wrote " << oneLine(path.string());
+  summary << '\n';
+  const ExportCounts& exported = stats.exported;
+  const bool writesStrands = std::any_of(targets.begin(), targets.end(),
+                                         [](const auto& t) { return t.second != ExportFormat::Vti; });
+  if (writesStrands && exported.rootOnly > 0 && exported.strands > 0) {
+    std::cerr << "hairflow: note: " << exported.rootOnly
+              << " strands stopped at their root and are left out of the strand files ("
+              << exported.strands << " strands, " << exported.points << " points written)\n";
+  }
+  if (stats.masterNodes == stats.masters) {
+    std::cerr << "hairflow: note: every master stopped at its root"
+              << (used.curves.empty() ? " because the document has no curves (the field is empty)"
+                                      : " (the field is weaker than growth.stop at every root)")
+              << '\n';
+  }
+}
+
+int runGenerate(const GenerateArgs& args) {
+  auto targets = checkedTargets(args.outputs);
+  if (!targets) return fail(targets.error().message);
+  const bool reportToStdout = args.report == "-";
+  if (!args.report.empty() && !reportToStdout) {
+    if (auto ok = checkReportTarget(args.report, args.document); !ok) return fail(ok.error().message);
+  }
+
+  HairstyleDocument used;
+  const std::filesystem::path cacheDir = args.noCache ? std::filesystem::path() : std::filesystem::path(args.cacheDir);
+  auto result = runDocument(args.document, args.overrides, &used, cacheDir);
+  if (!result) return fail(prefixedOnce(args.document, result.error().message));
+  for (const auto& edit : *result->editReports) {
+    if (!edit.applied) std::cerr << "hairflow: warning: " << oneLine(edit.message) << " (edit skipped)\n";
+  }
+  const StrandSet all = result->allStrands();
+  const ExportOptions exportOptions{.obj = {.segments = args.objSegments}};
+  const std::string text = formatReport(*result, used);
+  const std::string reportFile = reportToStdout ? std::string() : args.report;
+  if (auto ok = writeOutputs(*result, all, *targets, exportOptions, reportFile, text); !ok) {
+    return fail(ok.error().message);
+  }
+  if (reportToStdout) std::cout << text << std::flush;
+
+  // With the report on standard output, the summary goes to stderr so the JSON stays clean.
+  printSummary(statisticsOf(*result), *targets, used, reportToStdout ? std::cerr : std::cout);
+  return 0;
+}
+
+// === render and head
+
+int runRender(const RenderArgs& args, const RenderFunction& render) {
+  const std::string extension = lowerExtension(args.png);
+  if (extension != ".png") {
+    return fail(args.png + ": unknown image format '" + extension + "' (expected .png)");
+  }
+  if (auto ok = checkWritableTarget(args.png); !ok) return fail(ok.error().message);
+  if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
+  auto result = runDocument(args.document, {}, nullptr, defaultCacheDir());
+  if (!result) return fail(prefixedOnce(args.document, result.error().message));
+  if (auto ok = render(*result, args.view, args.width, args.height, args.png); !ok) {
+    return fail(ok.error().message);
+  }
+  std::cout << "hairflow: rendered " << args.view << " view to " << oneLine(args.png) << '\n';
+  return 0;
+}
+
+int runHead(const HeadArgs& args) {
+  const std::string extension = lowerExtension(args.out);
+  if (extension != ".obj") {
+    return fail(args.out + ": unknown mesh format '" + extension + "' (expected .obj)");
+  }
+  if (auto ok = writeObjMesh(mannequinHead(), args.out); !ok) return fail(ok.error().message);
+  std::cout << "hairflow: wrote the mannequin head to " << oneLine(args.out) << '\n';
+  return 0;
 }
 
 }  // namespace
@@ -98,50 +312,14 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
 
   CLI::App cli{"HairFlow: sketch-based vector-field hairstyling (Wang, Sun and Zhang 2009)", "hairflow"};
   cli.require_subcommand(1);
-
-  std::string document;
-  std::vector<std::string> outputs;
-  std::string report;
-  bool objSegments = false;
-  GenerateOverrides overrides;
-  auto* generate = cli.add_subcommand("generate", "Grow the hairstyle of a document and write strands and field");
-  generate->add_option("document", document, "Hairstyle document (.json)")->required();
-  generate->add_option("--out,-o", outputs, "Output files: .vtp .obj .hair .usda (strands), .vti (field)");
-  generate->add_option("--report", report, "Write a JSON report (.json, or - for standard output): counts, stop reasons, stage times");
-  generate->add_flag("--obj-segments", objSegments,
-                     "Write .obj strands as one 2-vertex line per segment (for Blender 3.4's importer)");
-  generate->add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
-  generate->add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
-  generate->add_option("--seed", overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
-  std::string cacheDir = defaultCacheDir().string();
-  bool noCache = false;
-  generate->add_option("--cache-dir", cacheDir,
-                       "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
-  generate->add_flag("--no-cache", noCache, "Build the head samples without reading or writing the cache");
-
-  std::string renderDoc, png, view = "front";
-  int width = 1200, height = 900;
-  auto* renderCmd = cli.add_subcommand("render", "Render head and hair offscreen to a PNG");
-  renderCmd->add_option("document", renderDoc, "Hairstyle document (.json)")->required();
-  renderCmd->add_option("--out,-o", png, "PNG file to write")->required();
-  renderCmd->add_option("--view", view, "front, side, back or top")
-      ->check(CLI::IsMember({"front", "side", "back", "top"}));
-  renderCmd->add_option("--width", width, "Image width in pixels")->check(CLI::Range(16, 8192));
-  renderCmd->add_option("--height", height, "Image height in pixels")->check(CLI::Range(16, 8192));
-
-  std::string headOut;
-  auto* headCmd = cli.add_subcommand("head", "Write the built-in mannequin head as OBJ (groups scalp, skin)");
-  headCmd->add_option("--out,-o", headOut, "OBJ file to write")->required();
-
-  // CLI11 answers an unknown first word with "A subcommand is required": name it instead.
-  for (int i = 1; i < argc; ++i) {
-    const std::string word = argv[i];
-    if (word.empty() || word[0] == '-') continue;
-    const auto known = {generate, renderCmd, headCmd};
-    if (std::none_of(known.begin(), known.end(), [&word](CLI::App* sub) { return sub->check_name(word); })) {
-      return fail("unknown command '" + word + "' (expected generate, render or head; see hairflow --help)");
-    }
-    break;
+  GenerateArgs generateArgs;
+  RenderArgs renderArgs;
+  HeadArgs headArgs;
+  CLI::App* generate = addGenerate(cli, generateArgs);
+  CLI::App* renderCmd = addRender(cli, renderArgs);
+  CLI::App* headCmd = addHead(cli, headArgs);
+  if (const auto word = unknownCommand(argc, argv, {generate, renderCmd, headCmd})) {
+    return fail("unknown command '" + *word + "' (expected generate, render or head; see hairflow --help)");
   }
 
   try {
@@ -154,107 +332,9 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   }
 
   try {
-    if (*generate) {
-      // Every output is checked before any work: a typo costs no pipeline run.
-      std::vector<std::pair<std::filesystem::path, ExportFormat>> targets;
-      for (const auto& o : outputs) {
-        auto format = exportFormatFor(o);
-        if (!format) return fail(format.error().message);
-        if (auto ok = checkWritableTarget(o); !ok) return fail(ok.error().message);
-        for (const auto& [earlier, unused] : targets) {
-          if (earlier.lexically_normal() == std::filesystem::path(o).lexically_normal()) {
-            return fail(o + ": given twice to --out");
-          }
-        }
-        targets.emplace_back(o, *format);
-      }
-      const bool reportToStdout = report == "-";
-      if (!report.empty() && !reportToStdout) {
-        if (lowerExtension(report) != ".json") {
-          return fail(report + ": the report is JSON: give a .json file name, or - for standard output");
-        }
-        if (auto ok = checkWritableTarget(report); !ok) return fail(ok.error().message);
-        std::error_code ec;
-        if (std::filesystem::equivalent(report, document, ec)) {
-          return fail(report + ": is the document itself (not replaced by the report)");
-        }
-      }
-
-      HairstyleDocument used;
-      auto result = runDocument(document, overrides, &used, noCache ? std::filesystem::path() : std::filesystem::path(cacheDir));
-      if (!result) return fail(prefixedOnce(document, result.error().message));
-      for (const auto& edit : *result->editReports) {
-        if (!edit.applied) std::cerr << "hairflow: warning: " << oneLine(edit.message) << " (edit skipped)\n";
-      }
-      const StrandSet all = result->allStrands();
-      const ExportOptions exportOptions{.obj = {.segments = objSegments}};
-
-      // Every output goes to its temporary first; the targets are replaced only once all are
-      // written, so a failure (or a signal) leaves every previous file as it was.
-      std::vector<StagedFile> staged;
-      for (const auto& [path, format] : targets) {
-        auto bytes = format == ExportFormat::Vti ? Expected<std::string>(formatVti(*result->field))
-                                                 : formatStrands(all, format, path, exportOptions);
-        if (!bytes) return fail(bytes.error().message);
-        auto file = StagedFile::create(path, *bytes, Durability::Atomic);
-        if (!file) return fail(file.error().message);
-        staged.push_back(std::move(*file));
-      }
-      const std::string text = formatReport(*result, used);
-      if (!report.empty() && !reportToStdout) {
-        auto file = StagedFile::create(report, text, Durability::Atomic);
-        if (!file) return fail(file.error().message);
-        staged.push_back(std::move(*file));
-      }
-      for (auto& file : staged) {
-        if (auto ok = file.commit(); !ok) return fail(ok.error().message);
-      }
-      if (reportToStdout) std::cout << text << std::flush;
-
-      // With the report on standard output, the summary goes to stderr so the JSON stays clean.
-      std::ostream& summary = reportToStdout ? std::cerr : std::cout;
-      summary << "hairflow: " << result->masters->strandCount() << " wisps, " << all.strandCount()
-              << " strands, " << all.pointCount() << " nodes";
-      for (const auto& [path, format] : targets) summary << "; wrote " << oneLine(path.string());
-      summary << '\n';
-      const ExportCounts exported = exportedCounts(all);
-      const bool writesStrands = std::any_of(targets.begin(), targets.end(),
-                                             [](const auto& t) { return t.second != ExportFormat::Vti; });
-      if (writesStrands && exported.rootOnly > 0 && exported.strands > 0) {
-        std::cerr << "hairflow: note: " << exported.rootOnly
-                  << " strands stopped at their root and are left out of the strand files ("
-                  << exported.strands << " strands, " << exported.points << " points written)\n";
-      }
-      if (result->masters->pointCount() == result->masters->strandCount()) {
-        std::cerr << "hairflow: note: every master stopped at its root"
-                  << (used.curves.empty() ? " because the document has no curves (the field is empty)"
-                                          : " (the field is weaker than growth.stop at every root)")
-                  << '\n';
-      }
-      return 0;
-    }
-    if (*renderCmd) {
-      const std::string extension = lowerExtension(png);
-      if (extension != ".png") {
-        return fail(png + ": unknown image format '" + extension + "' (expected .png)");
-      }
-      if (auto ok = checkWritableTarget(png); !ok) return fail(ok.error().message);
-      if (!render) return fail("render: this hairflow was built without the VTK widgets layer");
-      auto result = runDocument(renderDoc, {}, nullptr, defaultCacheDir());
-      if (!result) return fail(prefixedOnce(renderDoc, result.error().message));
-      if (auto ok = render(*result, view, width, height, png); !ok) return fail(ok.error().message);
-      std::cout << "hairflow: rendered " << view << " view to " << oneLine(png) << '\n';
-      return 0;
-    }
-    if (*headCmd) {
-      const std::string extension = lowerExtension(headOut);
-      if (extension != ".obj") {
-        return fail(headOut + ": unknown mesh format '" + extension + "' (expected .obj)");
-      }
-      if (auto ok = writeObjMesh(mannequinHead(), headOut); !ok) return fail(ok.error().message);
-      std::cout << "hairflow: wrote the mannequin head to " << oneLine(headOut) << '\n';
-      return 0;
-    }
+    if (*generate) return runGenerate(generateArgs);
+    if (*renderCmd) return runRender(renderArgs, render);
+    if (*headCmd) return runHead(headArgs);
   } catch (const hf::Exception& e) {
     return fail(e.what());
   } catch (const std::bad_alloc&) {

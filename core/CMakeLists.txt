@@ -29,6 +29,7 @@ add_library(hf_core STATIC
   src/io/head_io.cpp
   src/io/samples_cache.cpp
   src/io/report.cpp
+  src/io/statistics.cpp
   src/pipeline.cpp
 )
 add_library(hf::core ALIAS hf_core)

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 
+#include "hf/io/statistics.h"
 #include "hf/io/strand_export.h"
 #include "hf/strands/curve_fidelity.h"
 
@@ -14,12 +15,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// Stop-reason histogram of `strands`, keyed by name in code order.
-Json stopHistogram(const StrandSet* strands) {
-  std::array<std::size_t, kStopReasonCount> counts{};
-  if (strands) {
-    for (const auto s : strands->stop) ++counts[static_cast<std::size_t>(s)];
-  }
+/// A stop-reason tally keyed by name in code order.
+Json stopHistogram(const StopTally& counts) {
   Json out = Json::object();
   for (int i = 0; i < kStopReasonCount; ++i) {
     out[stopReasonName(static_cast<StopReason>(i))] = counts[static_cast<std::size_t>(i)];
@@ -77,50 +74,33 @@ std::vector<CurveFidelity> curveFidelityOf(const PipelineResult& result) {
 }
 
 std::string formatReport(const PipelineResult& result, const HairstyleDocument& document) {
-  const std::size_t masters = result.masters ? result.masters->strandCount() : 0;
-  const std::size_t members = result.members ? result.members->strandCount() : 0;
-  const std::size_t nodes = (result.masters ? result.masters->pointCount() : 0) +
-                            (result.members ? result.members->pointCount() : 0);
+  const RunStatistics stats = statisticsOf(result);
   Json report;
   report["hairflow_report"] = 1;
-  report["wisps"] = masters;
-  report["masters"] = masters;
-  report["members"] = members;
-  report["strands"] = masters + members;
-  report["nodes"] = nodes;
+  report["wisps"] = stats.masters;
+  report["masters"] = stats.masters;
+  report["members"] = stats.members;
+  report["strands"] = stats.strands;
+  report["nodes"] = stats.nodes;
   report["curves"] = document.curves.size();
   // What the strand files hold (strands that stopped at their root are left out of them).
-  ExportCounts exported;
-  for (const StrandSet* set : {result.masters.get(), result.members.get()}) {
-    if (!set) continue;
-    const ExportCounts c = exportedCounts(*set);
-    exported.strands += c.strands;
-    exported.points += c.points;
-    exported.rootOnly += c.rootOnly;
-  }
-  report["exported"] = {{"strands", exported.strands}, {"points", exported.points}, {"root_only", exported.rootOnly}};
+  report["exported"] = {{"strands", stats.exported.strands},
+                        {"points", stats.exported.points},
+                        {"root_only", stats.exported.rootOnly}};
 
   Json grid = Json::object();
-  std::size_t constrained = 0, reached = 0, blocked = 0;
+  const FieldStatistics& field = stats.field;
+  grid["dims"] = {field.dims[0], field.dims[1], field.dims[2]};
+  grid["cell"] = field.cell;
   if (result.field) {
-    const VectorField& field = *result.field;
-    for (std::size_t i = 0; i < field.hops.size(); ++i) {
-      constrained += field.constrained[i];
-      reached += field.hops[i] >= 0 ? 1 : 0;
-      blocked += field.hops[i] == VectorField::kBlocked ? 1 : 0;
-    }
-    const Grid& g = field.grid;
-    grid["dims"] = {g.dims[0], g.dims[1], g.dims[2]};
-    grid["cell"] = g.cell;
-    grid["origin"] = {g.origin.x(), g.origin.y(), g.origin.z()};
+    const Eigen::Vector3d& origin = result.field->grid.origin;
+    grid["origin"] = {origin.x(), origin.y(), origin.z()};
   } else {
-    grid["dims"] = {0, 0, 0};
-    grid["cell"] = 0.0;
     grid["origin"] = {0.0, 0.0, 0.0};
   }
-  grid["constrained"] = constrained;
-  grid["reached"] = reached;
-  grid["blocked"] = blocked;
+  grid["constrained"] = field.constrained;
+  grid["reached"] = field.reached;
+  grid["blocked"] = field.blocked;
   report["grid"] = grid;
 
   // Every curl curve, then every applied curl edit: what was sketched and what the hair has.
@@ -155,8 +135,8 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
   }
   report["edits"] = edits;
 
-  report["stop"] = {{"masters", stopHistogram(result.masters.get())},
-                    {"members", stopHistogram(result.members.get())}};
+  report["stop"] = {{"masters", stopHistogram(stats.masterStops)},
+                    {"members", stopHistogram(stats.memberStops)}};
   Json seconds = Json::object();
   double total = 0.0;
   for (int s = 0; s < kStageCount; ++s) {
