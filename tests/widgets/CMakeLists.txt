@@ -9,6 +9,7 @@ add_executable(hf_widgets_tests
   hair_viewport_test.cpp
   edits_panel_test.cpp
   wisps_panel_test.cpp
+  statistics_panel_test.cpp
   tiny_result.h
 )
 target_include_directories(hf_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

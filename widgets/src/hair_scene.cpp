@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "hf/io/statistics.h"
 #include "hf/widgets/vtk_convert.h"
 
 namespace hf::widgets {
@@ -865,6 +866,170 @@ struct HairScene::Impl {
     camera->SetViewUp(up.data());
     renderer->ResetCameraClippingRange();
   }
+
+  // --- A new result, piece by piece (setResult)
+
+  /// Removes every actor of the last result.
+  void clear() {
+    for (auto& layer : actors) {
+      for (const auto& actor : layer) renderer->RemoveActor(actor);
+      layer.clear();
+    }
+    for (const auto& ghost : ghosts) overlay->RemoveActor(ghost);
+    ghosts.clear();
+    curves.clear();
+    masters = nullptr;
+    members = nullptr;
+    if (membersPreview) renderer->RemoveActor(membersPreview);
+    membersPreview = nullptr;
+    memberData = nullptr;
+    masterSet = nullptr;
+    if (occluder) overlay->RemoveActor(occluder);
+    occluder = nullptr;
+    framePoints.clear();
+    bounds = Box3{};
+  }
+
+  /// The head, its scalp tint, the regions (when there are any) and the overlay's occluder;
+  /// returns the centre the hair is shaded from.
+  Eigen::Vector3d addHead(const HeadModel& head, const WispRegions* regions, std::size_t stride) {
+    auto headData = toPolyData(head.mesh(), head.scalpFaces());
+    auto headActor = actorFor(headData);
+    auto* skin = headActor->GetProperty();
+    setColour(skin, style.skin);
+    skin->SetInterpolationToPhong();
+    skin->SetAmbient(0.18);
+    skin->SetDiffuse(0.85);
+    skin->SetSpecular(0.12);
+    skin->SetSpecularPower(20.0);
+    add(Layer::Head, headActor);
+
+    auto scalpData = scalpSubset(headData);
+    auto scalpActor = actorFor(scalpData);
+    // Drawn over the coincident head faces (VTK resolves coincident topology by polygon offset
+    // by default), so hiding it shows the skin beneath.
+    scalpActor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0);
+    auto* scalp = scalpActor->GetProperty();
+    setColour(scalp, style.scalp);
+    scalp->SetInterpolationToPhong();
+    scalp->SetAmbient(0.18);
+    scalp->SetDiffuse(0.85);
+    scalp->SetSpecular(0.05);
+    add(Layer::Scalp, scalpActor);
+
+    if (regions && !regions->centres.empty()) addRegions(headData, regions->centres);
+    addOccluder(headData);
+
+    addFramePoints(head.mesh().vertices, stride);
+    // The scalp centroid, lowered to the bottom of the scalp: roughly the middle of the skull.
+    Eigen::Vector3d hairCentre = head.scalpCentroid();
+    hairCentre.y() = head.scalpBounds().min.y();
+    return hairCentre;
+  }
+
+  /// The scalp faces again, flat-coloured by region and offset over the scalp tint.
+  void addRegions(vtkPolyData* headData, const std::vector<Eigen::Vector3d>& centres) {
+    auto regionData = scalpSubset(headData);
+    addRegionColours(regionData, centres);
+    auto regionActor = actorFor(regionData);
+    auto* mapper = regionActor->GetMapper();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
+    colourBy(mapper, "regions", true, nullptr);
+    auto* property = regionActor->GetProperty();
+    property->SetInterpolationToPhong();
+    property->SetAmbient(0.3);
+    property->SetDiffuse(0.75);
+    property->SetSpecular(0.0);
+    add(Layer::Regions, regionActor);
+  }
+
+  /// The overlay's copy of the head writes depth but (nearly) no colour, so the curve ghosts
+  /// show through hair but not through the head. VTK blends every pass with the source alpha
+  /// and discards fragments of alpha 0, hence the tiny alpha rather than zero.
+  void addOccluder(vtkPolyData* headData) {
+    occluder = actorFor(headData);
+    occluder->GetShaderProperty()->AddFragmentShaderReplacement(
+        "//VTK::Light::Impl", true,
+        "//VTK::Light::Impl\n  gl_FragData[0] = vec4(0.0, 0.0, 0.0, 0.001);\n", false);
+    occluder->SetVisibility(visible[layerIndex(Layer::Head)] ? 1 : 0);
+    overlay->AddActor(occluder);
+  }
+
+  /// The members as shaded lines, and their preview subset.
+  void addMembers(const StrandSet& set, const Eigen::Vector3d& hairCentre, std::size_t stride) {
+    auto data = toPolyData(set);
+    addHairShading(data, set, hairCentre, style);
+    addWispColours(data, "wispColours");
+    auto actor = actorFor(data);
+    auto* hair = actor->GetProperty();
+    hair->SetLineWidth(static_cast<float>(style.memberLineWidth));
+    hair->SetAmbient(0.3);
+    hair->SetDiffuse(0.85);
+    hair->SetSpecular(0.35);
+    hair->SetSpecularPower(30.0);
+    hair->SetSpecularColor(1.0, 0.93, 0.85);
+    add(Layer::Members, actor);
+    members = actor;
+    memberData = data;
+    addFramePoints(set.points, stride);
+
+    // The preview keeps every kPreviewRatio-th member (members come wisp by wisp, so each wisp
+    // keeps that share) with its cell data, over the members' points and point data.
+    membersPreview = actorFor(everyNthLine(data, kPreviewRatio, previewPoints));
+    membersPreview->GetProperty()->DeepCopy(hair);
+    // Thicker, so a quarter of the strands still covers roughly the same area.
+    membersPreview->GetProperty()->SetLineWidth(static_cast<float>(kPreviewWidening * style.memberLineWidth));
+    membersPreview->PickableOff();
+    renderer->AddActor(membersPreview);
+  }
+
+  /// The masters as thin tubes.
+  void addMasters(const StrandSet& set, std::size_t stride) {
+    auto data = toPolyData(set);
+    addWispColours(data, "wispColours");
+    auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+    tube->SetInputData(data);
+    tube->SetRadius(style.masterTubeRadius);
+    tube->SetNumberOfSides(kMasterTubeSides);
+    auto actor = actorFor(tube->GetOutputPort());
+    auto* master = actor->GetProperty();
+    setColour(master, style.master);
+    master->SetInterpolationToPhong();
+    master->SetAmbient(0.2);
+    master->SetDiffuse(0.85);
+    master->SetSpecular(0.4);
+    master->SetSpecularPower(30.0);
+    add(Layer::Masters, actor);
+    masters = actor;
+    addFramePoints(set.points, stride);
+  }
+
+  /// The pieces of one result curve: its tube, and a ponytail's circle and tie or a curl's
+  /// wave.
+  void addCurve(const CurveGeometry& curve) {
+    curves.emplace_back();
+    switch (curve.type) {
+      case CurveType::Straight:
+        addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.straightCurve));
+        break;
+      case CurveType::Ponytail: {
+        addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.ponytailCurve));
+        std::vector<Eigen::Vector3d> loop = curve.circle;
+        if (loop.size() >= 3) loop.push_back(loop.front());
+        addCurvePiece(tubePiece(loop, style.curveTubeRadius, style.ponytailCurve));
+        addCurvePiece(spherePiece(curve.tiePoint, style.tieSphereRadius, style.ponytailCurve));
+        bounds.extend(curve.tiePoint);
+        addFramePoints(loop, 1);
+        break;
+      }
+      case CurveType::Curl:
+        addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.curlCurve));
+        addCurvePiece(tubePiece(curve.wavy, style.wavyTubeRadius, style.curlCurve));
+        addFramePoints(curve.wavy, 1);
+        break;
+    }
+    addFramePoints(curve.points, 1);
+  }
 };
 
 HairScene::HairScene(const HairSceneStyle& style) : impl_(std::make_unique<Impl>()) {
@@ -911,173 +1076,23 @@ void HairScene::addToWindow(vtkRenderWindow* window) {
 
 void HairScene::setResult(const PipelineResult& result) {
   auto& impl = *impl_;
-  const auto& style = impl.style;
-  for (auto& layer : impl.actors) {
-    for (const auto& actor : layer) impl.renderer->RemoveActor(actor);
-    layer.clear();
-  }
-  for (const auto& ghost : impl.ghosts) impl.overlay->RemoveActor(ghost);
-  impl.ghosts.clear();
-  impl.curves.clear();
-  impl.masters = nullptr;
-  impl.members = nullptr;
-  if (impl.membersPreview) impl.renderer->RemoveActor(impl.membersPreview);
-  impl.membersPreview = nullptr;
-  impl.memberData = nullptr;
+  impl.clear();
   impl.masterSet = result.masters;
-  if (impl.occluder) impl.overlay->RemoveActor(impl.occluder);
-  impl.occluder = nullptr;
-  impl.framePoints.clear();
-  impl.bounds = Box3{};
-
-  std::size_t totalPoints = 0;
-  if (result.head) totalPoints += result.head->mesh().vertexCount();
-  if (result.masters) totalPoints += result.masters->pointCount();
-  if (result.members) totalPoints += result.members->pointCount();
-  const std::size_t stride = std::max<std::size_t>(1, totalPoints / kMaxFramePoints);
+  const RunStatistics stats = statisticsOf(result);
+  const std::size_t headPoints = result.head ? result.head->mesh().vertexCount() : 0;
+  const std::size_t stride = std::max<std::size_t>(1, (headPoints + stats.nodes) / kMaxFramePoints);
 
   Eigen::Vector3d hairCentre = Eigen::Vector3d::Zero();
-  if (result.head) {
-    const HeadModel& head = *result.head;
-    auto headData = toPolyData(head.mesh(), head.scalpFaces());
-    auto headActor = actorFor(headData);
-    auto* skin = headActor->GetProperty();
-    setColour(skin, style.skin);
-    skin->SetInterpolationToPhong();
-    skin->SetAmbient(0.18);
-    skin->SetDiffuse(0.85);
-    skin->SetSpecular(0.12);
-    skin->SetSpecularPower(20.0);
-    impl.add(Layer::Head, headActor);
-
-    auto scalpData = scalpSubset(headData);
-    auto scalpActor = actorFor(scalpData);
-    // Drawn over the coincident head faces (VTK resolves coincident topology by polygon offset
-    // by default), so hiding it shows the skin beneath.
-    scalpActor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0);
-    auto* scalp = scalpActor->GetProperty();
-    setColour(scalp, style.scalp);
-    scalp->SetInterpolationToPhong();
-    scalp->SetAmbient(0.18);
-    scalp->SetDiffuse(0.85);
-    scalp->SetSpecular(0.05);
-    impl.add(Layer::Scalp, scalpActor);
-
-    if (result.regions && !result.regions->centres.empty()) {
-      // The same faces again, flat-coloured by region and offset over the scalp tint.
-      auto regionData = scalpSubset(headData);
-      addRegionColours(regionData, result.regions->centres);
-      auto regionActor = actorFor(regionData);
-      auto* mapper = regionActor->GetMapper();
-      mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
-      colourBy(mapper, "regions", true, nullptr);
-      auto* regions = regionActor->GetProperty();
-      regions->SetInterpolationToPhong();
-      regions->SetAmbient(0.3);
-      regions->SetDiffuse(0.75);
-      regions->SetSpecular(0.0);
-      impl.add(Layer::Regions, regionActor);
-    }
-
-    // The overlay's copy of the head writes depth but (nearly) no colour, so the curve ghosts
-    // show through hair but not through the head. VTK blends every pass with the source alpha
-    // and discards fragments of alpha 0, hence the tiny alpha rather than zero.
-    impl.occluder = actorFor(headData);
-    impl.occluder->GetShaderProperty()->AddFragmentShaderReplacement(
-        "//VTK::Light::Impl", true,
-        "//VTK::Light::Impl\n  gl_FragData[0] = vec4(0.0, 0.0, 0.0, 0.001);\n", false);
-    impl.occluder->SetVisibility(impl.visible[layerIndex(Layer::Head)] ? 1 : 0);
-    impl.overlay->AddActor(impl.occluder);
-
-    impl.addFramePoints(head.mesh().vertices, stride);
-    // The scalp centroid, lowered to the bottom of the scalp: roughly the middle of the skull.
-    hairCentre = head.scalpCentroid();
-    hairCentre.y() = head.scalpBounds().min.y();
-  }
-
+  if (result.head) hairCentre = impl.addHead(*result.head, result.regions.get(), stride);
   if (result.members && result.members->strandCount() > 0) {
-    auto members = toPolyData(*result.members);
-    addHairShading(members, *result.members, hairCentre, style);
-    addWispColours(members, "wispColours");
-    auto actor = actorFor(members);
-    auto* hair = actor->GetProperty();
-    hair->SetLineWidth(static_cast<float>(style.memberLineWidth));
-    hair->SetAmbient(0.3);
-    hair->SetDiffuse(0.85);
-    hair->SetSpecular(0.35);
-    hair->SetSpecularPower(30.0);
-    hair->SetSpecularColor(1.0, 0.93, 0.85);
-    impl.add(Layer::Members, actor);
-    impl.members = actor;
-    impl.memberData = members;
-    impl.addFramePoints(result.members->points, stride);
-
-    // The preview keeps every kPreviewRatio-th member (members come wisp by wisp, so each wisp
-    // keeps that share) with its cell data, over the members' points and point data.
-    impl.membersPreview = actorFor(everyNthLine(members, kPreviewRatio, impl.previewPoints));
-    impl.membersPreview->GetProperty()->DeepCopy(hair);
-    // Thicker, so a quarter of the strands still covers roughly the same area.
-    impl.membersPreview->GetProperty()->SetLineWidth(static_cast<float>(kPreviewWidening * style.memberLineWidth));
-    impl.membersPreview->PickableOff();
-    impl.renderer->AddActor(impl.membersPreview);
+    impl.addMembers(*result.members, hairCentre, stride);
   }
-
-  if (result.masters && result.masters->strandCount() > 0) {
-    auto masters = toPolyData(*result.masters);
-    addWispColours(masters, "wispColours");
-    auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-    tube->SetInputData(masters);
-    tube->SetRadius(style.masterTubeRadius);
-    tube->SetNumberOfSides(kMasterTubeSides);
-    auto actor = actorFor(tube->GetOutputPort());
-    auto* master = actor->GetProperty();
-    setColour(master, style.master);
-    master->SetInterpolationToPhong();
-    master->SetAmbient(0.2);
-    master->SetDiffuse(0.85);
-    master->SetSpecular(0.4);
-    master->SetSpecularPower(30.0);
-    impl.add(Layer::Masters, actor);
-    impl.masters = actor;
-    impl.addFramePoints(result.masters->points, stride);
-  }
-  std::array<std::size_t, kStopReasonCount> stopCounts{};
-  for (const auto* set : {result.masters.get(), result.members.get()}) {
-    if (set == nullptr) continue;
-    for (const StopReason reason : set->stop) {
-      const auto code = static_cast<std::size_t>(reason);
-      if (code < stopCounts.size()) ++stopCounts[code];
-    }
-  }
-  fillStopLegend(impl.stopLegend, stopCounts);
+  if (result.masters && result.masters->strandCount() > 0) impl.addMasters(*result.masters, stride);
+  fillStopLegend(impl.stopLegend, stats.stops);
   impl.applySelection();  // also applies the colouring
 
   if (result.curves) {
-    for (const CurveGeometry& curve : *result.curves) {
-      impl.curves.emplace_back();
-      switch (curve.type) {
-        case CurveType::Straight:
-          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.straightCurve));
-          break;
-        case CurveType::Ponytail: {
-          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.ponytailCurve));
-          std::vector<Eigen::Vector3d> loop = curve.circle;
-          if (loop.size() >= 3) loop.push_back(loop.front());
-          impl.addCurvePiece(tubePiece(loop, style.curveTubeRadius, style.ponytailCurve));
-          impl.addCurvePiece(
-              spherePiece(curve.tiePoint, style.tieSphereRadius, style.ponytailCurve));
-          impl.bounds.extend(curve.tiePoint);
-          impl.addFramePoints(loop, 1);
-          break;
-        }
-        case CurveType::Curl:
-          impl.addCurvePiece(tubePiece(curve.points, style.curveTubeRadius, style.curlCurve));
-          impl.addCurvePiece(tubePiece(curve.wavy, style.wavyTubeRadius, style.curlCurve));
-          impl.addFramePoints(curve.wavy, 1);
-          break;
-      }
-      impl.addFramePoints(curve.points, 1);
-    }
+    for (const CurveGeometry& curve : *result.curves) impl.addCurve(curve);
   }
   impl.applyCurveState();
   impl.applyHeadOpacity();

@@ -11,6 +11,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "hf/io/statistics.h"
+
 namespace hf::widgets {
 namespace {
 
@@ -139,51 +141,35 @@ QString StatisticsPanel::valueText(const QString& key) const {
 }
 
 void StatisticsPanel::setResult(const PipelineResult& result, double wallSeconds) {
-  const std::size_t masters = result.masters ? result.masters->strandCount() : 0;
-  const std::size_t members = result.members ? result.members->strandCount() : 0;
-  const std::size_t nodes = (result.masters ? result.masters->pointCount() : 0) +
-                            (result.members ? result.members->pointCount() : 0);
-  value("wisps")->setText(count(result.regions ? result.regions->centres.size() : masters));
-  value("masters")->setText(count(masters));
-  value("members")->setText(count(members));
-  value("strands")->setText(count(masters + members));
-  value("nodes")->setText(count(nodes));
-  value("curves")->setText(count(result.curves ? result.curves->size() : 0));
+  const RunStatistics stats = statisticsOf(result);
+  value("wisps")->setText(count(stats.wisps));
+  value("masters")->setText(count(stats.masters));
+  value("members")->setText(count(stats.members));
+  value("strands")->setText(count(stats.strands));
+  value("nodes")->setText(count(stats.nodes));
+  value("curves")->setText(count(stats.curves));
 
   if (result.field) {
-    const VectorField& f = *result.field;
-    std::size_t constrained = 0, reached = 0, blocked = 0;
-    for (std::size_t i = 0; i < f.hops.size(); ++i) {
-      constrained += f.constrained[i];
-      reached += f.hops[i] >= 0 ? 1 : 0;
-      blocked += f.hops[i] == VectorField::kBlocked ? 1 : 0;
-    }
-    const auto& d = f.grid.dims;
+    const FieldStatistics& f = stats.field;
+    const auto& d = f.dims;
     value("grid")->setText(QStringLiteral("%1 × %2 × %3").arg(d[0]).arg(d[1]).arg(d[2]));
-    value("grid")->setToolTip(
-        tr("%1 nodes, cell %2 mm").arg(count(f.hops.size())).arg(1000.0 * f.grid.cell));
-    value("constrained")->setText(count(constrained));
+    value("grid")->setToolTip(tr("%1 nodes, cell %2 mm").arg(count(f.nodes)).arg(1000.0 * f.cell));
+    value("constrained")->setText(count(f.constrained));
     const double share =
-        f.hops.empty() ? 0.0
-                       : 100.0 * static_cast<double>(reached) / static_cast<double>(f.hops.size());
-    value("reached")->setText(QStringLiteral("%1 (%2%)").arg(count(reached)).arg(share, 0, 'f', 0));
-    value("blocked")->setText(count(blocked));
+        f.nodes == 0 ? 0.0 : 100.0 * static_cast<double>(f.reached) / static_cast<double>(f.nodes);
+    value("reached")->setText(QStringLiteral("%1 (%2%)").arg(count(f.reached)).arg(share, 0, 'f', 0));
+    value("blocked")->setText(count(f.blocked));
   }
 
-  std::array<std::size_t, kStopReasonCount> histogram{};
-  for (const auto* set : {result.masters.get(), result.members.get()}) {
-    if (!set) continue;
-    for (const StopReason s : set->stop) ++histogram[static_cast<std::size_t>(s)];
-  }
-  const std::size_t total = std::max<std::size_t>(1, masters + members);
+  const std::size_t total = std::max<std::size_t>(1, stats.strands);
   for (int i = 0; i < kStopReasonCount; ++i) {
-    const std::size_t n = histogram[static_cast<std::size_t>(i)];
+    const std::size_t n = stats.stops[static_cast<std::size_t>(i)];
     QProgressBar* bar = stopBars_[static_cast<std::size_t>(i)];
     bar->setRange(0, 1000);
     bar->setValue(static_cast<int>(1000 * n / total));
     const QString name = QString::fromLatin1(stopReasonName(static_cast<StopReason>(i)));
     value("stopcount." + name)->setText(count(n));
-    bar->setToolTip(tr("%1 of %2 strands").arg(count(n)).arg(count(masters + members)));
+    bar->setToolTip(tr("%1 of %2 strands").arg(count(n)).arg(count(stats.strands)));
   }
 
   double sum = 0.0;
