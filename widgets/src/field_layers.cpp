@@ -263,6 +263,15 @@ struct FieldLayers::Impl {
   void sync();
   void syncWidget();
 
+  // Construction, one VTK pipeline at a time.
+  void setupConstraints();
+  void setupGlyphs();
+  void setupColorBar();
+  void setupFrameAndWeakNodes();
+  void setupStreamlines();
+  void setupSeedWidget();
+  void observeErrors();
+
   static void onError(vtkObject* caller, unsigned long event, void* clientData, void* callData);
   static void onWidgetInteraction(vtkObject* caller, unsigned long event, void* clientData,
                                   void* callData);
@@ -274,6 +283,16 @@ FieldLayers::Impl::Impl() {
   widgetCommand->SetClientData(this);
   widgetCommand->SetCallback(&Impl::onWidgetInteraction);
 
+  setupConstraints();
+  setupGlyphs();
+  setupColorBar();
+  setupFrameAndWeakNodes();
+  setupStreamlines();
+  setupSeedWidget();
+  observeErrors();
+}
+
+void FieldLayers::Impl::setupConstraints() {
   // Constraints: bolder arrows than the field glyphs, coloured by their curve.
   constraintArrow->SetTipResolution(12);
   constraintArrow->SetShaftResolution(10);
@@ -296,7 +315,9 @@ FieldLayers::Impl::Impl() {
   constraintLook->SetDiffuse(0.8);
   constraintLook->SetSpecular(0.3);
   constraintLook->SetSpecularPower(30.0);
+}
 
+void FieldLayers::Impl::setupGlyphs() {
   // Field glyphs: VTK's default arrow, tail at the node, coloured by |v| through viridis.
   glyphArrow->SetTipResolution(10);
   glyphArrow->SetShaftResolution(8);
@@ -330,7 +351,10 @@ FieldLayers::Impl::Impl() {
   glyphLook->SetDiffuse(0.9);
   glyphLook->SetSpecular(0.25);
   glyphLook->SetSpecularPower(25.0);
+}
 
+/// The |v| colour bar of the glyphs, on the right.
+void FieldLayers::Impl::setupColorBar() {
   colorBar->SetLookupTable(table);
   colorBar->SetTitle("|v|");
   colorBar->SetNumberOfLabels(5);
@@ -358,7 +382,10 @@ FieldLayers::Impl::Impl() {
   colorBar->GetAnnotationTextProperty()->BoldOff();
   colorBar->GetAnnotationTextProperty()->SetFontSize(15);
   colorBar->VisibilityOff();
+}
 
+/// The slice frame and the weak nodes (|v| < s) as grey points.
+void FieldLayers::Impl::setupFrameAndWeakNodes() {
   frameMapper->SetInputData(frameInput);
   frameMapper->ScalarVisibilityOff();
   auto* frameLook = frameActor->GetProperty();
@@ -374,7 +401,10 @@ FieldLayers::Impl::Impl() {
   weakLook->RenderPointsAsSpheresOn();
   weakLook->SetAmbient(0.5);
   weakLook->SetDiffuse(0.6);
+}
 
+/// Streamlines: RK4 through the field, drawn as tubes coloured by |v|.
+void FieldLayers::Impl::setupStreamlines() {
   tracer->SetSourceData(seeds);
   tracer->SetIntegratorTypeToRungeKutta4();
   tracer->SetIntegrationStepUnit(vtkStreamTracer::CELL_LENGTH_UNIT);
@@ -396,7 +426,10 @@ FieldLayers::Impl::Impl() {
   streamLook->SetDiffuse(0.8);
   streamLook->SetSpecular(0.25);
   streamLook->SetSpecularPower(25.0);
+}
 
+/// The movable sphere streamlines start in.
+void FieldLayers::Impl::setupSeedWidget() {
   seedWidget->SetRepresentationToWireframe();
   seedWidget->SetThetaResolution(16);
   seedWidget->SetPhiResolution(10);
@@ -406,7 +439,9 @@ FieldLayers::Impl::Impl() {
   seedWidget->GetSphereProperty()->SetColor(kWidgetColour[0], kWidgetColour[1], kWidgetColour[2]);
   seedWidget->GetSphereProperty()->SetLineWidth(1.5f);
   seedWidget->AddObserver(vtkCommand::InteractionEvent, widgetCommand);
+}
 
+void FieldLayers::Impl::observeErrors() {
   for (vtkObject* object : std::initializer_list<vtkObject*>{
            constraintGlyphs, fieldGlyphs, tracer, tubes, constraintMapper, glyphMapper,
            weakMapper, streamMapper}) {

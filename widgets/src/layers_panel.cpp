@@ -51,6 +51,17 @@ QWidget* indented(QLayout* layout) {
 }  // namespace
 
 LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
+  QGroupBox* scene = createSceneGroup();
+  QGroupBox* field = createFieldGroup();
+  updateGlyphRows();
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(scene);
+  layout->addWidget(field);
+  layout->addStretch(1);
+}
+
+QGroupBox* LayersPanel::createSceneGroup() {
   auto* scene = new QGroupBox(tr("Scene"));
   auto* sceneGrid = new QGridLayout(scene);
   sceneGrid->setColumnStretch(1, 1);
@@ -75,6 +86,11 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
               [this](int value) { emit headOpacityChanged(static_cast<double>(value) / 100.0); });
     }
   }
+  addColoringRow(sceneGrid, kLayerCount);
+  return scene;
+}
+
+void LayersPanel::addColoringRow(QGridLayout* grid, int row) {
   coloring_ = new QComboBox;
   coloring_->setObjectName("strands.coloring");
   coloring_->addItem(tr("By wisp"), static_cast<int>(StrandColoring::Wisp));
@@ -87,10 +103,12 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
   auto* colorRow = new QHBoxLayout;
   colorRow->addWidget(new QLabel(tr("Colour")));
   colorRow->addWidget(coloring_, 1);
-  sceneGrid->addWidget(indented(colorRow), kLayerCount, 0, 1, 2);
+  grid->addWidget(indented(colorRow), row, 0, 1, 2);
   connect(coloring_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this](int) { emit strandColoringChanged(strandColoring()); });
+}
 
+QGroupBox* LayersPanel::createFieldGroup() {
   auto* field = new QGroupBox(tr("Vector field"));
   auto* fieldGrid = new QGridLayout(field);
   fieldGrid->setColumnStretch(1, 1);
@@ -106,50 +124,7 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
     fieldGrid->addWidget(box, row, 0);
 
     if (layer == FieldLayer::Glyphs) {
-      glyphMode_ = new QComboBox;
-      glyphMode_->setObjectName("glyphs.mode");
-      glyphMode_->addItem(tr("Sub-sampled"), static_cast<int>(GlyphMode::Subsampled));
-      glyphMode_->addItem(tr("Slice"), static_cast<int>(GlyphMode::Slice));
-      fieldGrid->addWidget(glyphMode_, row++, 1);
-
-      stride_ = new QSpinBox;
-      stride_->setObjectName("glyphs.stride");
-      stride_->setRange(1, 32);
-      stride_->setValue(FieldLayerStyle{}.stride);
-      stride_->setToolTip(tr("Draw every n-th grid node along each axis"));
-      auto* strideLayout = new QHBoxLayout;
-      strideLayout->addWidget(new QLabel(tr("Stride")));
-      strideLayout->addWidget(stride_);
-      strideLayout->addWidget(new QLabel(tr("nodes")), 1);
-      strideRow_ = indented(strideLayout);
-      fieldGrid->addWidget(strideRow_, row++, 0, 1, 2);
-
-      sliceAxis_ = new QComboBox;
-      sliceAxis_->setObjectName("slice.axis");
-      sliceAxis_->addItems({"X", "Y", "Z"});
-      sliceAxis_->setCurrentIndex(0);
-      slicePosition_ = new QSlider(Qt::Horizontal);
-      slicePosition_->setObjectName("slice.position");
-      slicePosition_->setRange(0, kSliderSteps);
-      slicePosition_->setValue(kSliderSteps / 2);
-      slicePosition_->setToolTip(tr("Position of the slice plane across the grid"));
-      auto* sliceLayout = new QHBoxLayout;
-      sliceLayout->addWidget(new QLabel(tr("Axis")));
-      sliceLayout->addWidget(sliceAxis_);
-      sliceLayout->addWidget(slicePosition_, 1);
-      sliceRow_ = indented(sliceLayout);
-      fieldGrid->addWidget(sliceRow_, row++, 0, 1, 2);
-
-      connect(glyphMode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
-        updateGlyphRows();
-        emit glyphModeChanged(glyphMode());
-      });
-      connect(stride_, qOverload<int>(&QSpinBox::valueChanged), this,
-              [this](int value) { emit strideChanged(value); });
-      connect(sliceAxis_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-              [this](int) { emit sliceChanged(sliceAxis(), slicePosition()); });
-      connect(slicePosition_, &QSlider::valueChanged, this,
-              [this](int) { emit sliceChanged(sliceAxis(), slicePosition()); });
+      row = addGlyphRows(fieldGrid, row);
     } else if (layer == FieldLayer::Streamlines) {
       seedMode_ = new QComboBox;
       seedMode_->setObjectName("streamlines.seeds");
@@ -163,12 +138,55 @@ LayersPanel::LayersPanel(QWidget* parent) : QWidget(parent) {
       ++row;
     }
   }
-  updateGlyphRows();
+  return field;
+}
 
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(scene);
-  layout->addWidget(field);
-  layout->addStretch(1);
+int LayersPanel::addGlyphRows(QGridLayout* grid, int row) {
+  glyphMode_ = new QComboBox;
+  glyphMode_->setObjectName("glyphs.mode");
+  glyphMode_->addItem(tr("Sub-sampled"), static_cast<int>(GlyphMode::Subsampled));
+  glyphMode_->addItem(tr("Slice"), static_cast<int>(GlyphMode::Slice));
+  grid->addWidget(glyphMode_, row++, 1);
+
+  stride_ = new QSpinBox;
+  stride_->setObjectName("glyphs.stride");
+  stride_->setRange(1, 32);
+  stride_->setValue(FieldLayerStyle{}.stride);
+  stride_->setToolTip(tr("Draw every n-th grid node along each axis"));
+  auto* strideLayout = new QHBoxLayout;
+  strideLayout->addWidget(new QLabel(tr("Stride")));
+  strideLayout->addWidget(stride_);
+  strideLayout->addWidget(new QLabel(tr("nodes")), 1);
+  strideRow_ = indented(strideLayout);
+  grid->addWidget(strideRow_, row++, 0, 1, 2);
+
+  sliceAxis_ = new QComboBox;
+  sliceAxis_->setObjectName("slice.axis");
+  sliceAxis_->addItems({"X", "Y", "Z"});
+  sliceAxis_->setCurrentIndex(0);
+  slicePosition_ = new QSlider(Qt::Horizontal);
+  slicePosition_->setObjectName("slice.position");
+  slicePosition_->setRange(0, kSliderSteps);
+  slicePosition_->setValue(kSliderSteps / 2);
+  slicePosition_->setToolTip(tr("Position of the slice plane across the grid"));
+  auto* sliceLayout = new QHBoxLayout;
+  sliceLayout->addWidget(new QLabel(tr("Axis")));
+  sliceLayout->addWidget(sliceAxis_);
+  sliceLayout->addWidget(slicePosition_, 1);
+  sliceRow_ = indented(sliceLayout);
+  grid->addWidget(sliceRow_, row++, 0, 1, 2);
+
+  connect(glyphMode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
+    updateGlyphRows();
+    emit glyphModeChanged(glyphMode());
+  });
+  connect(stride_, qOverload<int>(&QSpinBox::valueChanged), this,
+          [this](int value) { emit strideChanged(value); });
+  connect(sliceAxis_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this](int) { emit sliceChanged(sliceAxis(), slicePosition()); });
+  connect(slicePosition_, &QSlider::valueChanged, this,
+          [this](int) { emit sliceChanged(sliceAxis(), slicePosition()); });
+  return row;
 }
 
 LayersPanel::~LayersPanel() = default;

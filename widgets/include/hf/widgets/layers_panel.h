@@ -9,6 +9,8 @@
 
 class QCheckBox;
 class QComboBox;
+class QGridLayout;
+class QGroupBox;
 class QSlider;
 class QSpinBox;
 class QWidget;
@@ -73,6 +75,12 @@ class LayersPanel : public QWidget {
   void seedModeChanged(hf::widgets::SeedMode mode);
 
  private:
+  QGroupBox* createSceneGroup();
+  /// The strand colouring row under the scene layers, at `row` of `grid`.
+  void addColoringRow(QGridLayout* grid, int row);
+  QGroupBox* createFieldGroup();
+  /// The glyph mode, stride and slice rows from `row` of `grid`; returns the next free row.
+  int addGlyphRows(QGridLayout* grid, int row);
   void updateGlyphRows();
 
   std::array<QCheckBox*, kLayerCount> layerBoxes_{};
