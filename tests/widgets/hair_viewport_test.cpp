@@ -794,6 +794,63 @@ TEST_F(HairViewport, CutAndCurlToolsEmitTheirStrokeAndCamera) {
   EXPECT_EQ(viewport_->selection(), (std::vector<std::int32_t>{0, 2, 5}));  // untouched
 }
 
+// Issue 9 leftover (issue 10): edit strokes are checked where they are drawn, as curve strokes
+// are: a click-sized cut or curl stroke, or a cut that crosses none of the selected masters, is
+// refused in one line and adds no edit.
+TEST_F(HairViewport, EditStrokesOfAClickOrCuttingNothingAreRefusedInOneLine) {
+  EditLog log(*viewport_);
+  std::vector<QString> refusals;
+  QObject::connect(viewport_.get(), &Viewport::strokeRefused,
+                   [&refusals](const QString& message) { refusals.push_back(message); });
+  const hf::StrandSet& masters = *result_->masters;
+  std::vector<std::int32_t> all(masters.wisp.begin(), masters.wisp.end());
+  viewport_->setSelection(all);
+  const std::size_t selected = viewport_->selection().size();
+  ASSERT_GT(selected, 0U);
+
+  // A click that slipped three pixels: 2.8 px long.
+  const auto click = line(QPoint(kWidth / 2, kHeight / 2), QPoint(1, 1), 3);
+  viewport_->setTool(Tool::Cut);
+  drag(click);
+  viewport_->setTool(Tool::CurlEdit);
+  drag(click);
+  ASSERT_EQ(refusals.size(), 2U);
+  EXPECT_EQ(refusals[0], QStringLiteral("cut stroke: 2.8 px long, draw at least 8 px"));
+  EXPECT_EQ(refusals[1], QStringLiteral("curl stroke: 2.8 px long, draw at least 8 px"));
+
+  // A cut along the top edge of the view, far from every master.
+  viewport_->setTool(Tool::Cut);
+  drag(line(QPoint(6, 4), QPoint(10, 0), 6));
+  ASSERT_EQ(refusals.size(), 3U);
+  EXPECT_EQ(refusals[2], QStringLiteral("cut stroke: crosses none of the %1 selected masters; "
+                                        "draw across them")
+                             .arg(selected));
+  EXPECT_TRUE(log.edits.empty());
+  EXPECT_FALSE(viewport_->sketching());
+
+  // Across the middle of the longest master: accepted and emitted.
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+    if (masters.size(i) > masters.size(longest)) longest = i;
+  }
+  ASSERT_GE(masters.size(longest), 3U);
+  const hf::Camera camera = viewport_->camera();
+  const std::size_t mid = masters.size(longest) / 2;
+  const Eigen::Vector2d a = hf::projectToPixel(camera, masters.begin(longest)[mid - 1]);
+  const Eigen::Vector2d b = hf::projectToPixel(camera, masters.begin(longest)[mid + 1]);
+  const Eigen::Vector2d across = Eigen::Vector2d(b.y() - a.y(), a.x() - b.x()).normalized();
+  const Eigen::Vector2d centre = hf::projectToPixel(camera, masters.begin(longest)[mid]);
+  std::vector<QPoint> cut;
+  for (int i = -5; i <= 5; ++i) {
+    const Eigen::Vector2d p = centre + 4.0 * i * across;
+    cut.emplace_back(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+  }
+  drag(cut);
+  EXPECT_EQ(refusals.size(), 3U);
+  ASSERT_EQ(log.edits.size(), 1U);
+  EXPECT_EQ(log.edits[0].first, hf::EditType::Cut);
+}
+
 TEST_F(HairViewport, RegenerateToolEmitsAStrokeFromTheScalp) {
   EditLog log(*viewport_);
   viewport_->setSelection({1});

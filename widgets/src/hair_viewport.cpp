@@ -340,6 +340,41 @@ struct HairViewport::Impl {
     return std::binary_search(selection.begin(), selection.end(), wisp);
   }
 
+  /// Why a finished stroke of the current tool is refused (one line), or empty to accept it:
+  /// sketch strokes by `strokeCheck`, cut and curl edit strokes by editStrokeRefusal.
+  QString refusal(CurveType type, bool isCircle, const Stroke& stroke) const {
+    const bool isSketch = tool == Tool::Straight || tool == Tool::Curl || tool == Tool::Ponytail;
+    if (isSketch) return strokeCheck ? strokeCheck(type, isCircle, stroke) : QString();
+    if (tool == Tool::Cut || tool == Tool::CurlEdit) return editStrokeRefusal(stroke);
+    return {};
+  }
+
+  /// A cut or curl edit stroke runs at least kMinStrokePixels, as a curve stroke does, and a
+  /// cut crosses at least one selected master (core's cutPlaneOf and cutStrand on the shown
+  /// masters, as the edit will): otherwise the edit would be added only to be skipped.
+  QString editStrokeRefusal(const Stroke& stroke) const {
+    const QString name = tool == Tool::Cut ? QStringLiteral("cut stroke") : QStringLiteral("curl stroke");
+    const double pixels = strokePixelLength(stroke);
+    if (pixels < kMinStrokePixels) {
+      return QStringLiteral("%1: %2 px long, draw at least %3 px")
+          .arg(name)
+          .arg(std::round(pixels * 10.0) / 10.0)
+          .arg(kMinStrokePixels);
+    }
+    if (tool != Tool::Cut || !result || !result->masters || selection.empty()) return {};
+    const auto plane = cutPlaneOf(stroke);
+    if (!plane) return QString::fromStdString(plane.error().message);
+    const StrandSet& masters = *result->masters;
+    for (std::size_t i = 0; i < masters.strandCount(); ++i) {
+      if (!isSelected(masters.wisp[i])) continue;
+      const std::vector<Eigen::Vector3d> strand(masters.begin(i), masters.begin(i) + masters.size(i));
+      if (cutStrand(strand, *plane)) return {};
+    }
+    return QStringLiteral("cut stroke: crosses none of the %1 selected masters; draw across them")
+        .arg(selection.size());
+  }
+
+
   /// Every wisp whose master's root or any node the camera sees inside `lasso` (Qt pixels).
   std::vector<std::int32_t> wispsInside(const std::vector<Eigen::Vector2d>& lasso,
                                         const Camera& cam) const {
@@ -920,22 +955,7 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
   auto& impl = *impl_;
   if (event->button() == Qt::LeftButton && impl.grab) {
     event->accept();
-    try {
-      const Camera cam = camera();
-      const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
-      Impl::Grab grab = *impl.grab;
-      grab.translation = Impl::onViewPlane(cam, px, grab.position) - grab.position;
-      impl.grab.reset();
-      impl.dragOverlay.hide();
-      renderNow();
-      if (!(grab.translation.norm() > 0.0)) {
-        emit statusMessage(QStringLiteral("Drag ignored: move the node"));
-        return;
-      }
-      emit dragFinished(grab.wisp, static_cast<std::int32_t>(grab.node), grab.translation);
-    } catch (const std::exception& error) {
-      emit statusMessage(failure("the drag", error));
-    }
+    releaseGrab(event);
     return;
   }
   if (event->button() != Qt::LeftButton || !impl.drawing) {
@@ -948,76 +968,100 @@ void HairViewport::mouseReleaseEvent(QMouseEvent* event) {
   }
   event->accept();
   try {
-    const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
-    if (impl.points.empty() || impl.points.back() != px) impl.points.push_back(px);
-    impl.drawing = false;
-    Stroke stroke{camera(), std::move(impl.points)};
-    impl.points.clear();
-
-    const bool isCircle = impl.tool == Tool::Ponytail && !impl.circle;
-    const bool isLasso = impl.tool == Tool::Lasso;
-    const std::size_t needed = isCircle || isLasso ? 3 : 2;
-    if (stroke.points.size() < needed) {
-      impl.strokeOverlay.hide();
-      renderNow();
-      emit statusMessage(isCircle  ? QStringLiteral("Circle ignored: draw at least three points")
-                         : isLasso ? QStringLiteral("Lasso ignored: draw around the wisps")
-                                   : QStringLiteral("Stroke ignored: drag to draw it"));
-      return;
-    }
-    if (isLasso) {
-      const auto inside = impl.wispsInside(stroke.points, stroke.camera);
-      impl.strokeOverlay.hide();
-      renderNow();
-      setSelection(
-          combined(impl.selection, inside, combineFor(event->modifiers(), Combine::Remove)));
-      emit statusMessage(QStringLiteral("%1 wisps selected").arg(impl.selection.size()));
-      return;
-    }
-    const bool isSketch = impl.tool == Tool::Straight || impl.tool == Tool::Curl ||
-                          impl.tool == Tool::Ponytail;
-    const CurveType type = impl.tool == Tool::Curl       ? CurveType::Curl
-                           : impl.tool == Tool::Ponytail ? CurveType::Ponytail
-                                                         : CurveType::Straight;
-    if (isSketch && impl.strokeCheck) {
-      // Checked now, where it was drawn: a refused circle is not kept waiting for its tail.
-      const QString refusal = impl.strokeCheck(type, isCircle, stroke);
-      if (!refusal.isEmpty()) {
-        impl.strokeOverlay.hide();
-        renderNow();
-        emit strokeRefused(refusal);
-        return;
-      }
-    }
-    if (isCircle) {
-      impl.strokeOverlay.hide();
-      impl.circleOverlay.show(impl.toDisplay(stroke.points), true);
-      impl.circle = std::move(stroke);
-      renderNow();
-      emit statusMessage(QStringLiteral("Ponytail: now draw the tail from the scalp"));
-      return;
-    }
-    // The stroke stays drawn until its result is shown (showResult) or refused
-    // (clearPendingStroke); meanwhile the work runs and no frame is spent erasing it.
-    impl.holdPending();
-    if (impl.tool == Tool::Cut || impl.tool == Tool::CurlEdit) {
-      emit editStrokeDrawn(impl.tool == Tool::Cut ? EditType::Cut : EditType::Curl, stroke);
-      return;
-    }
-    if (impl.tool == Tool::Regenerate) {
-      emit regenerateStrokeDrawn(stroke);
-      return;
-    }
-    std::optional<Stroke> circle;
-    if (impl.tool == Tool::Ponytail) {
-      circle = std::move(impl.circle);
-      impl.circle.reset();
-    }
-    // Last, with the viewport's state settled: the receiver may show a new result at once.
-    emit strokeDrawn(type, stroke, circle);
+    finishStroke(event);
   } catch (const std::exception& error) {
     emit statusMessage(failure("the stroke", error));
   }
+}
+
+void HairViewport::releaseGrab(QMouseEvent* event) {
+  auto& impl = *impl_;
+  try {
+    const Camera cam = camera();
+    const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+    Impl::Grab grab = *impl.grab;
+    grab.translation = Impl::onViewPlane(cam, px, grab.position) - grab.position;
+    impl.grab.reset();
+    impl.dragOverlay.hide();
+    renderNow();
+    if (!(grab.translation.norm() > 0.0)) {
+      emit statusMessage(QStringLiteral("Drag ignored: move the node"));
+      return;
+    }
+    emit dragFinished(grab.wisp, static_cast<std::int32_t>(grab.node), grab.translation);
+  } catch (const std::exception& error) {
+    emit statusMessage(failure("the drag", error));
+  }
+}
+
+void HairViewport::finishStroke(QMouseEvent* event) {
+  auto& impl = *impl_;
+  const Eigen::Vector2d px(event->localPos().x(), event->localPos().y());
+  if (impl.points.empty() || impl.points.back() != px) impl.points.push_back(px);
+  impl.drawing = false;
+  Stroke stroke{camera(), std::move(impl.points)};
+  impl.points.clear();
+
+  const bool isCircle = impl.tool == Tool::Ponytail && !impl.circle;
+  const bool isLasso = impl.tool == Tool::Lasso;
+  const std::size_t needed = isCircle || isLasso ? 3 : 2;
+  if (stroke.points.size() < needed) {
+    impl.strokeOverlay.hide();
+    renderNow();
+    emit statusMessage(isCircle  ? QStringLiteral("Circle ignored: draw at least three points")
+                       : isLasso ? QStringLiteral("Lasso ignored: draw around the wisps")
+                                 : QStringLiteral("Stroke ignored: drag to draw it"));
+    return;
+  }
+  if (isLasso) {
+    const auto inside = impl.wispsInside(stroke.points, stroke.camera);
+    impl.strokeOverlay.hide();
+    renderNow();
+    setSelection(combined(impl.selection, inside, combineFor(event->modifiers(), Combine::Remove)));
+    emit statusMessage(QStringLiteral("%1 wisps selected").arg(impl.selection.size()));
+    return;
+  }
+  const CurveType type = impl.tool == Tool::Curl       ? CurveType::Curl
+                         : impl.tool == Tool::Ponytail ? CurveType::Ponytail
+                                                       : CurveType::Straight;
+  // Checked now, where it was drawn: a refused circle is not kept waiting for its tail.
+  if (const QString refusal = impl.refusal(type, isCircle, stroke); !refusal.isEmpty()) {
+    impl.strokeOverlay.hide();
+    renderNow();
+    emit strokeRefused(refusal);
+    return;
+  }
+  if (isCircle) {
+    impl.strokeOverlay.hide();
+    impl.circleOverlay.show(impl.toDisplay(stroke.points), true);
+    impl.circle = std::move(stroke);
+    renderNow();
+    emit statusMessage(QStringLiteral("Ponytail: now draw the tail from the scalp"));
+    return;
+  }
+  // The stroke stays drawn until its result is shown (showResult) or refused
+  // (clearPendingStroke); meanwhile the work runs and no frame is spent erasing it.
+  impl.holdPending();
+  emitStroke(type, stroke);
+}
+
+void HairViewport::emitStroke(CurveType type, const Stroke& stroke) {
+  auto& impl = *impl_;
+  if (impl.tool == Tool::Cut || impl.tool == Tool::CurlEdit) {
+    emit editStrokeDrawn(impl.tool == Tool::Cut ? EditType::Cut : EditType::Curl, stroke);
+    return;
+  }
+  if (impl.tool == Tool::Regenerate) {
+    emit regenerateStrokeDrawn(stroke);
+    return;
+  }
+  std::optional<Stroke> circle;
+  if (impl.tool == Tool::Ponytail) {
+    circle = std::move(impl.circle);
+    impl.circle.reset();
+  }
+  // Last, with the viewport's state settled: the receiver may show a new result at once.
+  emit strokeDrawn(type, stroke, circle);
 }
 
 void HairViewport::keyPressEvent(QKeyEvent* event) {

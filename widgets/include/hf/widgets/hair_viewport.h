@@ -170,14 +170,17 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   /// A ponytail emits once with both parts: `circle` is the circle stroke, `stroke` the tail.
   void strokeDrawn(hf::CurveType type, const hf::Stroke& stroke,
                    const std::optional<hf::Stroke>& circle);
-  /// \brief A finished sketch stroke the stroke check refused, with its reason.
+  /// \brief A finished stroke refused where it was drawn, with its one-line reason: a sketch
+  /// stroke the stroke check refused, or a cut or curl edit stroke shorter than
+  /// hf::kMinStrokePixels, or a cut that crosses none of the selected masters.
   void strokeRefused(const QString& message);
   /// \brief The Probe tool's reading where the user clicked (and dragged).
   void probed(const hf::FieldProbe& probe);
   /// \brief The strand the Pick tool's click hit.
   void strandPicked(const hf::widgets::StrandReport& report);
   /// \brief A finished stroke of the Cut (`EditType::Cut`) or CurlEdit (`EditType::Curl`)
-  /// tool, with the camera it was drawn with; the selection is the wisps to edit.
+  /// tool, with the camera it was drawn with; the selection is the wisps to edit. Refused
+  /// strokes (see `strokeRefused`) are not emitted.
   void editStrokeDrawn(hf::EditType type, const hf::Stroke& stroke);
   /// \brief A finished stroke of the Regenerate tool (meant to start on the scalp), for a new
   /// straight curve that regrows the selected wisps.
@@ -206,6 +209,14 @@ class HairViewport : public QVTKOpenGLNativeWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
+  /// The Drag tool's release: the drag it adds, or why none.
+  void releaseGrab(QMouseEvent* event);
+  /// The release that ends a drawn stroke: a lasso selects, a refused stroke is reported, a
+  /// circle waits for its tail, any other stroke is emitted (emitStroke).
+  void finishStroke(QMouseEvent* event);
+  /// Emits an accepted stroke as the signal of the current tool.
+  void emitStroke(hf::CurveType type, const hf::Stroke& stroke);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
