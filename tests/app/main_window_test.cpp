@@ -1105,12 +1105,15 @@ void MainWindowTest::cutThatCrossesNothingIsReportedAndNotKept() {
   QVERIFY(master);
   window_->viewport()->setSelection({static_cast<std::int32_t>(*master)});
   const auto before = masterNodes(*master);
-  QVERIFY(drawEdit(Qt::Key_X, Tool::Cut, {line(QPoint(12, 12), QPoint(5, 0), 12)}));
+  // Refused where it is drawn (issue 10), so no edit is added and nothing runs.
+  QTest::keyClick(window_->viewport(), Qt::Key_X);
+  QCOMPARE(window_->viewport()->tool(), Tool::Cut);
+  drag(line(QPoint(12, 12), QPoint(5, 0), 12));
   QVERIFY(window_->document().edits.empty());
   QCOMPARE(window_->undoStack()->count(), 0);
   QVERIFY(!window_->undoStack()->canRedo());
-  QVERIFY2(window_->statusBar()->currentMessage().contains("crosses none"),
-           qPrintable(window_->statusBar()->currentMessage()));
+  QCOMPARE(window_->lastError(),
+           QStringLiteral("Edit not added: cut stroke: crosses no selected master (1 selected); draw across one"));
   QVERIFY(masterNodes(*master) == before);
   QCOMPARE(window_->editsPanel()->editCount(), 0);
 }

@@ -815,15 +815,15 @@ TEST_F(HairViewport, EditStrokesOfAClickOrCuttingNothingAreRefusedInOneLine) {
   viewport_->setTool(Tool::CurlEdit);
   drag(click);
   ASSERT_EQ(refusals.size(), 2U);
-  EXPECT_EQ(refusals[0], QStringLiteral("cut stroke: 2.8 px long, draw at least 8 px"));
-  EXPECT_EQ(refusals[1], QStringLiteral("curl stroke: 2.8 px long, draw at least 8 px"));
+  EXPECT_EQ(refusals[0], QStringLiteral("Edit not added: cut stroke: 2.8 px long, draw at least 8 px"));
+  EXPECT_EQ(refusals[1], QStringLiteral("Edit not added: curl stroke: 2.8 px long, draw at least 8 px"));
 
   // A cut along the top edge of the view, far from every master.
   viewport_->setTool(Tool::Cut);
   drag(line(QPoint(6, 4), QPoint(10, 0), 6));
   ASSERT_EQ(refusals.size(), 3U);
-  EXPECT_EQ(refusals[2], QStringLiteral("cut stroke: crosses none of the %1 selected masters; "
-                                        "draw across them")
+  EXPECT_EQ(refusals[2], QStringLiteral("Edit not added: cut stroke: crosses no selected master (%1 selected); "
+                                        "draw across one")
                              .arg(selected));
   EXPECT_TRUE(log.edits.empty());
   EXPECT_FALSE(viewport_->sketching());

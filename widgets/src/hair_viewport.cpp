@@ -340,7 +340,8 @@ struct HairViewport::Impl {
     return std::binary_search(selection.begin(), selection.end(), wisp);
   }
 
-  /// Why a finished stroke of the current tool is refused (one line), or empty to accept it:
+  /// Why a finished stroke of the current tool is refused (one line, as the main window words
+  /// its own refusals: "Edit not added: ..."), or empty to accept it:
   /// sketch strokes by `strokeCheck`, cut and curl edit strokes by editStrokeRefusal.
   QString refusal(CurveType type, bool isCircle, const Stroke& stroke) const {
     const bool isSketch = tool == Tool::Straight || tool == Tool::Curl || tool == Tool::Ponytail;
@@ -356,21 +357,22 @@ struct HairViewport::Impl {
     const QString name = tool == Tool::Cut ? QStringLiteral("cut stroke") : QStringLiteral("curl stroke");
     const double pixels = strokePixelLength(stroke);
     if (pixels < kMinStrokePixels) {
-      return QStringLiteral("%1: %2 px long, draw at least %3 px")
+      return QStringLiteral("Edit not added: %1: %2 px long, draw at least %3 px")
           .arg(name)
           .arg(std::round(pixels * 10.0) / 10.0)
           .arg(kMinStrokePixels);
     }
     if (tool != Tool::Cut || !result || !result->masters || selection.empty()) return {};
     const auto plane = cutPlaneOf(stroke);
-    if (!plane) return QString::fromStdString(plane.error().message);
+    if (!plane) return QStringLiteral("Edit not added: %1").arg(QString::fromStdString(plane.error().message));
     const StrandSet& masters = *result->masters;
     for (std::size_t i = 0; i < masters.strandCount(); ++i) {
       if (!isSelected(masters.wisp[i])) continue;
       const std::vector<Eigen::Vector3d> strand(masters.begin(i), masters.begin(i) + masters.size(i));
       if (cutStrand(strand, *plane)) return {};
     }
-    return QStringLiteral("cut stroke: crosses none of the %1 selected masters; draw across them")
+    return QStringLiteral("Edit not added: cut stroke: crosses no selected master (%1 selected); "
+                          "draw across one")
         .arg(selection.size());
   }
 
