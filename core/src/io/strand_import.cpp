@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hf/error_text.h"
+#include "hf/file_extension.h"
 
 namespace hf {
 
@@ -983,13 +984,6 @@ Expected<StrandImport> parseUsda(std::string_view text, const std::string& name)
   }
   if (!any) return bad(name, "no BasisCurves prim");
   return collector.take();
-}
-
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
 }
 
 }  // namespace
