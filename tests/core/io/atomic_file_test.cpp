@@ -184,10 +184,11 @@ TEST_F(AtomicFile, RemovesStaleTemporariesOfTheSameTargetOnly) {
   std::vector<std::string> left = tempFiles(dir_);
   std::sort(left.begin(), left.end());
   // A running process's temporary may be in use; names that are not ours are not touched.
-  EXPECT_EQ(left, (std::vector<std::string>{"big.vtp.tmp-" + alive + "-0",
-                                            "big.vtp.tmp-" + dead + "-x",
-                                            "big.vtpx.tmp-" + dead + "-0",
-                                            "other.vtp.tmp-" + dead + "-0"}));
+  // Sorted both sides: the order of the names depends on the two pids.
+  std::vector<std::string> kept{"big.vtp.tmp-" + alive + "-0", "big.vtp.tmp-" + dead + "-x",
+                                "big.vtpx.tmp-" + dead + "-0", "other.vtp.tmp-" + dead + "-0"};
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(left, kept);
 }
 
 // === Signals
