@@ -13,11 +13,23 @@ if(HF_BUILD_WIDGETS)
   vtk_module_autoinit(TARGETS hairflow MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
 endif()
 
-# The GUI: a library of the window, its commands and the pipeline runner (so QtTest can drive
-# the real window), and a thin executable.
+# The GUI: a library of the window and its parts (so QtTest can drive each, and the real
+# window), and a thin executable. The window only assembles and wires: the document and its
+# files are the session's, strokes and edits become commands in the intents, results reach the
+# panels through the presenter.
 if(HF_BUILD_WIDGETS)
   add_library(hf_app_lib STATIC
     main_window.cpp main_window.h
+    window_actions.cpp window_actions.h
+    document_session.cpp document_session.h
+    edit_intents.cpp edit_intents.h
+    result_presenter.cpp result_presenter.h
+    file_menu.cpp file_menu.h
+    file_dialogs.cpp file_dialogs.h
+    run_status.cpp run_status.h
+    undo_keys.cpp undo_keys.h
+    tool_icons.cpp tool_icons.h
+    about_dialog.cpp about_dialog.h
     commands.cpp commands.h
     pipeline_runner.cpp pipeline_runner.h)
   target_include_directories(hf_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,24 +3,14 @@
 
 #include <QMainWindow>
 #include <QString>
-#include <cstdint>
-#include <filesystem>
 #include <memory>
-#include <optional>
 
-#include "commands.h"
 #include "hf/document/hairstyle_document.h"
 #include "hf/pipeline.h"
-#include "hf/strands/curve_fidelity.h"
+#include "window_actions.h"
 
-class QAction;
-class QActionGroup;
 class QDockWidget;
-class QLabel;
 class QMenu;
-class QProgressBar;
-class QTimer;
-class QToolButton;
 class QUndoStack;
 
 namespace hf::widgets {
@@ -37,21 +27,25 @@ enum class Tool;
 
 namespace hf::app {
 
+class DocumentSession;
+class EditIntents;
+class FileMenu;
 class PipelineRunner;
+class ResultPresenter;
+class RunStatus;
 
 // === Main window
 
 /// \brief HairFlow's main window: one large `HairViewport`, dock panels (layers, curves,
-/// parameters, inspector, statistics, edits), menus, tool bars and a status bar.
+/// parameters, inspector, statistics, edits, wisps), menus, tool bars and a status bar.
 ///
-/// It only wires things together. The document is a value held here and changed only through
-/// `DocumentCommand`s on the undo stack; every change is handed to the `PipelineRunner`, whose
-/// results go to the viewport and panels. Sketch strokes, parameter edits, curve deletion and
-/// Open Head all become commands, and so do the wisp edits (§2.2: cut, curl, drag, regenerate)
-/// drawn on the viewport's selection; an edit whose run reports that it could not apply is
-/// undone again, with core's reason in the status bar. Errors from core (a bad file, a stroke
-/// that misses the scalp, a parameter out of range) are shown in the status bar, or in a dialog
-/// for file operations, and the last good result stays on screen.
+/// It only assembles and wires. The document, its undo stack and its files are the
+/// `DocumentSession`'s; the user's strokes, edits and panel requests become commands through
+/// `EditIntents`; every installed document is handed to the `PipelineRunner`, whose results
+/// the `ResultPresenter` puts on the viewport and panels; the layers panel drives the viewport
+/// through `widgets::bindLayers`. Errors (a bad file, a stroke that misses the scalp, a
+/// parameter out of range) are shown in the status bar, or in a dialog for file operations,
+/// and the last good result stays on screen.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -93,19 +87,21 @@ class MainWindow : public QMainWindow {
   // === State, for the application and its tests
 
   /// \brief The document as edited (possibly newer than the result on screen).
-  const HairstyleDocument& document() const noexcept { return document_; }
+  const HairstyleDocument& document() const noexcept;
   /// \brief The file the document was read from or saved to; empty when untitled.
   QString documentPath() const;
   /// \brief The result on screen (null before the first successful run).
-  std::shared_ptr<const PipelineResult> lastResult() const { return lastResult_; }
+  std::shared_ptr<const PipelineResult> lastResult() const;
   /// \brief The error shown in the status bar (empty when the last run succeeded).
   QString lastError() const { return lastError_; }
   /// \brief The central 3D view.
   widgets::HairViewport* viewport() const noexcept { return viewport_; }
   /// \brief Every document change, as `DocumentCommand`s.
-  QUndoStack* undoStack() const noexcept { return undoStack_; }
+  QUndoStack* undoStack() const noexcept;
   /// \brief Regenerates the document off the GUI thread.
   PipelineRunner* runner() const noexcept { return runner_; }
+  /// \brief The document, its history and its files.
+  DocumentSession* session() const noexcept { return session_; }
   /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
@@ -120,83 +116,39 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void createViewport();
   void createDocks();
   void applyDefaultDockSizes();
-  void createActions();
   void createMenus();
+  void createViewMenu(QMenu* menu);
   void createToolBars();
-  /// Adds the tool actions to a menu or tool bar, a separator between sketch and edit tools.
-  void addToolActions(QWidget* container) const;
-  void createStatusBar();
+  void connectActions();
+  void connectSession();
+  void connectRunner();
+  void connectViewport();
   void connectPanels();
   void restoreSettings();
   void saveSettings() const;
 
-  // The single place a document is installed and regenerated (the command executor).
-  void applyState(const DocumentState& state);
-  void pushDocument(const HairstyleDocument& after, const QString& text);
-  void replaceDocument(const HairstyleDocument& document, const std::filesystem::path& baseDir,
-                       const QString& path);
-
-  void onStrokeDrawn(CurveType type, const Stroke& stroke, const std::optional<Stroke>& circle);
-  /// Why a finished sketch stroke is refused (core's checkStroke / checkCircleStroke on the
-  /// head on screen and the document's grid), or empty.
-  QString strokeRefusal(CurveType type, bool circle, const Stroke& stroke) const;
-  /// `document` with head `meshFile` once that head has loaded; nullopt, the error shown, when
-  /// it does not.
-  std::optional<HairstyleDocument> withLoadedHead(const HairstyleDocument& document,
-                                                  const QString& meshFile,
-                                                  const std::filesystem::path& folder);
-  // Wisp edits (§2.2): each becomes a command; `pushEdit` remembers it until its run reports.
-  void onEditStrokeDrawn(EditType type, const Stroke& stroke);
-  void onRegenerateStrokeDrawn(const Stroke& stroke);
-  void onDragFinished(std::int32_t wisp, std::int32_t node, const Eigen::Vector3d& translation);
-  void pushEdit(WispEdit edit, const QString& text);
-  /// Undoes the newest edit's command when the run of its document reports it not applied.
-  void checkPendingEdit(const HairstyleDocument& document);
-  void refreshEditsPanel();
-
+  void onDocumentInstalled();
   void onResult(std::shared_ptr<const PipelineResult> result, const HairstyleDocument& document,
                 double wallSeconds);
-  void onRunFailed(const QString& message);
-  void onProgressTick();
-  void refreshCurvesPanel();
+  void showPanel(QDockWidget* dock);
   void setTool(widgets::Tool tool);
 
-  // Menu actions (they may open dialogs).
-  void newTriggered();
-  void openTriggered();
-  bool saveTriggered();
-  bool saveAsTriggered();
-  void openHeadTriggered();
-  void exportStrandsTriggered();
-  void exportFieldTriggered();
-  void screenshotTriggered();
-  void deleteCurveTriggered();
-  void aboutTriggered();
-  bool maybeSave();
-
-  void addRecentFile(const QString& path);
-  void updateRecentMenu();
   void updateTitle();
   void updateActions();
   void showError(const QString& message);
   void showFileError(const QString& title, const QString& message);
+  void showStatus(const QString& message, int milliseconds);
   void clearError();
-  QString curveName(int index) const;
 
-  HairstyleDocument document_;
-  std::filesystem::path baseDir_;
-  std::filesystem::path documentPath_;
-  std::shared_ptr<const PipelineResult> lastResult_;
-  std::vector<CurveFidelity> lastFidelity_;  ///< how well lastResult_ reproduced each curve
-  HairstyleDocument resultDocument_;
+  DocumentSession* session_ = nullptr;
+  PipelineRunner* runner_ = nullptr;
+  ResultPresenter* presenter_ = nullptr;
+  EditIntents* intents_ = nullptr;
+  FileMenu* fileMenu_ = nullptr;
+  WindowActions actions_;
   QString lastError_;
-  bool frameNextResult_ = true;
-  /// The document of the newest edit command, until its run says whether the edit applied.
-  std::optional<HairstyleDocument> pendingEdit_;
-  DocumentCommand* pendingCommand_ = nullptr;  ///< its command; compared, owned by the stack
   QByteArray defaultLayout_;
 
   widgets::HairViewport* viewport_ = nullptr;
@@ -214,34 +166,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* statisticsDock_ = nullptr;
   QDockWidget* editsDock_ = nullptr;
   QDockWidget* wispsDock_ = nullptr;
-  QUndoStack* undoStack_ = nullptr;
-  PipelineRunner* runner_ = nullptr;
-
-  QActionGroup* toolGroup_ = nullptr;
-  QAction* newAction_ = nullptr;
-  QAction* openAction_ = nullptr;
-  QAction* saveAction_ = nullptr;
-  QAction* saveAsAction_ = nullptr;
-  QAction* openHeadAction_ = nullptr;
-  QAction* exportStrandsAction_ = nullptr;
-  QAction* exportFieldAction_ = nullptr;
-  QAction* screenshotAction_ = nullptr;
-  QAction* quitAction_ = nullptr;
-  QAction* undoAction_ = nullptr;
-  QAction* redoAction_ = nullptr;
-  QAction* deleteCurveAction_ = nullptr;
-  QAction* regenerateAction_ = nullptr;
-  QAction* cancelAction_ = nullptr;
-  QAction* aboutAction_ = nullptr;
-  QList<QAction*> viewActions_;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 
-  QLabel* errorLabel_ = nullptr;
-  QLabel* summaryLabel_ = nullptr;
-  QProgressBar* progressBar_ = nullptr;
-  QToolButton* cancelButton_ = nullptr;
-  QTimer* progressTimer_ = nullptr;
+  RunStatus* status_ = nullptr;
 };
 
 }  // namespace hf::app

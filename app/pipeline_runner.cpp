@@ -101,9 +101,9 @@ void PipelineRunner::onJobDone() {
   // A superseded job's result is still newer than what is on screen; its failures are not
   // reported because the queued document may already fix them.
   if (out.result) emit resultReady(out.result, out.document, out.wallSeconds);
-  // A document submitted while the result was being handed over (from a resultReady handler)
-  // is pending now too: start it rather than going idle.
-  if (superseded || pending_) {
+  // What is queued is decided after the handlers ran: one may have submitted a document (start
+  // it rather than going idle) or cancelled the queued one (then there is nothing to start).
+  if (pending_) {
     Job next = std::move(*pending_);
     pending_.reset();
     start(std::move(next));
@@ -111,11 +111,12 @@ void PipelineRunner::onJobDone() {
   }
   running_ = false;
   sink_.reset();
-  if (out.error) emit failed(QString::fromStdString(*out.error));
-  if (out.wasCancelled && userCancelled_) emit cancelled();
+  if (out.error && !superseded) emit failed(QString::fromStdString(*out.error));
+  // A queued job the user cancelled from a resultReady handler counts as cancelled too.
+  if ((out.wasCancelled || superseded) && userCancelled_) emit cancelled();
   userCancelled_ = false;
   emit busyChanged(false);
-  emit finished(out.result != nullptr);
+  emit finished(out.result != nullptr && !superseded);
 }
 
 }  // namespace hf::app

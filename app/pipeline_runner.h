@@ -36,7 +36,9 @@ class PipelineRunner : public QObject {
 
   /// \brief Regenerates `document`, whose relative paths are resolved in `baseDir`.
   void submit(const HairstyleDocument& document, const std::filesystem::path& baseDir);
-  /// \brief Cancels the running job and drops the queued one.
+  /// \brief Cancels the running job and drops the queued one. From a `resultReady` handler it
+  /// drops the job queued behind that result: nothing more runs, `cancelled` and
+  /// `finished(false)` follow.
   void cancel();
 
   /// \brief Whether a job is running (or queued).

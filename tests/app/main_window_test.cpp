@@ -7,6 +7,7 @@
 // buttons held since QTest::mousePress, as real ones do.
 #define QTEST_QPA_MOUSE_HANDLING
 
+#include "app/app_test.h"
 #include "support/scalp_pixel.h"
 #include "main_window.h"
 #include "hf/io/report.h"
@@ -110,6 +111,7 @@ class MainWindowTest : public QObject {
   void undoAndRedoRegenerate();
   void deletingACurveFromThePanelIsUndoable();
   void parameterEditsAreMergedUndoableCommands();
+  void ctrlZInAParameterFieldUndoesTheDocument();
   void failedRunKeepsTheLastResultAndNamesTheKey();
   void layerTogglesReachTheSceneAndFieldLayers();
   void saveThenOpenRoundTrips();
@@ -171,7 +173,7 @@ class MainWindowTest : public QObject {
 };
 
 void MainWindowTest::initTestCase() {
-  haveDisplay_ = !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
+  haveDisplay_ = hf::test::haveDisplay();
   if (!haveDisplay_) QSKIP("no X display");
   qRegisterMetaType<hf::FieldProbe>();
   qRegisterMetaType<hf::widgets::StrandReport>();
@@ -624,6 +626,31 @@ void MainWindowTest::parameterEditsAreMergedUndoableCommands() {
   QCOMPARE(window_->document().wisps.count, kWisps);
   QCOMPARE(count->value(), kWisps);
   QCOMPARE(static_cast<int>(window_->lastResult()->masters->strandCount()), kWisps);
+}
+
+void MainWindowTest::ctrlZInAParameterFieldUndoesTheDocument() {
+  // Issue 10: with the focus in a spin box, Ctrl+Z undid the field's text, not the document.
+  auto* count = window_->parametersPanel()->findChild<QSpinBox*>("param.wisps.count");
+  QVERIFY(count);
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  count->setFocus();
+  QTest::keyClick(count, Qt::Key_Up);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->document().wisps.count, kWisps + 1);
+  QCOMPARE(window_->undoStack()->index(), 1);
+  QVERIFY(count->hasFocus());
+  QTest::keyClick(count, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->undoStack()->index(), 0);
+  QCOMPARE(window_->document().wisps.count, kWisps);
+  QCOMPARE(count->value(), kWisps);
+  QCOMPARE(static_cast<int>(window_->lastResult()->masters->strandCount()), kWisps);
+  // And Ctrl+Shift+Z redoes it, as the tool bar's Redo does.
+  QTest::keyClick(count, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QVERIFY(settle(finished));
+  QCOMPARE(window_->undoStack()->index(), 1);
+  QCOMPARE(window_->document().wisps.count, kWisps + 1);
+  QCOMPARE(count->value(), kWisps + 1);
 }
 
 void MainWindowTest::failedRunKeepsTheLastResultAndNamesTheKey() {
@@ -1197,17 +1224,6 @@ void MainWindowTest::editsPanelEnableAndRemoveUpdateTheHair() {
   QCOMPARE(window_->lastResult()->masters->size(w), cut);
 }
 
-int main(int argc, char** argv) {
-  const bool display =
-      !qEnvironmentVariableIsEmpty("DISPLAY") && hf::widgets::hasReachableDisplay();
-  if (!display) qputenv("QT_QPA_PLATFORM", "offscreen");  // every test skips
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication application(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("HairFlowTests"));
-  QApplication::setApplicationName(QStringLiteral("hf_app_tests"));
-  QStandardPaths::setTestModeEnabled(true);  // settings and recent files stay out of the user's
-  MainWindowTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+HF_APP_TEST(MainWindowTest);
 
 #include "main_window_test.moc"
