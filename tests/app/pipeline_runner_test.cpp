@@ -40,6 +40,7 @@ void PipelineRunnerTest::initTestCase() {
   document_ = *read;
   document_.wisps.count = 12;
   document_.wisps.strands = 3;
+  document_.grid.cell = 0.02;  // a coarse field: the runs are quick under the asan preset too
   baseDir_ = QFileInfo(path).absolutePath().toStdString();
 }
 
