@@ -116,7 +116,7 @@ void ResultPresenterTest::curvesChangedSinceTheResultShowNoFit() {
   presenter.present(result_, document_, 0.25);
   QVERIFY(curves_->fitText(0) != unfitted);
   // Curve 0 deleted: the new curve 0 (the old curve 1) is not the result's curve 0.
-  session_->push(hf::app::withCurveRemoved(document_, 0), "Delete");
+  session_->push(hf::withCurveRemoved(document_, 0), "Delete");
   presenter.refreshCurves();
   QCOMPARE(curves_->curveCount(), static_cast<int>(document_.curves.size()) - 1);
   QCOMPARE(curves_->fitText(0), unfitted);
