@@ -141,6 +141,10 @@ class MainWindowTest : public QObject {
   /// A pixel whose eye ray meets the scalp, nearest the projection of `target` (head space).
   std::optional<QPoint> scalpPixel(const Eigen::Vector3d& target) const;
   std::optional<QPoint> scalpPixel() const;
+  /// The pixel nearest the scalp centroid's projection around which a ring of half-axes `rx`
+  /// and `ry` (2 px to spare) lies wholly on the scalp: a ponytail circle the check accepts
+  /// wherever the docks leave the viewport (scalpPixel alone can sit near the hairline).
+  std::optional<QPoint> scalpRingCentre(int rx, int ry) const;
   /// The pixel, on a 4-pixel lattice, whose eye ray meets the face (head, not scalp) at the
   /// point nearest the eye: the tip of the nose seen from the front.
   std::optional<QPoint> nosePixel() const;
@@ -247,6 +251,31 @@ std::optional<QPoint> MainWindowTest::nosePixel() const {
     }
   }
   return best;
+}
+
+std::optional<QPoint> MainWindowTest::scalpRingCentre(int rx, int ry) const {
+  const hf::HeadModel& head = *window_->lastResult()->head;
+  const hf::Camera camera = window_->viewport()->camera();
+  const Eigen::Vector2d aim = hf::projectToPixel(camera, head.scalpCentroid());
+  std::vector<QPoint> candidates;
+  for (int y = 8; y < camera.height - 8; y += 2) {
+    for (int x = 8; x < camera.width - 8; x += 2) {
+      if ((Eigen::Vector2d(x, y) - aim).norm() < 150.0) candidates.emplace_back(x, y);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [&](QPoint a, QPoint b) {
+    return (Eigen::Vector2d(a.x(), a.y()) - aim).squaredNorm() < (Eigen::Vector2d(b.x(), b.y()) - aim).squaredNorm();
+  });
+  auto onScalp = [&](QPoint p) {
+    const auto [origin, direction] = hf::pixelRay(camera, Eigen::Vector2d(p.x(), p.y()));
+    return head.scalpRayHit(origin, direction).has_value();
+  };
+  for (const QPoint& c : candidates) {
+    if (!onScalp(c)) continue;
+    const auto points = ring(c, rx + 2, ry + 2);
+    if (std::all_of(points.begin(), points.end(), onScalp)) return c;
+  }
+  return std::nullopt;
 }
 
 std::vector<QPoint> MainWindowTest::ring(QPoint centre, int rx, int ry) {
@@ -415,7 +444,7 @@ void MainWindowTest::straightStrokeAddsACurveAndRegenerates() {
 
 void MainWindowTest::ponytailCircleThenTailAddsACurve() {
   const std::size_t before = window_->document().curves.size();
-  const auto centre = scalpPixel();
+  const auto centre = scalpRingCentre(14, 8);
   QVERIFY(centre);
   std::vector<QPoint> circle;
   for (int i = 0; i <= 24; ++i) {
@@ -513,7 +542,7 @@ void MainWindowTest::ponytailCircleOnTheFaceIsRefusedAtOnce() {
 }
 
 void MainWindowTest::refusedTailKeepsTheCircle() {
-  const auto centre = scalpPixel();
+  const auto centre = scalpRingCentre(14, 8);
   QVERIFY(centre);
   QTest::keyClick(window_->viewport(), Qt::Key_T);
   drag(ring(*centre, 14, 8));  // as ponytailCircleThenTailAddsACurve
