@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <string>
 #include <unordered_map>
@@ -16,6 +17,13 @@
 
 namespace hf {
 namespace {
+
+/// Least bucket size of the root resolver, metres (a head of zero scalp area still gets buckets).
+constexpr double kMinRootBucket = 1e-6;
+/// A drag resamples a master whose segment grew by more than this (metres) past kDragResampleStretch l.
+constexpr double kStretchSlack = 1e-12;
+/// Lengths below this (metres) are zero: a cut stroke's plane normal, and a repeated cut point.
+constexpr double kZeroLength = 1e-9;
 
 std::vector<Eigen::Vector3d> strandPoints(const StrandSet& set, std::size_t s) {
   return {set.begin(s), set.begin(s) + set.size(s)};
@@ -73,12 +81,12 @@ class RootResolver {
       }
     }
     // A region with neither samples nor members: the radius of an equal share of the scalp.
-    const double share = std::sqrt(head.scalpArea() / (3.14159265358979 * static_cast<double>(std::max<std::size_t>(1, count))));
+    const double share = std::sqrt(head.scalpArea() / (std::numbers::pi * static_cast<double>(std::max<std::size_t>(1, count))));
     for (double& r : radius_) {
       if (!(r > 0.0)) r = share;
     }
     const double largest = radius_.empty() ? share : *std::max_element(radius_.begin(), radius_.end());
-    cell_ = std::max(1e-6, kRootReach * largest);
+    cell_ = std::max(kMinRootBucket, kRootReach * largest);
     for (std::size_t w = 0; w < count; ++w) buckets_[key(bucket(regions.centres[w]))].push_back(static_cast<std::int32_t>(w));
   }
 
@@ -217,7 +225,7 @@ std::vector<Eigen::Vector3d> dragMaster(const std::vector<Eigen::Vector3d>& stra
       const double segment = (out[k] - out[k - 1]).norm();
       along[k] = along[k - 1] + segment;
       const double before = round == 0 ? (strand[k] - strand[k - 1]).norm() : l;
-      stretched = stretched || (segment > kDragResampleStretch * l && segment > before + 1e-12);
+      stretched = stretched || (segment > kDragResampleStretch * l && segment > before + kStretchSlack);
     }
     if (!stretched) break;
     const double length = along.back();
@@ -304,7 +312,7 @@ Expected<CutPlane> cutPlaneOf(const Stroke& stroke) {
   const auto [eye, first] = pixelRay(stroke.camera, stroke.points.front());
   const auto last = pixelRay(stroke.camera, stroke.points.back()).second;
   const Eigen::Vector3d n = first.cross(last);
-  if (!(n.norm() > 1e-9)) return makeError(ErrorCode::BadStroke, "the cut stroke has no length");
+  if (!(n.norm() > kZeroLength)) return makeError(ErrorCode::BadStroke, "the cut stroke has no length");
   plane.eye = eye;
   plane.normal = n.normalized();
   plane.first = first;
@@ -324,7 +332,7 @@ std::optional<std::vector<Eigen::Vector3d>> cutStrand(const std::vector<Eigen::V
     const Eigen::Vector3d u = (hit - plane.eye).normalized();
     if (plane.first.cross(u).dot(plane.normal) < 0.0 || u.cross(plane.last).dot(plane.normal) < 0.0) continue;
     std::vector<Eigen::Vector3d> cut(strand.begin(), strand.begin() + static_cast<std::ptrdiff_t>(k + 1));
-    if ((hit - cut.back()).norm() > 1e-9) cut.push_back(hit);
+    if ((hit - cut.back()).norm() > kZeroLength) cut.push_back(hit);
     return cut;
   }
   return std::nullopt;
