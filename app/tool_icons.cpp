@@ -8,6 +8,7 @@
 #include <QPixmap>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "hf/widgets/hair_viewport.h"
 
@@ -80,7 +81,7 @@ void drawCurl(QPainter& p, const QColor& ink, const QPalette& /*palette*/) {
   QPainterPath wave(QPointF(12, 5));
   for (int i = 1; i <= 34; ++i) {
     const double t = i / 34.0;
-    wave.lineTo(QPointF(17 + 3.5 * std::sin(t * 3.0 * 2.0 * M_PI) * t, 5 + 17 * t));
+    wave.lineTo(QPointF(17 + 3.5 * std::sin(t * 3.0 * 2.0 * std::numbers::pi) * t, 5 + 17 * t));
   }
   p.setPen(QPen(QColor(215, 160, 0), 2.0, Qt::SolidLine, Qt::RoundCap));
   p.setBrush(Qt::NoBrush);
@@ -151,7 +152,7 @@ void drawCurlEdit(QPainter& p, const QColor& /*ink*/, const QPalette& /*palette*
     QPainterPath wave(QPointF(x0, 2));
     for (int i = 1; i <= 30; ++i) {
       const double t = i / 30.0;
-      wave.lineTo(QPointF(x0 + 3.0 * std::sin(t * 3.0 * 2.0 * M_PI) * t, 2 + 20 * t));
+      wave.lineTo(QPointF(x0 + 3.0 * std::sin(t * 3.0 * 2.0 * std::numbers::pi) * t, 2 + 20 * t));
     }
     p.setPen(QPen(QColor(120, 70, 30), 1.6, Qt::SolidLine, Qt::RoundCap));
     p.setBrush(Qt::NoBrush);

@@ -50,6 +50,7 @@
 #include <memory>
 #include <optional>
 #include <vector>
+#include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
@@ -281,7 +282,7 @@ std::optional<QPoint> MainWindowTest::scalpRingCentre(int rx, int ry) const {
 std::vector<QPoint> MainWindowTest::ring(QPoint centre, int rx, int ry) {
   std::vector<QPoint> points;
   for (int i = 0; i <= 24; ++i) {
-    const double a = 2.0 * M_PI * i / 24.0;
+    const double a = 2.0 * std::numbers::pi * i / 24.0;
     points.push_back(centre + QPoint(static_cast<int>(std::lround(rx * std::cos(a))),
                                      static_cast<int>(std::lround(ry * std::sin(a)))));
   }
@@ -448,7 +449,7 @@ void MainWindowTest::ponytailCircleThenTailAddsACurve() {
   QVERIFY(centre);
   std::vector<QPoint> circle;
   for (int i = 0; i <= 24; ++i) {
-    const double a = 2.0 * M_PI * i / 24.0;
+    const double a = 2.0 * std::numbers::pi * i / 24.0;
     circle.push_back(*centre + QPoint(static_cast<int>(std::lround(14.0 * std::cos(a))),
                                       static_cast<int>(std::lround(8.0 * std::sin(a)))));
   }
@@ -473,7 +474,7 @@ void MainWindowTest::curlStrokeAddsACurveWithFittedWaves() {
   QVERIFY(start);
   std::vector<QPoint> wave;
   for (int i = 0; i < 48; ++i) {
-    const double x = 16.0 * std::sin(2.0 * M_PI * i / 12.0);
+    const double x = 16.0 * std::sin(2.0 * std::numbers::pi * i / 12.0);
     wave.push_back(*start + QPoint(static_cast<int>(std::lround(x)) - i, 6 * i));
   }
   QVERIFY2(sketch(Tool::Curl, {wave}), qPrintable(window_->lastError()));
@@ -1103,7 +1104,7 @@ void MainWindowTest::curlEditStrokeCurlsTheSelection() {
   const QPoint top = pixelOf(nodes[nodes.size() / 4]);
   std::vector<QPoint> wave;
   for (int i = 0; i < 48; ++i) {
-    const double x = 16.0 * std::sin(2.0 * M_PI * i / 12.0);
+    const double x = 16.0 * std::sin(2.0 * std::numbers::pi * i / 12.0);
     wave.push_back(top + QPoint(static_cast<int>(std::lround(x)), 4 * i));
   }
   QVERIFY2(drawEdit(Qt::Key_U, Tool::CurlEdit, {wave}), qPrintable(window_->lastError()));

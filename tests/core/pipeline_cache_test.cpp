@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 #include <type_traits>
+#include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/exception.h"
@@ -161,7 +162,7 @@ std::vector<WispEdit> editPool(const HeadModel& head) {
   near.position = head.scalpCentroid() + Eigen::Vector3d(0.6, -0.1, 0.0);
   near.focalPoint = head.scalpCentroid() + Eigen::Vector3d(0.0, -0.1, 0.0);
   curl.stroke.camera = near;
-  for (int i = 0; i <= 60; ++i) curl.stroke.points.emplace_back(300 + 40 * std::sin(2 * M_PI * i / 20.0), 100 + 6.0 * i);
+  for (int i = 0; i <= 60; ++i) curl.stroke.points.emplace_back(300 + 40 * std::sin(2 * std::numbers::pi * i / 20.0), 100 + 6.0 * i);
   WispEdit regenerate;
   regenerate.type = EditType::Regenerate;
   regenerate.wisps = {4, 5};

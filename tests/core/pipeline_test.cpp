@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/io/document_io.h"
@@ -327,7 +328,7 @@ TEST(Pipeline, NonFiniteTinyGrowthStepWithCurlsIsRefusedAndTheSmallestAllowedIsF
   curl.type = CurveType::Curl;
   for (int i = 0; i <= 200; ++i) {
     const double s = 0.001 * i;
-    curl.points.emplace_back(0.005 * std::sin(2.0 * M_PI * s / 0.02), head->scalpBounds().max.y() + 0.005 + 0.5 * s, 0.0);
+    curl.points.emplace_back(0.005 * std::sin(2.0 * std::numbers::pi * s / 0.02), head->scalpBounds().max.y() + 0.005 + 0.5 * s, 0.0);
   }
   doc.curves.push_back(curl);
   const auto r = pipeline.run(doc, ".");

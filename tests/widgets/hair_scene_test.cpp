@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#include <numbers>
 
 #include "widgets/tiny_result.h"
 
@@ -201,7 +202,7 @@ TEST(HairScene, FrontViewFramesEveryStrandPoint) {
   const Eigen::Vector3d up = toVector(camera->GetViewUp());
   const Eigen::Vector3d right = direction.cross(up);
   // Without a window the scene frames for a 4:3 viewport.
-  const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0);
+  const double tanHalf = std::tan(0.5 * camera->GetViewAngle() * std::numbers::pi / 180.0);
   double widest = 0.0;
   for (const auto& p : result.members->points) {
     const Eigen::Vector3d rel = p - position;

@@ -42,6 +42,7 @@
 #include <optional>
 #include <utility>
 #include <vector>
+#include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
 #include "hf/strands/edits.h"
@@ -299,7 +300,7 @@ TEST_F(HairViewport, PonytailNeedsTheCircleThenTheTail) {
   const QPoint centre = scalpPixel();
   std::vector<QPoint> circle;
   for (int i = 0; i < 12; ++i) {
-    const double a = 2.0 * M_PI * i / 12.0;
+    const double a = 2.0 * std::numbers::pi * i / 12.0;
     circle.push_back(centre + QPoint(static_cast<int>(std::lround(20.0 * std::cos(a))),
                                      static_cast<int>(std::lround(12.0 * std::sin(a)))));
   }
@@ -621,7 +622,7 @@ const QString kSelectFirst = QStringLiteral("Select wisps first (Pick or Lasso)"
 std::vector<QPoint> circleAround(const Eigen::Vector2d& centre, double radius, int count = 16) {
   std::vector<QPoint> points;
   for (int i = 0; i <= count; ++i) {
-    const double a = 2.0 * M_PI * i / count;
+    const double a = 2.0 * std::numbers::pi * i / count;
     points.emplace_back(static_cast<int>(std::lround(centre.x() + radius * std::cos(a))),
                         static_cast<int>(std::lround(centre.y() + radius * std::sin(a))));
   }
@@ -926,7 +927,7 @@ TEST_F(HairViewport, DragMovesASelectedMasterNodeInTheCameraPlane) {
   EXPECT_NEAR((dragged.translation - expected).norm(), 0.0, 1e-9);
   // About 43 pixels at the node's depth.
   const double metresPerPixel = 2.0 * (p - camera.position).dot(forward) *
-                                std::tan(0.5 * camera.viewAngle * M_PI / 180.0) / kHeight;
+                                std::tan(0.5 * camera.viewAngle * std::numbers::pi / 180.0) / kHeight;
   const double pixels = std::hypot(offset.x(), offset.y());
   EXPECT_NEAR(dragged.translation.norm(), pixels * metresPerPixel, 0.2 * pixels * metresPerPixel);
   EXPECT_EQ(viewport_->selection(), std::vector<std::int32_t>{wisp});

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <vector>
+#include <numbers>
 
 #include "hf/pipeline.h"
 #include "support/builders.h"
@@ -32,7 +33,7 @@ inline PipelineResult tinyResult(int wisps = 12, int members = 8) {
   };
   StrandSet masters, memberSet;
   for (int w = 0; w < wisps; ++w) {
-    const double azimuth = 2.0 * M_PI * w / wisps;
+    const double azimuth = 2.0 * std::numbers::pi * w / wisps;
     masters.add(strand(azimuth, 0.9, 0.2), w, true, StopReason::MaxNodes);
     for (int m = 0; m < members; ++m) {
       const double jitter = 0.04 * (m - members / 2.0) / members;
@@ -47,9 +48,9 @@ inline PipelineResult tinyResult(int wisps = 12, int members = 8) {
   curves[0].type = CurveType::Straight;
   curves[0].points = strand(0.5, 0.5, 0.15);
   curves[1].type = CurveType::Ponytail;
-  curves[1].points = strand(M_PI, 0.6, 0.12);
+  curves[1].points = strand(std::numbers::pi, 0.6, 0.12);
   for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * M_PI * i / 16.0;
+    const double a = 2.0 * std::numbers::pi * i / 16.0;
     curves[1].circle.push_back(centre + 0.1 * Eigen::Vector3d(0.2 * std::cos(a), 0.95,
                                                               -0.3 + 0.2 * std::sin(a))
                                                   .normalized());

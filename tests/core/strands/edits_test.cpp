@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <numbers>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -156,7 +157,7 @@ TEST(Edits, PipelineCurlDragAndRegenerate) {
   cam.position = mid + Eigen::Vector3d(0.6, 0.0, 0.0);
   cam.focalPoint = mid;
   Stroke wave{cam, {}};
-  for (int i = 0; i <= 60; ++i) wave.points.emplace_back(300 + 40 * std::sin(2 * M_PI * i / 20.0), 100 + 6.0 * i);
+  for (int i = 0; i <= 60; ++i) wave.points.emplace_back(300 + 40 * std::sin(2 * std::numbers::pi * i / 20.0), 100 + 6.0 * i);
   WispEdit curl;
   curl.type = EditType::Curl;
   curl.wisps = {w};
@@ -236,7 +237,7 @@ Helix measureHelix(const std::vector<Eigen::Vector3d>& straight,
     // Each step turns by less than half a turn, so atan2's (-π, π] unwraps it.
     angle += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
   }
-  helix.turns = std::abs(angle) / (2.0 * M_PI);
+  helix.turns = std::abs(angle) / (2.0 * std::numbers::pi);
   return helix;
 }
 
@@ -272,7 +273,7 @@ TEST(Edits, CurlEditGivesTheStrokesPeriodAndAmplitude) {
     const double drawn = 4.0 * wave.wavelength;
     for (int i = 0; i <= 1000 * drawn; ++i) {
       const double s = 0.001 * i;
-      const double across = wave.amplitude * std::sin(2.0 * M_PI * s / wave.wavelength);
+      const double across = wave.amplitude * std::sin(2.0 * std::numbers::pi * s / wave.wavelength);
       const Eigen::Vector3d p = middle + Eigen::Vector3d(across, 0.5 * drawn - s, 0.0);
       stroke.points.push_back(projectToPixel(camera, p));
     }
@@ -468,7 +469,7 @@ std::vector<std::int32_t> wispsAround(const StrandSet& masters, std::size_t w, s
   return wisps;
 }
 
-constexpr double kDegree = M_PI / 180.0;
+constexpr double kDegree = std::numbers::pi / 180.0;
 /// A member may turn this much more sharply than the sharpest of its dragged master (the
 /// preview) and its own undragged path. Measured: at most 53 degrees on the built-in head and 65
 /// on Fig. 12's curls, where members pushed out of the scalp bend more than their master; with
@@ -504,7 +505,7 @@ void expectSmoothDrag(HairstyleDocument doc, std::size_t count, double fraction,
   ASSERT_TRUE(r.has_value()) << r.error().message;
   ASSERT_TRUE(r->editReports->back().applied) << r->editReports->back().message;
   const double l = doc.growth.step;
-  double sharpestMaster = 0.0, longestSegment = 0.0, worstExcess = -M_PI;
+  double sharpestMaster = 0.0, longestSegment = 0.0, worstExcess = -std::numbers::pi;
   for (std::size_t i = 0; i < preview.strandCount(); ++i) {
     const auto w = static_cast<std::size_t>(preview.wisp[i]);
     EXPECT_EQ(pointsOf(*r->masters, w), pointsOf(preview, i)) << "wisp " << w << ": the result is the preview";
@@ -648,7 +649,7 @@ struct RootedEdit {
   }
 
   /// The radius of an equal share of the scalp among `count` regions.
-  double regionRadius(int count) const { return std::sqrt(head->scalpArea() / (M_PI * count)); }
+  double regionRadius(int count) const { return std::sqrt(head->scalpArea() / (std::numbers::pi * count)); }
 };
 
 TEST(Edits, AnEditWithRootsKeepsItsHairWhenTheWispCountChanges) {
