@@ -85,24 +85,6 @@ const Fixture& fixture(HeadId id) {
   return *slot;
 }
 
-GrowOptions growOptions(const HairstyleDocument& doc) {
-  GrowOptions g;
-  g.step = doc.growth.step;
-  g.stop = doc.growth.stop;
-  g.maxNodes = doc.growth.maxNodes;
-  g.sampling = doc.field.sampling;
-  return g;
-}
-
-MemberOptions memberOptions(const HairstyleDocument& doc) {
-  MemberOptions m;
-  m.lengthSpread = doc.wisps.lengthSpread;
-  m.deviation = doc.wisps.deviation;
-  m.twistDegrees = doc.wisps.twist;
-  m.seed = doc.seed;
-  return m;
-}
-
 std::vector<std::int32_t> iota(std::size_t n) {
   std::vector<std::int32_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int32_t>(i);
@@ -195,7 +177,7 @@ void masters(benchmark::State& state) {
   const auto ids = iota(r.centres.size());
   std::size_t nodes = 0;
   for (auto _ : state) {
-    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptions(f.doc));
+    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptionsOf(f.doc));
     nodes = m.pointCount();
     benchmark::DoNotOptimize(m.points.data());
   }
@@ -208,10 +190,10 @@ void members(benchmark::State& state) {
   options.count = static_cast<int>(state.range(1));
   options.membersPerWisp = 99;
   const WispRegions r = partitionScalp(*f.head, options);
-  const StrandSet m = growMasters(*f.field, *f.samples, r.centres, iota(r.centres.size()), growOptions(f.doc));
+  const StrandSet m = growMasters(*f.field, *f.samples, r.centres, iota(r.centres.size()), growOptionsOf(f.doc));
   std::size_t nodes = 0, bytes = 0;
   for (auto _ : state) {
-    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptionsOf(f.doc));
     nodes = s.pointCount();
     bytes = s.memoryBytes();
     benchmark::DoNotOptimize(s.points.data());
@@ -230,8 +212,8 @@ void strands(benchmark::State& state) {
   const auto ids = iota(r.centres.size());
   std::size_t nodes = 0, bytes = 0;
   for (auto _ : state) {
-    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptions(f.doc));
-    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    const StrandSet m = growMasters(*f.field, *f.samples, r.centres, ids, growOptionsOf(f.doc));
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptionsOf(f.doc));
     nodes = m.pointCount() + s.pointCount();
     bytes = m.memoryBytes() + s.memoryBytes();
     benchmark::DoNotOptimize(s.points.data());
@@ -257,8 +239,8 @@ void pipeline(benchmark::State& state) {
     const ConstraintSet c = buildConstraints(curves, *f.samples, constraintOptions);
     const VectorField field = solveField(c, *f.samples, FieldOptions{f.doc.field.sigma});
     const WispRegions r = partitionScalp(*f.head, options);
-    const StrandSet m = growMasters(field, *f.samples, r.centres, iota(r.centres.size()), growOptions(f.doc));
-    const StrandSet s = buildMembers(m, r, *f.samples, memberOptions(f.doc));
+    const StrandSet m = growMasters(field, *f.samples, r.centres, iota(r.centres.size()), growOptionsOf(f.doc));
+    const StrandSet s = buildMembers(m, r, *f.samples, memberOptionsOf(f.doc));
     benchmark::DoNotOptimize(s.points.data());
   }
 }

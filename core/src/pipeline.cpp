@@ -133,24 +133,6 @@ Eigen::Vector3d curveRoot(const CurveGeometry& curve) {
   return curve.type == CurveType::Ponytail ? curve.tiePoint : curve.points.front();
 }
 
-GrowOptions growOptionsOf(const HairstyleDocument& doc) {
-  GrowOptions grow;
-  grow.step = doc.growth.step;
-  grow.stop = doc.growth.stop;
-  grow.maxNodes = doc.growth.maxNodes;
-  grow.sampling = doc.field.sampling;
-  return grow;
-}
-
-MemberOptions memberOptionsOf(const HairstyleDocument& doc) {
-  MemberOptions options;
-  options.lengthSpread = doc.wisps.lengthSpread;
-  options.deviation = doc.wisps.deviation;
-  options.twistDegrees = doc.wisps.twist;
-  options.seed = doc.seed;
-  return options;
-}
-
 /// The last line of defence of "no output holds a non-finite number": a strand node or field
 /// vector that is not finite is a bug, refused with one line instead of being written.
 Expected<void> checkFinite(const PipelineResult& r) {
@@ -178,6 +160,24 @@ Expected<void> checkFinite(const PipelineResult& r) {
 }
 
 }  // namespace
+
+GrowOptions growOptionsOf(const HairstyleDocument& doc) {
+  GrowOptions grow;
+  grow.step = doc.growth.step;
+  grow.stop = doc.growth.stop;
+  grow.maxNodes = doc.growth.maxNodes;
+  grow.sampling = doc.field.sampling;
+  return grow;
+}
+
+MemberOptions memberOptionsOf(const HairstyleDocument& doc) {
+  MemberOptions options;
+  options.lengthSpread = doc.wisps.lengthSpread;
+  options.deviation = doc.wisps.deviation;
+  options.twistDegrees = doc.wisps.twist;
+  options.seed = doc.seed;
+  return options;
+}
 
 const char* stageName(Stage stage) {
   switch (stage) {

@@ -18,6 +18,8 @@
 #include "hf/progress.h"
 #include "hf/strands/curled_masters.h"
 #include "hf/strands/edits.h"
+#include "hf/strands/growth.h"
+#include "hf/strands/members.h"
 #include "hf/strands/strand_set.h"
 #include "hf/strands/wisp_regions.h"
 
@@ -73,6 +75,11 @@ struct PipelineResult {
   /// the scalp centroid), for previewDrag; the field settings keep their defaults.
   EditContext editContext() const;
 };
+
+/// \brief The growth options of a document's `growth` and `field.sampling` (l, s, node limit).
+GrowOptions growOptionsOf(const HairstyleDocument& document);
+/// \brief The member options of a document's `wisps` and `seed` (§1.3).
+MemberOptions memberOptionsOf(const HairstyleDocument& document);
 
 // === Pipeline
 
