@@ -165,6 +165,7 @@ class Result {
   }
   const py::object& report() const { return report_; }
   const py::object& document() const { return documentDict_; }
+  py::list curves() const;
 
   void exportTo(const std::filesystem::path& path) const;
 
@@ -232,6 +233,30 @@ class InterruptSink : public ProgressSink {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
   bool interrupted_ = false;
 };
+
+/// (n, 3) float64 copy of `points`.
+py::array pointsArray(const std::vector<Eigen::Vector3d>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (py::ssize_t c = 0; c < 3; ++c) a(static_cast<py::ssize_t>(i), c) = points[i][c];
+  }
+  return out;
+}
+
+py::list Result::curves() const {
+  py::list out;
+  for (const CurveGeometry& curve : *run_.curves) {
+    py::dict d;
+    d["type"] = curveTypeName(curve.type);
+    d["points"] = pointsArray(curve.points);
+    d["wavy"] = pointsArray(curve.wavy);
+    d["circle"] = pointsArray(curve.circle);
+    d["tie_point"] = pointsArray({curve.tiePoint}).attr("reshape")(3);
+    out.append(std::move(d));
+  }
+  return out;
+}
 
 void Result::exportTo(const std::filesystem::path& path) const {
   guarded([&] {
@@ -553,6 +578,12 @@ PYBIND11_MODULE(hairflow, m) {
           "report's ``curve_fidelity``: ``mean_distance_mm`` of the master rooted at a straight or "
           "curl curve, ``followed_share`` of its length with hair within 5 mm in the same "
           "direction, curl ``fitted``/``realised`` A and P, ponytail ``through_tie``).")
+      .def_property_readonly(
+          "curves", &Result::curves,
+          "list of dict: each document curve in head space, in curve order: ``type`` "
+          "(straight, ponytail, curl), ``points`` (n, 3) the resampled curve root first (a curl's "
+          "centre curve), ``wavy`` the curl stroke itself, ``circle`` a ponytail's circle on the "
+          "scalp and ``tie_point`` its tie point O (empty or zero for other kinds); metres, copies.")
       .def_property_readonly("document", &Result::document,
                              "dict: the document that ran, overrides applied, every key written.")
       .def(

@@ -93,3 +93,18 @@ def test_views_share_memory_and_keep_the_result_alive():
 def test_computed_arrays_are_read_only_copies(small_run):
     for a in (small_run.strands.s, small_run.field.magnitude, small_run.field.origin):
         assert a.flags.owndata and not a.flags.writeable
+
+
+def test_curves_in_head_space(small_run):
+    curves = small_run.curves
+    assert len(curves) == small_run.report["curves"]
+    masters = small_run.masters
+    for i, c in enumerate(curves):
+        assert c["type"] in ("straight", "ponytail", "curl")
+        assert c["points"].ndim == 2 and c["points"].shape[1] == 3 and len(c["points"]) >= 2
+        assert np.all(np.isfinite(c["points"]))
+        assert c["tie_point"].shape == (3,)
+        if c["type"] == "straight":
+            # Straight curves start on the scalp: some master root lies within a cell of the first point.
+            roots = masters.points[masters.offsets[:-1]]
+            assert np.min(np.linalg.norm(roots - c["points"][0], axis=1)) < 3 * small_run.field.cell, i
