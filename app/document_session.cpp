@@ -101,10 +101,12 @@ std::optional<HairstyleDocument> DocumentSession::withLoadedHead(const Hairstyle
     HairstyleDocument next = withHead(document, toPath(absolute), folder);
     // Read and checked first (core's head loading: the mesh, its scalp): a head that fails to
     // load never becomes the document's.
-    if (const auto head = loadHead(next.head, folder); !head) {
+    const auto head = loadHead(next.head, folder);
+    if (!head) {
       emit error(tr("Open head: %1").arg(QString::fromStdString(head.error().message)));
       return std::nullopt;
     }
+    emit headRead(next.head, folder, *head);
     return next;
   } catch (const std::exception& e) {
     emit error(tr("Open head: %1").arg(QString::fromUtf8(e.what())));

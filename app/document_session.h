@@ -5,6 +5,7 @@
 #include <QString>
 #include <QStringList>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "commands.h"
@@ -101,6 +102,11 @@ class DocumentSession : public QObject {
   void documentRebased();
   /// \brief The head changed (the next result should be framed).
   void headChanged();
+  /// \brief A head mesh was read and checked before becoming the document's (`head` is what
+  /// `loadHead(spec, baseDir)` returned), emitted before the change is pushed: handed to the
+  /// pipeline so that the run it starts does not read the mesh again.
+  void headRead(const hf::HeadSpec& spec, const std::filesystem::path& baseDir,
+                std::shared_ptr<const hf::HeadModel> head);
   /// \brief The file name changed (title).
   void pathChanged();
   /// \brief `recentFiles()` changed.

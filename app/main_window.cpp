@@ -297,6 +297,7 @@ void MainWindow::connectSession() {
   connect(session_, &DocumentSession::documentRebased, this,
           [this] { parametersPanel_->setDocument(session_->document()); });
   connect(session_, &DocumentSession::headChanged, this, [this] { presenter_->frameNextResult(); });
+  connect(session_, &DocumentSession::headRead, runner_, &PipelineRunner::adoptHead);
   connect(session_, &DocumentSession::pathChanged, this, &MainWindow::updateTitle);
   connect(session_, &DocumentSession::error, this, &MainWindow::showError);
   connect(session_, &DocumentSession::fileError, this, &MainWindow::showFileError);

@@ -36,7 +36,7 @@ PipelineRunner::~PipelineRunner() {
 
 void PipelineRunner::submit(const HairstyleDocument& document,
                             const std::filesystem::path& baseDir) {
-  Job job{document, baseDir};
+  Job job{document, baseDir, std::nullopt};
   if (running_) {
     pending_ = std::move(job);
     userCancelled_ = false;
@@ -44,6 +44,11 @@ void PipelineRunner::submit(const HairstyleDocument& document,
     return;
   }
   start(std::move(job));
+}
+
+void PipelineRunner::adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                               std::shared_ptr<const HeadModel> head) {
+  if (head) adopted_ = AdoptedHead{spec, baseDir, std::move(head)};
 }
 
 void PipelineRunner::cancel() {
@@ -60,6 +65,9 @@ qint64 PipelineRunner::elapsedMilliseconds() const {
 }
 
 void PipelineRunner::start(Job job) {
+  // The adopted head waits for the first job that uses it (opening a mesh first runs the new,
+  // empty document).
+  if (adopted_ && adopted_->spec == job.document.head) job.head = std::exchange(adopted_, std::nullopt);
   sink_ = std::make_shared<Sink>();
   userCancelled_ = false;
   const bool wasRunning = running_;
@@ -72,6 +80,7 @@ void PipelineRunner::start(Job job) {
     const auto begin = std::chrono::steady_clock::now();
     // The one place (with the command executor) where core's exceptions are caught.
     try {
+      if (job.head) pipeline->adoptHead(job.head->spec, job.head->baseDir, job.head->head);
       auto result = pipeline->run(job.document, job.baseDir, sink.get());
       if (result) {
         out.result = std::make_shared<const PipelineResult>(std::move(*result));

@@ -36,6 +36,11 @@ class PipelineRunner : public QObject {
 
   /// \brief Regenerates `document`, whose relative paths are resolved in `baseDir`.
   void submit(const HairstyleDocument& document, const std::filesystem::path& baseDir);
+  /// \brief Hands the next job a head already read with `loadHead(spec, baseDir)`, so that it
+  /// is not read again (Pipeline::adoptHead); used when the GUI checks a mesh before it becomes
+  /// the document's.
+  void adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                 std::shared_ptr<const HeadModel> head);
   /// \brief Cancels the running job and drops the queued one. From a `resultReady` handler it
   /// drops the job queued behind that result: nothing more runs, `cancelled` and
   /// `finished(false)` follow.
@@ -64,9 +69,16 @@ class PipelineRunner : public QObject {
   void busyChanged(bool busy);
 
  private:
+  /// A head read by the GUI, for the pipeline's head stage.
+  struct AdoptedHead {
+    HeadSpec spec;
+    std::filesystem::path baseDir;
+    std::shared_ptr<const HeadModel> head;
+  };
   struct Job {
     HairstyleDocument document;
     std::filesystem::path baseDir;
+    std::optional<AdoptedHead> head;
   };
   struct Outcome {
     std::shared_ptr<const PipelineResult> result;
@@ -83,6 +95,7 @@ class PipelineRunner : public QObject {
   std::unique_ptr<Pipeline> pipeline_;
   std::shared_ptr<Sink> sink_;
   std::optional<Job> pending_;
+  std::optional<AdoptedHead> adopted_;  ///< for the next job started
   QFutureWatcher<Outcome> watcher_;
   QElapsedTimer clock_;
   bool running_ = false;

@@ -8,6 +8,7 @@
 
 #include "hf/constraints/curves.h"
 #include "hf/document/size_budget.h"
+#include "hf/assert.h"
 #include "hf/exception.h"
 #include "hf/field/field_grid.h"
 #include "hf/io/head_io.h"
@@ -36,6 +37,12 @@ struct HeadKey {
   std::filesystem::path baseDir;
   bool operator==(const HeadKey&) const = default;
 };
+
+/// The head stage's key: the base folder counts only when a mesh path is relative.
+HeadKey headKeyOf(const HeadSpec& spec, const std::filesystem::path& baseDir) {
+  const auto relative = [](const std::string& mesh) { return !mesh.empty() && std::filesystem::path(mesh).is_relative(); };
+  return {spec, relative(spec.mesh) || relative(spec.scalp.mesh) ? baseDir : std::filesystem::path()};
+}
 struct CurvesKey {
   Ptr<HeadModel> head;
   std::vector<HairCurve> curves;
@@ -265,7 +272,7 @@ class Run {
   }
 
   Expected<void> head() {
-    auto ok = refresh(Stage::Head, c_.head, HeadKey{doc_.head, baseDir_}, [&] { return loadHead(doc_.head, baseDir_); });
+    auto ok = refresh(Stage::Head, c_.head, headKeyOf(doc_.head, baseDir_), [&] { return loadHead(doc_.head, baseDir_); });
     r_.head = c_.head.value;
     if (!ok) return ok;
     // The grid over the scalp alone must fit before the curves are built (its keys are blamed first).
@@ -448,6 +455,16 @@ Expected<PipelineResult> Pipeline::run(const HairstyleDocument& doc, const std::
   auto result = Run<Cache>(doc, baseDir, options_, progress, next).stages();
   if (result) *cache_ = std::move(next);
   return result;
+}
+
+void Pipeline::adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                         std::shared_ptr<const HeadModel> head) {
+  HF_ASSERT(head != nullptr, "adoptHead: a null head");
+  if (!cache_) cache_ = std::make_unique<Cache>();  // moved from
+  HeadKey key = headKeyOf(spec, baseDir);
+  if (cache_->head.value && cache_->head.key == key) return;
+  cache_->head.key = std::move(key);
+  cache_->head.value = std::move(head);
 }
 
 Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,

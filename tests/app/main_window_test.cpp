@@ -10,6 +10,8 @@
 #include "app/app_test.h"
 #include "support/scalp_pixel.h"
 #include "main_window.h"
+#include "hf/geometry/mannequin.h"
+#include "hf/io/mesh_io.h"
 #include "hf/io/report.h"
 #include "hf/widgets/edits_panel.h"
 #include "hf/widgets/wisps_panel.h"
@@ -109,6 +111,7 @@ class MainWindowTest : public QObject {
   void ponytailCircleOnTheFaceIsRefusedAtOnce();
   void refusedTailKeepsTheCircle();
   void headThatFailsToLoadLeavesTheDocumentUntouched();
+  void openedHeadIsReadOnce();
   void undoAndRedoRegenerate();
   void deletingACurveFromThePanelIsUndoable();
   void parameterEditsAreMergedUndoableCommands();
@@ -584,6 +587,22 @@ void MainWindowTest::headThatFailsToLoadLeavesTheDocumentUntouched() {
   QCOMPARE(window_->documentPath(), QFileInfo(smallDocument_).absoluteFilePath());
   QCOMPARE(window_->undoStack()->count(), 0);
   QVERIFY(!window_->isWindowModified());
+}
+
+// Issue 9 leftover: Open Head read the mesh to check it, then the run read it again.
+void MainWindowTest::openedHeadIsReadOnce() {
+  const QString mesh = QDir(folder_.path()).filePath("mannequin.obj");
+  QVERIFY(hf::writeObjMesh(hf::mannequinHead(), mesh.toStdString()));
+  QSignalSpy ready(window_->runner(), &hf::app::PipelineRunner::resultReady);
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  window_->setHeadMesh(mesh);
+  QVERIFY2(settle(finished), qPrintable(window_->lastError()));
+  QVERIFY(!ready.isEmpty());
+  const auto result = ready.back().front().value<std::shared_ptr<const hf::PipelineResult>>();
+  QVERIFY(result != nullptr);
+  QVERIFY(QString::fromStdString(window_->document().head.mesh).endsWith(QStringLiteral("mannequin.obj")));
+  QVERIFY(!result->recomputed[static_cast<std::size_t>(hf::Stage::Head)]);  // read once, when checked
+  QVERIFY(result->recomputed[static_cast<std::size_t>(hf::Stage::Curves)]);
 }
 
 // === Undo and redo

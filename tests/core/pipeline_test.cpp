@@ -7,10 +7,14 @@
 #include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
+#include "hf/geometry/mannequin.h"
 #include "hf/io/document_io.h"
+#include "hf/io/head_io.h"
+#include "hf/io/mesh_io.h"
 #include "hf/io/report.h"
 #include "hf/strands/curl.h"
 #include "support/builders.h"
+#include "support/temp_dir.h"
 
 namespace hf {
 namespace {
@@ -82,6 +86,38 @@ TEST(Pipeline, SameSeedSameStrandsAndCacheSkipsCleanStages) {
   const auto twisted = a.run(doc, ".");
   EXPECT_FALSE(twisted->recomputed[static_cast<std::size_t>(Stage::Masters)]);
   EXPECT_TRUE(twisted->recomputed[static_cast<std::size_t>(Stage::Members)]);
+}
+
+TEST(Pipeline, AdoptedHeadIsNotReadAgain) {
+  const HairstyleDocument doc = fourCurves(8, 4);
+  const auto head = loadHead(doc.head, ".");
+  ASSERT_TRUE(head);
+  Pipeline pipeline;
+  pipeline.adoptHead(doc.head, ".", *head);
+  const auto run = pipeline.run(doc, ".");
+  ASSERT_TRUE(run);
+  EXPECT_FALSE(run->recomputed[static_cast<std::size_t>(Stage::Head)]);
+  EXPECT_EQ(run->head, *head);
+  EXPECT_TRUE(run->recomputed[static_cast<std::size_t>(Stage::Curves)]);
+  // The built-in head reads no file: another base folder is the same head.
+  EXPECT_FALSE(pipeline.run(doc, "..")->recomputed[static_cast<std::size_t>(Stage::Head)]);
+}
+
+TEST(Pipeline, AdoptedHeadWithARelativeMeshIsKeyedByItsFolder) {
+  const test::TempDir dir;
+  ASSERT_TRUE(writeObjMesh(mannequinHead(), dir.path() / "head.obj"));
+  HairstyleDocument doc = fourCurves(8, 4);
+  doc.head.mesh = "head.obj";
+  const auto head = loadHead(doc.head, dir.path());
+  ASSERT_TRUE(head);
+  Pipeline pipeline;
+  pipeline.adoptHead(doc.head, dir.path() / "elsewhere", *head);  // another folder: not used
+  const auto run = pipeline.run(doc, dir.path());
+  ASSERT_TRUE(run) << run.error().message;
+  EXPECT_TRUE(run->recomputed[static_cast<std::size_t>(Stage::Head)]);
+  EXPECT_NE(run->head, *head);
+  pipeline.adoptHead(doc.head, dir.path(), *head);  // the cached head has this key: kept
+  EXPECT_EQ(pipeline.run(doc, dir.path())->head, run->head);
 }
 
 TEST(Pipeline, PonytailConvergesOnTheTiePoint) {

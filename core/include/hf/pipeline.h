@@ -131,6 +131,14 @@ class Pipeline {
                                const std::filesystem::path& baseDir,
                                ProgressSink* progress = nullptr);
 
+  /// \brief Gives the head stage a head the caller already read with `loadHead(spec, baseDir)`
+  /// (the GUI checks a mesh before it becomes the document's): the next run of a document with
+  /// this head (and base folder, when its mesh paths are relative) uses it instead of reading
+  /// the mesh again. A head already cached under the same key is kept.
+  /// \pre `head` is not null.
+  void adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                 std::shared_ptr<const HeadModel> head);
+
   /// \brief Checks every parameter's range, naming the key at fault.
   static Expected<void> validate(const HairstyleDocument& document);
 
