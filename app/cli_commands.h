@@ -11,7 +11,35 @@
 #include "hf/expected.h"
 #include "hf/pipeline.h"
 
+namespace CLI {
+class App;
+}
+
 namespace hf::app {
+
+// === Helpers the commands share (app/cli_commands.cpp)
+
+/// \brief Prints "hairflow: <message>" (control characters escaped) on stderr; returns 1, the
+/// exit status of a user error.
+int fail(const std::string& message);
+
+/// \brief `message` about `path`, naming the path once: readers that already name it are left alone.
+std::string prefixedOnce(const std::string& path, const std::string& message);
+
+/// \brief Checks a `--report` target: a .json name, writable, and not the file `input` itself.
+Expected<void> checkReportTarget(const std::string& report, const std::string& input);
+
+/// \brief A command registered beside generate, render and head (each in its own
+/// app/cli_<verb>.cpp): its subcommand, and what runs it once the command line is parsed.
+struct CliVerb {
+  CLI::App* command = nullptr;
+  std::function<int()> run;
+};
+
+/// \brief `hairflow fit` (app/cli_fit.cpp).
+CliVerb addFitCommand(CLI::App& cli);
+/// \brief `hairflow layers` (app/cli_layers.cpp).
+CliVerb addLayersCommand(CLI::App& cli);
 
 /// \brief Overrides of `hairflow generate` on top of the document.
 struct GenerateOverrides {

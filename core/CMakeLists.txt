@@ -44,6 +44,7 @@ add_library(hf_core STATIC
   src/fit/strand_distance.cpp
   src/fit/hairstyle_fit.cpp
   src/io/report.cpp
+  src/io/fit_report.cpp
   src/io/statistics.cpp
   src/pipeline.cpp
 )

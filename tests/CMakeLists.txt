@@ -113,7 +113,7 @@ set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cl
 # characters in names escaped, --seed in the document's range, head and --report by extension.
 set(hf_fig14 ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json)
 hf_cli_error(unknown_command_is_named
-  "^hairflow: unknown command 'trace' \\(expected generate, render or head; see hairflow --help\\)$"
+  "^hairflow: unknown command 'trace' \\(expected generate, render, head, fit or layers; see hairflow --help\\)$"
   trace ${hf_fig14})
 hf_cli_error(document_path_is_named_once "^hairflow: no_such_dir/x\\.json: cannot open \\(no such file\\)$"
   generate no_such_dir/x.json)
