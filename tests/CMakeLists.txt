@@ -182,6 +182,54 @@ if(HF_PYTHON3)
   endforeach()
 endif()
 
+# === hairflow fit and hairflow layers (issue 11 §4, §1): round trips on our own .hair and .vtp,
+# hand-written strands in centimetres, the layer table against the report, the field after layer 0.
+if(HF_PYTHON3)
+  foreach(case round_trip_hair round_trip_vtp hand_written layers)
+    add_test(NAME cli.fit.${case}
+      COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_check.py $<TARGET_FILE:hairflow>
+              ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_fit ${case})
+    set_tests_properties(cli.fit.${case} PROPERTIES LABELS cli)
+  endforeach()
+endif()
+set(hf_fit_in ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit)
+hf_cli_error(fit_missing_strands_file "^hairflow: no_such\\.hair: cannot open \\(no such file\\)$"
+  fit no_such.hair --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_unreadable_strands_name_the_line "^hairflow: .*bad_vertex\\.obj:4: bad vertex coordinate 'x'$"
+  fit ${hf_fit_in}/bad_vertex.obj --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_zero_strands "^hairflow: .*one_point\\.obj: holds no strand of two points or more \\(1 shorter ones skipped\\)$"
+  fit ${hf_fit_in}/one_point.obj --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_strands_far_from_the_head
+  "^hairflow: fit: no strand root lies within 2\\.0 cm of the scalp \\(nearest [0-9.]+ cm\\): check the head and --scale$"
+  fit ${hf_fit_in}/far.obj --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_centimetres_read_as_metres_are_far_from_the_head
+  "^hairflow: fit: no strand root lies within 2\\.0 cm of the scalp"
+  fit ${hf_fit_in}/two.obj --scale 100 --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_guides_below_one "^hairflow: --guides: Value 0 not in range 1 to 100000"
+  fit ${hf_fit_in}/two.obj --guides 0 --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_more_guides_than_strands "^hairflow: fit: --guides 3 exceeds the 2 strands that can be guides$"
+  fit ${hf_fit_in}/two.obj --guides 3 --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_absurd_scale
+  "^hairflow: --scale 1e\\+09: expected a factor from 1e-06 to 1e\\+06 \\(0\\.01 for centimetres, 0\\.001 for millimetres\\)$"
+  fit ${hf_fit_in}/two.obj --scale 1e9 --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_zero_scale "^hairflow: --scale 0: expected a factor"
+  fit ${hf_fit_in}/two.obj --scale 0 --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_missing_head
+  "^hairflow: no_head\\.obj: cannot open \\(no such file\\) \\(--head; omit it for the built-in mannequin head\\)$"
+  fit ${hf_fit_in}/two.obj --head no_head.obj --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_writes_a_json_document "^hairflow: fit\\.vtp: the fitted hairstyle is a document: give a \\.json file name$"
+  fit ${hf_fit_in}/two.obj --out fit.vtp)
+hf_cli_error(fit_field_file_is_not_strands "^hairflow: field\\.vti: \\.vti holds a vector field, not strands"
+  fit field.vti --out ${hf_cli_out}/fit.json)
+hf_cli_error(fit_report_is_not_the_document "^hairflow: same\\.json: given as both --out and --report$"
+  fit ${hf_fit_in}/two.obj --out same.json --report same.json)
+hf_cli_error(layers_unknown_output "^hairflow: l\\.txt: unknown output format '\\.txt' \\(expected \\.json or \\.csv for the layers, \\.vti for the field\\)$"
+  layers ${hf_fig14} --out l.txt)
+hf_cli_error(layers_after_needs_a_vti "^hairflow: --after: writes the field after a layer: give a \\.vti file to --out$"
+  layers ${hf_fig14} --after 2 --out ${hf_cli_out}/l.csv)
+hf_cli_error(layers_after_past_the_last_layer "^hairflow: --after 100000: the fill has layers 0 to [0-9]+$"
+  layers ${hf_fig14} --after 100000 --out ${hf_cli_out}/l.vti)
+
 # === Many hairstyles (README): the GNU parallel recipe on three documents.
 find_program(HF_GNU_PARALLEL parallel)
 if(HF_GNU_PARALLEL)
