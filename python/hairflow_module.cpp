@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "fit_bindings.h"
 #include "hf/exception.h"
 #include "hf/io/document_io.h"
 #include "hf/io/report.h"
@@ -97,6 +98,7 @@ struct Field {
   py::array vectors, magnitude, constrained, hops, curve, origin;
   double cell = 0.0;
   py::tuple dims;
+  std::shared_ptr<const VectorField> source;  ///< the field the views show (fill_layers, after_layer)
 };
 
 Field fieldOf(const std::shared_ptr<const VectorField>& field) {
@@ -117,6 +119,7 @@ Field fieldOf(const std::shared_ptr<const VectorField>& field) {
   out.origin = readOnly(origin);
   out.cell = g.cell;
   out.dims = py::make_tuple(g.dims[0], g.dims[1], g.dims[2]);
+  out.source = field;
   return out;
 }
 
@@ -563,4 +566,12 @@ PYBIND11_MODULE(hairflow, m) {
   m.def("generate", &generate, py::arg("doc"), py::kw_only(), py::arg("wisps") = py::none(),
         py::arg("strands") = py::none(), py::arg("seed") = py::none(),
         py::arg("cache_dir") = py::none(), kGenerateDoc);
+
+  // fit, read_strands, fill_layers and Field.after_layer (python/fit_bindings.cpp).
+  bindFit(m, {[](const py::handle& o) -> std::shared_ptr<const hf::VectorField> {
+                if (py::isinstance<Result>(o)) return o.cast<Result&>().field().source;
+                if (py::isinstance<Field>(o)) return o.cast<const Field&>().source;
+                return nullptr;
+              },
+              [](std::shared_ptr<const hf::VectorField> field) { return py::cast(fieldOf(field)); }});
 }
