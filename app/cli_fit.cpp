@@ -153,10 +153,16 @@ int runFit(const FitArgs& args) {
 CliVerb addFitCommand(CLI::App& cli) {
   auto args = std::make_shared<FitArgs>();
   auto* fit = cli.add_subcommand(
-      "fit",
-      "Fit an editable hairstyle document to existing strands: K guide strands spread over the scalp become "
-      "its curves (straight, or curl where a guide is clearly curled); the hair grown from it is measured "
-      "against the input");
+      "fit", "Fit an editable hairstyle document to strands (.hair .obj .vtp .usda) and measure the hair it grows");
+  fit->footer(
+      "K guide strands spread over the scalp (farthest-point sampling of the roots) become the document's\n"
+      "curves: straight curves with their 3D points, or curl curves where a guide is clearly curled; each\n"
+      "guide seeds one wisp. The document is then grown and compared with the input: mean and 90th\n"
+      "percentile distance from the input to the grown hair and back, in the summary and --report.\n"
+      "A relative head path is written relative to the document's folder.\n\n"
+      "Examples:\n"
+      "  hairflow fit hair.vtp --out fitted.json --guides 60 --report fit.json\n"
+      "  hairflow fit scan.obj --head head.obj --scale 0.01 --out fitted.json   (strands in centimetres)");
   fit->add_option("strands", args->strands, "Strands to fit (.hair, .obj with l records, .vtp, .usda), in the head's coordinates")
       ->required();
   fit->add_option("--head", args->head,

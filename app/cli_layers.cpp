@@ -150,9 +150,15 @@ int runLayers(const LayersArgs& args) {
 CliVerb addLayersCommand(CLI::App& cli) {
   auto args = std::make_shared<LayersArgs>();
   auto* layers = cli.add_subcommand(
-      "layers",
-      "The layers of equation (1): per layer k (0: the constrained nodes; k + 1: the free nodes next to "
-      "layer k) its node count and mean, min and max |v|, which fall by about sigma per layer");
+      "layers", "Print the layers of equation (1) (nodes and |v| per layer), or write them or the field after layer K");
+  layers->footer(
+      "Layer 0 is the constrained nodes; layer k + 1 every free node outside the head next to a node of\n"
+      "layer k (a node's hops in the .vti is its layer). Per layer: node count and mean, min, max |v|;\n"
+      "the mean falls by about sigma per layer (equation (1)).\n\n"
+      "Examples:\n"
+      "  hairflow layers doc.json                                 (print the table)\n"
+      "  hairflow layers doc.json --out layers.csv\n"
+      "  hairflow layers doc.json --after 5 --out after5.vti      (open in ParaView)");
   layers->add_option("document", args->document, "Hairstyle document (.json)")->required();
   layers->add_option("--out,-o", args->outputs,
                      "Files to write: .json or .csv (the layer table), .vti (the field; after layer --after)."

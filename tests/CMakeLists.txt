@@ -19,6 +19,7 @@ add_executable(hf_core_tests
   core/io/samples_cache_test.cpp
   core/io/atomic_file_test.cpp
   core/io/report_test.cpp
+  core/io/fit_report_test.cpp
   core/io/statistics_test.cpp
   core/constraints/curve_geometry_test.cpp
   core/constraints/constraint_set_test.cpp
