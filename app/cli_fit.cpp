@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `hairflow fit`: a hairstyle document fitted to existing strands (issue 11 §4).
 #include <CLI/CLI.hpp>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +30,7 @@ constexpr double kMaxScale = 1e6;
 struct FitArgs {
   std::string strands;
   std::string head;
+  std::string base;
   std::string out;
   std::string report;
   int guides = FitOptions{}.guides;
@@ -55,6 +57,11 @@ std::string headPathFor(const std::filesystem::path& head, const std::filesystem
   return relative.empty() ? absoluteHead.generic_string() : relative.generic_string();
 }
 
+/// The document's file names: the head mesh and the separate scalp mesh.
+std::array<std::string*, 2> meshPaths(HairstyleDocument& document) {
+  return {&document.head.mesh, &document.head.scalp.mesh};
+}
+
 /// Every argument checked before the strands are read: file kinds, writable targets, ranges.
 Expected<void> checkArgs(const FitArgs& args) {
   if (lowerExtension(args.out) != ".json") {
@@ -74,8 +81,11 @@ Expected<void> checkArgs(const FitArgs& args) {
                   args.scale, kMinScale, kMaxScale);
     return makeError(ErrorCode::BadParameter, text);
   }
+  std::error_code ec;
+  if (!args.base.empty() && std::filesystem::equivalent(args.base, args.out, ec)) {
+    return makeError(ErrorCode::BadParameter, args.out + ": is the --base document itself (not replaced by the fit)");
+  }
   if (!args.head.empty()) {
-    std::error_code ec;
     if (!std::filesystem::is_regular_file(args.head, ec)) {
       return makeError(ErrorCode::FileNotFound,
                        args.head + (std::filesystem::exists(args.head, ec) ? ": is not a file" : ": cannot open (no such file)") +
@@ -116,9 +126,20 @@ int runFit(const FitArgs& args) {
                                        : std::string()));
   }
 
-  // The fit and the check run on the head as given (an absolute path); the written document
-  // names it relative to its own folder.
+  // The fit and the check run on the head as given (absolute paths); the written document
+  // names its files relative to its own folder.
   HairstyleDocument base;
+  if (!args.base.empty()) {
+    auto read = readDocument(args.base);
+    if (!read) return fail(prefixedOnce(args.base, read.error().message));
+    base = std::move(*read);
+    base.curves.clear();
+    base.edits.clear();
+    const std::filesystem::path folder = std::filesystem::path(args.base).parent_path();
+    for (std::string* mesh : meshPaths(base)) {
+      if (!mesh->empty()) *mesh = std::filesystem::absolute(folder / *mesh).string();
+    }
+  }
   if (!args.head.empty()) base.head.mesh = std::filesystem::absolute(args.head).string();
   FitOptions options;
   options.guides = args.guides;
@@ -127,7 +148,9 @@ int runFit(const FitArgs& args) {
   if (!run) return fail(run.error().message);
 
   HairstyleDocument written = run->fit.document;
-  if (!args.head.empty()) written.head.mesh = headPathFor(args.head, args.out);
+  for (std::string* mesh : meshPaths(written)) {
+    if (!mesh->empty()) *mesh = headPathFor(*mesh, args.out);
+  }
   std::vector<StagedFile> staged;
   auto document = StagedFile::create(args.out, formatDocument(written), Durability::Atomic);
   if (!document) return fail(document.error().message);
@@ -168,6 +191,9 @@ CliVerb addFitCommand(CLI::App& cli) {
   fit->add_option("--head", args->head,
                   "Head mesh the strands grow on (.obj, .ply, .off, .stl; as a document's head.mesh). "
                   "Omitted: the built-in mannequin head");
+  fit->add_option("--base", args->base,
+                  "Document whose settings (head, grid, field, growth, wisps, seed) the fit keeps; its curves "
+                  "and edits are dropped. --head replaces its head mesh");
   fit->add_option("--out,-o", args->out, "Hairstyle document to write (.json)")->required();
   fit->add_option("--guides,-k", args->guides, "K: guide strands, one curve and one wisp each (default 100)")
       ->check(CLI::Range(1, 100000));

@@ -186,7 +186,7 @@ endif()
 # === hairflow fit and hairflow layers (issue 11 §4, §1): round trips on our own .hair and .vtp,
 # hand-written strands in centimetres, the layer table against the report, the field after layer 0.
 if(HF_PYTHON3)
-  foreach(case round_trip_hair round_trip_vtp hand_written layers)
+  foreach(case round_trip_hair round_trip_vtp hand_written base layers)
     add_test(NAME cli.fit.${case}
       COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_check.py $<TARGET_FILE:hairflow>
               ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_fit ${case})
@@ -224,6 +224,8 @@ hf_cli_error(fit_field_file_is_not_strands "^hairflow: field\\.vti: \\.vti holds
   fit field.vti --out ${hf_cli_out}/fit.json)
 hf_cli_error(fit_report_is_not_the_document "^hairflow: same\\.json: given as both --out and --report$"
   fit ${hf_fit_in}/two.obj --out same.json --report same.json)
+hf_cli_error(fit_never_replaces_the_base "^hairflow: .*two_base\\.json: is the --base document itself \\(not replaced by the fit\\)$"
+  fit ${hf_fit_in}/two.obj --base ${hf_fit_in}/two_base.json --out ${hf_fit_in}/two_base.json)
 hf_cli_error(layers_unknown_output "^hairflow: l\\.txt: unknown output format '\\.txt' \\(expected \\.json or \\.csv for the layers, \\.vti for the field\\)$"
   layers ${hf_fig14} --out l.txt)
 hf_cli_error(layers_after_needs_a_vti "^hairflow: --after: writes the field after a layer: give a \\.vti file to --out$"

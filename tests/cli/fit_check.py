@@ -3,7 +3,7 @@
 
     fit_check.py HAIRFLOW STYLES_DIR WORK_DIR CASE
 
-CASE is one of: round_trip_hair, round_trip_vtp, hand_written, layers. Each runs the command
+CASE is one of: round_trip_hair, round_trip_vtp, hand_written, base, layers. Each runs the command
 line in a fresh WORK_DIR/CASE folder and exits 0 when every check passes, 1 otherwise.
 """
 
@@ -145,6 +145,29 @@ class Case:
             root = curve["points"][0]
             gap = min(math.dist(root, r) for r in roots)
             check(gap < 1e-3, f"a curve's root lies {gap * 1e3:.1f} mm from every hand-written root")
+
+    # --base keeps a document's settings and head (its relative head path resolved against its
+    # own folder, written relative to the fitted document's) and drops its curves and edits.
+    def base(self):
+        os.makedirs(self.path("styles"))
+        os.makedirs(self.path("fitted"))
+        self.hf("head", "--out", "styles/head.obj")
+        base = load(os.path.join(self.styles, "fig13_cut.json"))
+        check(len(base["edits"]) == 1, "fig13_cut.json has one edit")
+        base["head"]["mesh"] = "head.obj"
+        base["grid"]["cell"] = 0.01
+        with open(self.path("styles/base.json"), "w", encoding="utf-8") as stream:
+            json.dump(base, stream)
+        self.hf("generate", os.path.join(self.styles, "fig14_five_straight.json"), "--wisps", "12", "--strands", "4",
+                "--out", "hair.vtp")
+        self.hf("fit", "hair.vtp", "--base", "styles/base.json", "--guides", "12", "--out", "fitted/doc.json",
+                "--report", "fitted/r.json")
+        document = load(self.path("fitted/doc.json"))
+        check(document["head"]["mesh"] == "../styles/head.obj", f"head.mesh {document['head']['mesh']!r}")
+        check(document["grid"]["cell"] == 0.01, f"grid {document['grid']}")
+        check(document["edits"] == [] and len(document["curves"]) == 12, "the base's edits dropped, 12 curves")
+        self.check_distances(load(self.path("fitted/r.json")), 12)
+        self.hf("generate", "fitted/doc.json")
 
     # Layer 0 is the constrained nodes of the report, the layers together are the reached nodes,
     # and the field after layer 0 is nonzero only at constrained nodes.
