@@ -134,8 +134,36 @@ std::string keywordsForOptions(std::string message) {
   return message;
 }
 
-py::tuple fit(const py::module_& module, const py::object& strands, const py::object& head, int guides,
-              double scale, const py::object& cacheDir) {
+/// The settings a fit keeps: a document file (its mesh paths made absolute against its folder)
+/// or dict (against the current directory), without its curves and edits; None: the defaults.
+HairstyleDocument baseDocument(const py::module_& module, const py::object& base) {
+  HairstyleDocument document;
+  if (base.is_none()) return document;
+  std::filesystem::path folder = std::filesystem::current_path();
+  if (isPath(base)) {
+    const std::filesystem::path file = pathOf(base);
+    auto read = released(module, [&] { return readDocument(file); });
+    if (!read) raise(module, read.error().message);
+    document = std::move(*read);
+    folder = file.parent_path();
+  } else if (py::isinstance<py::dict>(base)) {
+    const std::string text = py::str(py::module_::import("json").attr("dumps")(base));
+    auto parsed = parseDocument(text);
+    if (!parsed) raise(module, parsed.error().message);
+    document = std::move(*parsed);
+  } else {
+    throw py::type_error("fit: base= must be a document path, a dict or None, got " + typeName(base));
+  }
+  document.curves.clear();
+  document.edits.clear();
+  for (std::string* mesh : {&document.head.mesh, &document.head.scalp.mesh}) {
+    if (!mesh->empty()) *mesh = std::filesystem::absolute(folder / *mesh).string();
+  }
+  return document;
+}
+
+py::tuple fit(const py::module_& module, const py::object& strands, const py::object& head, const py::object& base,
+              int guides, double scale, const py::object& cacheDir) {
   StrandSet input;
   std::size_t skipped = 0;
   double readSeconds = 0.0;
@@ -151,17 +179,17 @@ py::tuple fit(const py::module_& module, const py::object& strands, const py::ob
   } else {
     input = strandsOfArrays(module, strands);
   }
-  HairstyleDocument base;
+  HairstyleDocument settings = baseDocument(module, base);
   if (!head.is_none()) {
     if (!isPath(head)) throw py::type_error("fit: head= must be a path or None, got " + typeName(head));
-    base.head.mesh = std::filesystem::absolute(pathOf(head)).string();
+    settings.head.mesh = std::filesystem::absolute(pathOf(head)).string();
   }
   FitOptions options;
   options.guides = guides;
   options.scale = scale;
   const std::filesystem::path cache = cacheDir.is_none() ? std::filesystem::path() : pathOf(cacheDir);
   if (input.strandCount() == 0) raise(module, "fit: strands holds no strand");
-  auto run = released(module, [&] { return fitAndRegrow(input, base, {}, options, cache); });
+  auto run = released(module, [&] { return fitAndRegrow(input, settings, {}, options, cache); });
   if (!run) raise(module, keywordsForOptions(run.error().message));
   const py::module_ json = py::module_::import("json");
   return py::make_tuple(json.attr("loads")(formatDocument(run->fit.document)),
@@ -202,7 +230,11 @@ strands : str, os.PathLike, list of (n, 3) arrays, or hairflow.Strands
     A strand file (.hair, .obj with ``l`` records, .vtp, .usda) or the strands themselves,
     root first, in the head's coordinates.
 head : str or os.PathLike, optional
-    The head mesh the strands grow on; None (the default) is the built-in mannequin head.
+    The head mesh the strands grow on; None (the default) is the base's head (the built-in
+    mannequin head without ``base``).
+base : str, os.PathLike or dict, optional
+    A document whose settings (head, grid, field, growth, wisps, seed) the fit keeps, as
+    ``hairflow fit --base``; its curves and edits are dropped.
 guides : int
     K, the number of guide strands (1 to the number of strands with a root on the scalp).
 scale : float
@@ -254,9 +286,12 @@ void bindFit(py::module_& module, const FieldHooks& hooks) {
 
   module.def(
       "fit",
-      [module](const py::object& strands, const py::object& head, int guides, double scale,
-               const py::object& cacheDir) { return fit(module, strands, head, guides, scale, cacheDir); },
-      py::arg("strands"), py::kw_only(), py::arg("head") = py::none(), py::arg("guides") = FitOptions{}.guides,
+      [module](const py::object& strands, const py::object& head, const py::object& base, int guides,
+               double scale, const py::object& cacheDir) {
+        return fit(module, strands, head, base, guides, scale, cacheDir);
+      },
+      py::arg("strands"), py::kw_only(), py::arg("head") = py::none(), py::arg("base") = py::none(),
+      py::arg("guides") = FitOptions{}.guides,
       py::arg("scale") = 1.0, py::arg("cache_dir") = py::none(), kFitDoc);
   module.def(
       "read_strands", [module](const py::object& path) { return arraysOf(imported(module, path).strands); },

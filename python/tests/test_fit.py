@@ -120,3 +120,18 @@ def test_wrong_types_are_type_errors():
         hairflow.fit(3)
     with pytest.raises(TypeError):
         hairflow.fit([np.zeros((2, 3))], head=3)
+
+
+def test_base_keeps_a_documents_settings_and_drops_its_curves_and_edits(curly_files):
+    run, _ = curly_files
+    base = json.loads((STYLES / "fig13_cut.json").read_text())
+    base["grid"]["cell"] = 0.01
+    doc, report = hairflow.fit(run.strands, base=base, guides=12)
+    assert doc["grid"]["cell"] == 0.01 and doc["edits"] == [] and len(doc["curves"]) == 12
+    check_report(report, 12)
+    from_file, _ = hairflow.fit(run.strands, base=STYLES / "fig13_cut.json", guides=12)
+    assert from_file["edits"] == [] and from_file["grid"] == json.loads((STYLES / "fig13_cut.json").read_text())["grid"]
+    with pytest.raises(hairflow.Error, match="^no_such.json: cannot open"):
+        hairflow.fit(run.strands, base="no_such.json")
+    with pytest.raises(TypeError):
+        hairflow.fit(run.strands, base=3)
