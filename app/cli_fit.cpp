@@ -132,13 +132,7 @@ int runFit(const FitArgs& args) {
   if (!args.base.empty()) {
     auto read = readDocument(args.base);
     if (!read) return fail(prefixedOnce(args.base, read.error().message));
-    base = std::move(*read);
-    base.curves.clear();
-    base.edits.clear();
-    const std::filesystem::path folder = std::filesystem::path(args.base).parent_path();
-    for (std::string* mesh : meshPaths(base)) {
-      if (!mesh->empty()) *mesh = std::filesystem::absolute(folder / *mesh).string();
-    }
+    base = fitSettings(std::move(*read), std::filesystem::path(args.base).parent_path());
   }
   if (!args.head.empty()) base.head.mesh = std::filesystem::absolute(args.head).string();
   FitOptions options;

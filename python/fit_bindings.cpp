@@ -154,12 +154,7 @@ HairstyleDocument baseDocument(const py::module_& module, const py::object& base
   } else {
     throw py::type_error("fit: base= must be a document path, a dict or None, got " + typeName(base));
   }
-  document.curves.clear();
-  document.edits.clear();
-  for (std::string* mesh : {&document.head.mesh, &document.head.scalp.mesh}) {
-    if (!mesh->empty()) *mesh = std::filesystem::absolute(folder / *mesh).string();
-  }
-  return document;
+  return fitSettings(std::move(document), folder);
 }
 
 py::tuple fit(const py::module_& module, const py::object& strands, const py::object& head, const py::object& base,

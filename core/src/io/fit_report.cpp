@@ -24,6 +24,15 @@ Json millimetres(const DistanceSummary& d) {
 
 }  // namespace
 
+HairstyleDocument fitSettings(HairstyleDocument document, const std::filesystem::path& folder) {
+  document.curves.clear();
+  document.edits.clear();
+  for (std::string* mesh : {&document.head.mesh, &document.head.scalp.mesh}) {
+    if (!mesh->empty()) *mesh = std::filesystem::absolute(folder / *mesh).string();
+  }
+  return document;
+}
+
 Expected<FitRun> fitAndRegrow(const StrandSet& strands, const HairstyleDocument& base,
                               const std::filesystem::path& baseDir, const FitOptions& options,
                               const std::filesystem::path& cacheDir) {

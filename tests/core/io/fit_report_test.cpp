@@ -68,5 +68,22 @@ TEST(FitReport, ErrorsOfTheHeadAndTheFitPassThrough) {
   EXPECT_EQ(fit.error().message.rfind("fit: --guides ", 0), 0u) << fit.error().message;
 }
 
+TEST(FitReport, FitSettingsDropCurvesAndEditsAndAnchorTheMeshes) {
+  auto doc = readDocument(test::dataPath("styles/fig13_cut.json"));
+  ASSERT_TRUE(doc.has_value()) << doc.error().message;
+  ASSERT_FALSE(doc->curves.empty());
+  ASSERT_FALSE(doc->edits.empty());
+  doc->head.mesh = "heads/h.obj";
+  doc->head.scalp.mesh = "/abs/scalp.obj";
+  const HairstyleDocument settings = fitSettings(*doc, "/styles");
+  EXPECT_TRUE(settings.curves.empty());
+  EXPECT_TRUE(settings.edits.empty());
+  EXPECT_EQ(settings.head.mesh, "/styles/heads/h.obj");
+  EXPECT_EQ(settings.head.scalp.mesh, "/abs/scalp.obj");
+  EXPECT_EQ(settings.grid, doc->grid);
+  EXPECT_EQ(settings.seed, doc->seed);
+  EXPECT_TRUE(fitSettings(HairstyleDocument{}, "/styles").head.mesh.empty());  // the mannequin stays built in
+}
+
 }  // namespace
 }  // namespace hf

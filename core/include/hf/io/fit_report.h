@@ -30,6 +30,11 @@ struct FitRun {
 
 // === Fit, regrow, measure
 
+/// \brief The settings a fit keeps from `document` (head, grid, field, growth, wisps, seed):
+/// its curves and edits dropped, its head and scalp mesh paths made absolute against `folder`
+/// (the document's own), so the fit and its written document can live anywhere.
+HairstyleDocument fitSettings(HairstyleDocument document, const std::filesystem::path& folder);
+
 /// \brief Fits a document to `strands` on the head of `base` (its `head` resolved in
 /// `baseDir`), grows the fitted document and measures both distances.
 /// \param cacheDir the head-samples cache folder (empty: off).
