@@ -24,6 +24,7 @@ add_library(hf_core STATIC
   src/strands/strand_set.cpp
   src/strands/wisp_regions.cpp
   src/strands/growth.cpp
+  src/strands/growth_trace.cpp
   src/strands/masters.cpp
   src/strands/curled_masters.cpp
   src/strands/wisp_members.cpp
@@ -46,6 +47,7 @@ add_library(hf_core STATIC
   src/io/report.cpp
   src/io/statistics.cpp
   src/pipeline.cpp
+  src/pipeline_trace.cpp
 )
 add_library(hf::core ALIAS hf_core)
 target_include_directories(hf_core

@@ -29,6 +29,7 @@ add_executable(hf_core_tests
   core/fit/hairstyle_fit_test.cpp
   core/strands/wisp_regions_test.cpp
   core/strands/growth_test.cpp
+  core/strands/growth_trace_test.cpp
   core/strands/members_test.cpp
   core/strands/curl_test.cpp
   core/strands/curl_owner_test.cpp

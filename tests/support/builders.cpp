@@ -132,6 +132,18 @@ ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<Slab
   return set;
 }
 
+VectorField uniformField(const HeadSamples& samples, const Eigen::Vector3f& vector) {
+  ConstraintSet set;
+  set.grid = samples.grid();
+  for (std::int64_t i = 0; i < set.grid.nodeCount(); ++i) {
+    if (samples.blocked(i)) continue;
+    set.nodes.push_back(i);
+    set.vectors.push_back(vector);
+    set.curves.push_back(0);
+  }
+  return solveField(set, samples, FieldOptions{1.0});
+}
+
 HairCurve fallingCurve(const HeadModel& head, double azimuthDeg, double elevationDeg, double drop) {
   const double az = azimuthDeg * std::numbers::pi / 180.0,
                el = elevationDeg * std::numbers::pi / 180.0;

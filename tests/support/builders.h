@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hf/constraints/constraint_set.h"
+#include "hf/field/vector_field.h"
 
 #include <filesystem>
 #include <memory>
@@ -52,6 +53,8 @@ struct SlabConstraint {
 };
 /// \brief The constraints of `slabs` on `samples`' grid, nodes ascending; every slab's curve reached.
 ConstraintSet slabConstraints(const HeadSamples& samples, const std::vector<SlabConstraint>& slabs);
+/// \brief A field set to `vector` on every node outside the head (every such node constrained).
+VectorField uniformField(const HeadSamples& samples, const Eigen::Vector3f& vector);
 
 /// \brief A straight hairstyle curve rooted on `head`'s scalp at azimuth `azimuthDeg` (0: back,
 /// 90: the head's left, +x) and elevation `elevationDeg` above the scalp centroid, that leaves

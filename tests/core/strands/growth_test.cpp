@@ -12,23 +12,10 @@ namespace {
 
 constexpr double kLengthTol = 1e-9;
 
-/// A field set to `v` on every unblocked node.
-VectorField uniformField(const HeadSamples& samples, const Eigen::Vector3f& v) {
-  ConstraintSet set;
-  set.grid = samples.grid();
-  for (std::int64_t i = 0; i < set.grid.nodeCount(); ++i) {
-    if (samples.blocked(i)) continue;
-    set.nodes.push_back(i);
-    set.vectors.push_back(v);
-    set.curves.push_back(0);
-  }
-  return solveField(set, samples, FieldOptions{1.0});
-}
-
 TEST(Growth, ConstantFieldGrowsStraightStrandsOfEqualSegments) {
   const auto head = test::sphereHead();
   const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.15));
-  const VectorField field = uniformField(samples, Eigen::Vector3f(0.0f, 1.0f, 0.0f));
+  const VectorField field = test::uniformField(samples, Eigen::Vector3f(0.0f, 1.0f, 0.0f));
   GrowOptions options;
   options.step = 0.004;
   options.maxNodes = 1000;
@@ -51,7 +38,7 @@ TEST(Growth, InwardFieldSlidesOverTheScalpAndNeverEntersIt) {
   const auto head = test::sphereHead();
   const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.008, 0.12));
   // Gravity: straight down, so hair on the crown is pressed onto the head.
-  const VectorField field = uniformField(samples, Eigen::Vector3f(0.0f, -1.0f, 0.0f));
+  const VectorField field = test::uniformField(samples, Eigen::Vector3f(0.0f, -1.0f, 0.0f));
   GrowOptions options;
   options.maxNodes = 80;
   std::vector<Eigen::Vector3d> roots;
@@ -76,12 +63,12 @@ TEST(Growth, InwardFieldSlidesOverTheScalpAndNeverEntersIt) {
 TEST(Growth, WeakFieldAndMaxNodesStop) {
   const auto head = test::sphereHead();
   const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
-  const VectorField weak = uniformField(samples, Eigen::Vector3f(0.0f, 0.01f, 0.0f));
+  const VectorField weak = test::uniformField(samples, Eigen::Vector3f(0.0f, 0.01f, 0.0f));
   GrowOptions options;
   const std::vector<Eigen::Vector3d> roots{{0.0, 0.3, 0.0}};
   EXPECT_EQ(growMasters(weak, samples, roots, {0}, options).stop[0], StopReason::WeakField);
   EXPECT_EQ(growMasters(weak, samples, roots, {0}, options).size(0), 1u);
-  const VectorField strong = uniformField(samples, Eigen::Vector3f(1.0f, 0.0f, 0.0f));
+  const VectorField strong = test::uniformField(samples, Eigen::Vector3f(1.0f, 0.0f, 0.0f));
   options.maxNodes = 5;
   const StrandSet s = growMasters(strong, samples, roots, {0}, options);
   EXPECT_EQ(s.stop[0], StopReason::MaxNodes);

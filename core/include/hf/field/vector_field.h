@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,21 @@ struct VectorField {
   /// returns zero outside the grid or when all 8 nodes are left out.
   /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2, equation (2).
   Eigen::Vector3d sample(const Eigen::Vector3d& p, Sampling sampling) const;
+
+  /// \brief One v(p) of equation (2) with the nodes it read and their weights.
+  struct WeightedSample {
+    Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< v(p), as sample() returns it
+    int count = 0;                                     ///< nodes used (0 to 8)
+    std::array<std::int64_t, 8> node{};                ///< grid index of each
+    std::array<double, 8> weight{};  ///< normalised weight of each; they sum to 1 when count > 0
+  };
+  /// \brief sample(p, sampling), the same vector bit for bit, with the surrounding nodes it
+  /// used (blocked and unreached ones are left out) and their normalised weights: v(p) is the
+  /// sum of weight * V over them. A point within 1e-9 cells of a node takes that node's vector
+  /// alone (weight 1). `count` is 0 when v(p) is zero for want of nodes (outside the grid, or
+  /// all 8 left out).
+  /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2, equation (2).
+  WeightedSample sampleWithWeights(const Eigen::Vector3d& p, Sampling sampling) const;
 };
 
 // === Fill
