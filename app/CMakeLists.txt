@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The headless command line; it renders through the widgets layer when that is built.
-add_library(hf_cli STATIC cli_commands.cpp)
+add_library(hf_cli STATIC cli_commands.cpp cli_trace.cpp)
 target_include_directories(hf_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hf_cli PUBLIC hf::core PRIVATE CLI11::CLI11 hf_warnings)
+target_link_libraries(hf_cli PUBLIC hf::core PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json hf_warnings)
 target_compile_features(hf_cli PUBLIC cxx_std_20)
 
 add_executable(hairflow cli_main.cpp)

@@ -26,26 +26,38 @@
 #include "hf/io/strand_export.h"
 
 namespace hf::app {
+
+int fail(const std::string& message) {
+  std::cerr << "hairflow: " << printable(message) << '\n';
+  return 1;
+}
+
+std::string prefixedOnce(const std::string& path, const std::string& message) {
+  // Core names files with their control characters escaped, text readers with a line ("a.obj:2: ").
+  for (const std::string& name : {path, printable(path)}) {
+    if (message.compare(0, name.size() + 1, name + ":") == 0) return message;
+  }
+  return path + ": " + message;
+}
+
+Expected<void> checkReportTarget(const std::string& report, const std::string& input) {
+  if (lowerExtension(report) != ".json") {
+    return makeError(ErrorCode::BadParameter,
+                     report + ": the report is JSON: give a .json file name, or - for standard output");
+  }
+  if (auto ok = checkWritableTarget(report); !ok) return ok;
+  std::error_code ec;
+  if (std::filesystem::equivalent(report, input, ec)) {
+    return makeError(ErrorCode::BadParameter, report + ": is the document itself (not replaced by the report)");
+  }
+  return {};
+}
+
 namespace {
 
 /// `text` with every control character escaped (core's `printable`), so whatever it names (a
 /// key, a file name, another library's message) prints as one line.
 std::string oneLine(std::string_view text) { return printable(text); }
-
-/// Prints the one-line message of a user error and gives exit status 1.
-int fail(const std::string& message) {
-  std::cerr << "hairflow: " << oneLine(message) << '\n';
-  return 1;
-}
-
-/// `message` about `path`, naming the path once: readers that already name it are left alone.
-std::string prefixedOnce(const std::string& path, const std::string& message) {
-  // Core names files with their control characters escaped.
-  for (const std::string& name : {path, printable(path)}) {
-    if (message.compare(0, name.size() + 2, name + ": ") == 0) return message;
-  }
-  return path + ": " + message;
-}
 
 /// `--seed`: the document's range, [0, 2^64 - 1], digits only (CLI11 would wrap "-1").
 CLI::Validator unsignedSeed() {
@@ -61,6 +73,16 @@ CLI::Validator unsignedSeed() {
       },
       "UINT64");
 }
+
+}  // namespace
+
+void addOverrideOptions(CLI::App& command, GenerateOverrides& overrides) {
+  command.add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
+  command.add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
+  command.add_option("--seed", overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+}
+
+namespace {
 
 
 // === The three commands' arguments
@@ -94,9 +116,7 @@ CLI::App* addGenerate(CLI::App& cli, GenerateArgs& args) {
   generate->add_option("--report", args.report, "Write a JSON report (.json, or - for standard output): counts, stop reasons, stage times");
   generate->add_flag("--obj-segments", args.objSegments,
                      "Write .obj strands as one 2-vertex line per segment (for Blender 3.4's importer)");
-  generate->add_option("--wisps", args.overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
-  generate->add_option("--strands", args.overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
-  generate->add_option("--seed", args.overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+  addOverrideOptions(*generate, args.overrides);
   generate->add_option("--cache-dir", args.cacheDir,
                        "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
   generate->add_flag("--no-cache", args.noCache, "Build the head samples without reading or writing the cache");
@@ -155,20 +175,6 @@ Expected<Targets> checkedTargets(const std::vector<std::string>& outputs) {
     targets.emplace_back(o, *format);
   }
   return targets;
-}
-
-/// A `--report` file must be JSON, writable, and not the document itself.
-Expected<void> checkReportTarget(const std::string& report, const std::string& document) {
-  if (lowerExtension(report) != ".json") {
-    return makeError(ErrorCode::BadParameter,
-                     report + ": the report is JSON: give a .json file name, or - for standard output");
-  }
-  if (auto ok = checkWritableTarget(report); !ok) return ok;
-  std::error_code ec;
-  if (std::filesystem::equivalent(report, document, ec)) {
-    return makeError(ErrorCode::BadParameter, report + ": is the document itself (not replaced by the report)");
-  }
-  return {};
 }
 
 /// Every output goes to its temporary first; the targets are replaced only once all are
@@ -318,8 +324,9 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   CLI::App* generate = addGenerate(cli, generateArgs);
   CLI::App* renderCmd = addRender(cli, renderArgs);
   CLI::App* headCmd = addHead(cli, headArgs);
-  if (const auto word = unknownCommand(argc, argv, {generate, renderCmd, headCmd})) {
-    return fail("unknown command '" + *word + "' (expected generate, render or head; see hairflow --help)");
+  const CliVerb trace = addTraceCommand(cli);
+  if (const auto word = unknownCommand(argc, argv, {generate, renderCmd, headCmd, trace.command})) {
+    return fail("unknown command '" + *word + "' (expected generate, render, head or trace; see hairflow --help)");
   }
 
   try {
@@ -335,6 +342,7 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
     if (*generate) return runGenerate(generateArgs);
     if (*renderCmd) return runRender(renderArgs, render);
     if (*headCmd) return runHead(headArgs);
+    if (*trace.command) return trace.run();
   } catch (const hf::Exception& e) {
     return fail(e.what());
   } catch (const std::bad_alloc&) {

@@ -11,7 +11,33 @@
 #include "hf/expected.h"
 #include "hf/pipeline.h"
 
+namespace CLI {
+class App;
+}
+
 namespace hf::app {
+
+// === Helpers the commands share (app/cli_commands.cpp)
+
+/// \brief Prints "hairflow: <message>" (control characters escaped) on stderr; returns 1, the
+/// exit status of a user error.
+int fail(const std::string& message);
+
+/// \brief `message` about `path`, naming the path once: readers that already name it are left alone.
+std::string prefixedOnce(const std::string& path, const std::string& message);
+
+/// \brief Checks a `--report` target: a .json name, writable, and not the file `input` itself.
+Expected<void> checkReportTarget(const std::string& report, const std::string& input);
+
+/// \brief A command registered beside generate, render and head (each in its own
+/// app/cli_<verb>.cpp): its subcommand, and what runs it once the command line is parsed.
+struct CliVerb {
+  CLI::App* command = nullptr;
+  std::function<int()> run;
+};
+
+/// \brief `hairflow trace` (app/cli_trace.cpp).
+CliVerb addTraceCommand(CLI::App& cli);
 
 /// \brief Overrides of `hairflow generate` on top of the document.
 struct GenerateOverrides {
@@ -19,6 +45,9 @@ struct GenerateOverrides {
   std::optional<int> strands;
   std::optional<std::uint64_t> seed;
 };
+
+/// \brief Adds generate's overrides (--wisps, --strands, --seed) to `command`.
+void addOverrideOptions(CLI::App& command, GenerateOverrides& overrides);
 
 /// \brief The head-samples cache folder the command line uses by default:
 /// `$XDG_CACHE_HOME/hairflow`, else `$HOME/.cache/hairflow`, else none (empty).

@@ -8,7 +8,7 @@ endif()
 
 # NO_EXTRAS: no link-time optimisation or stripping (build time on small machines); the
 # symbols stay hidden.
-pybind11_add_module(hf_python MODULE NO_EXTRAS hairflow_module.cpp)
+pybind11_add_module(hf_python MODULE NO_EXTRAS hairflow_module.cpp trace_bindings.cpp trace_bindings.h)
 set_target_properties(hf_python PROPERTIES
   OUTPUT_NAME hairflow
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -44,7 +44,7 @@ if(HF_BUILD_TESTS)
     # The tests compare messages and files with the CLI's when they know where it is.
     list(APPEND hf_python_env "HF_CLI=$<TARGET_FILE:hairflow>")
   endif()
-  foreach(name generate arrays errors export)
+  foreach(name generate arrays errors export trace)
     add_test(NAME python.${name}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)

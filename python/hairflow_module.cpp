@@ -25,6 +25,7 @@
 #include "hf/io/document_io.h"
 #include "hf/io/report.h"
 #include "hf/pipeline.h"
+#include "trace_bindings.h"
 
 namespace py = pybind11;
 
@@ -165,6 +166,7 @@ class Result {
   }
   const py::object& report() const { return report_; }
   const py::object& document() const { return documentDict_; }
+  const PipelineResult& run() const { return run_; }
 
   void exportTo(const std::filesystem::path& path) const;
 
@@ -563,4 +565,9 @@ PYBIND11_MODULE(hairflow, m) {
   m.def("generate", &generate, py::arg("doc"), py::kw_only(), py::arg("wisps") = py::none(),
         py::arg("strands") = py::none(), py::arg("seed") = py::none(),
         py::arg("cache_dir") = py::none(), kGenerateDoc);
+
+  // trace (python/trace_bindings.cpp).
+  bindTrace(m, {[](const py::handle& o) -> const hf::PipelineResult* {
+              return py::isinstance<Result>(o) ? &o.cast<const Result&>().run() : nullptr;
+            }});
 }

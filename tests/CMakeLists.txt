@@ -114,8 +114,8 @@ set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cl
 # characters in names escaped, --seed in the document's range, head and --report by extension.
 set(hf_fig14 ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json)
 hf_cli_error(unknown_command_is_named
-  "^hairflow: unknown command 'trace' \\(expected generate, render or head; see hairflow --help\\)$"
-  trace ${hf_fig14})
+  "^hairflow: unknown command 'sculpt' \\(expected generate, render, head or trace; see hairflow --help\\)$"
+  sculpt ${hf_fig14})
 hf_cli_error(document_path_is_named_once "^hairflow: no_such_dir/x\\.json: cannot open \\(no such file\\)$"
   generate no_such_dir/x.json)
 hf_cli_error(control_characters_in_names_are_escaped "^hairflow: bad\\\\nname\\.json: cannot open"
@@ -180,6 +180,17 @@ if(HF_PYTHON3)
       COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_check.py $<TARGET_FILE:hairflow>
               ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_outputs ${case})
     set_tests_properties(cli.outputs.${case} PROPERTIES LABELS cli)
+  endforeach()
+endif()
+
+# === hairflow trace (issue 11 §2): the file's promises, the steps against the .vtp and .obj
+# masters of the same document, one-line errors (tests/cli/trace_check.py).
+if(HF_PYTHON3)
+  foreach(case steps exports errors)
+    add_test(NAME cli.trace.${case}
+      COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/trace_check.py $<TARGET_FILE:hairflow>
+              ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_trace ${case})
+    set_tests_properties(cli.trace.${case} PROPERTIES LABELS cli)
   endforeach()
 endif()
 
