@@ -74,6 +74,16 @@ CLI::Validator unsignedSeed() {
       "UINT64");
 }
 
+}  // namespace
+
+void addOverrideOptions(CLI::App& command, GenerateOverrides& overrides) {
+  command.add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
+  command.add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
+  command.add_option("--seed", overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+}
+
+namespace {
+
 
 // === The three commands' arguments
 
@@ -106,9 +116,7 @@ CLI::App* addGenerate(CLI::App& cli, GenerateArgs& args) {
   generate->add_option("--report", args.report, "Write a JSON report (.json, or - for standard output): counts, stop reasons, stage times");
   generate->add_flag("--obj-segments", args.objSegments,
                      "Write .obj strands as one 2-vertex line per segment (for Blender 3.4's importer)");
-  generate->add_option("--wisps", args.overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
-  generate->add_option("--strands", args.overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
-  generate->add_option("--seed", args.overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+  addOverrideOptions(*generate, args.overrides);
   generate->add_option("--cache-dir", args.cacheDir,
                        "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
   generate->add_flag("--no-cache", args.noCache, "Build the head samples without reading or writing the cache");
@@ -318,8 +326,11 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
   CLI::App* headCmd = addHead(cli, headArgs);
   const CliVerb fit = addFitCommand(cli);
   const CliVerb layers = addLayersCommand(cli);
-  if (const auto word = unknownCommand(argc, argv, {generate, renderCmd, headCmd, fit.command, layers.command})) {
-    return fail("unknown command '" + *word + "' (expected generate, render, head, fit or layers; see hairflow --help)");
+  const CliVerb trace = addTraceCommand(cli);
+  if (const auto word =
+          unknownCommand(argc, argv, {generate, renderCmd, headCmd, fit.command, layers.command, trace.command})) {
+    return fail("unknown command '" + *word +
+                "' (expected generate, render, head, fit, layers or trace; see hairflow --help)");
   }
 
   try {
@@ -337,6 +348,7 @@ int runCli(int argc, char** argv, const RenderFunction& render) {
     if (*headCmd) return runHead(headArgs);
     if (*fit.command) return fit.run();
     if (*layers.command) return layers.run();
+    if (*trace.command) return trace.run();
   } catch (const hf::Exception& e) {
     return fail(e.what());
   } catch (const std::bad_alloc&) {

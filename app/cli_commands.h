@@ -40,6 +40,8 @@ struct CliVerb {
 CliVerb addFitCommand(CLI::App& cli);
 /// \brief `hairflow layers` (app/cli_layers.cpp).
 CliVerb addLayersCommand(CLI::App& cli);
+/// \brief `hairflow trace` (app/cli_trace.cpp).
+CliVerb addTraceCommand(CLI::App& cli);
 
 /// \brief Overrides of `hairflow generate` on top of the document.
 struct GenerateOverrides {
@@ -47,6 +49,9 @@ struct GenerateOverrides {
   std::optional<int> strands;
   std::optional<std::uint64_t> seed;
 };
+
+/// \brief Adds generate's overrides (--wisps, --strands, --seed) to `command`.
+void addOverrideOptions(CLI::App& command, GenerateOverrides& overrides);
 
 /// \brief The head-samples cache folder the command line uses by default:
 /// `$XDG_CACHE_HOME/hairflow`, else `$HOME/.cache/hairflow`, else none (empty).

@@ -26,6 +26,7 @@
 #include "hf/io/document_io.h"
 #include "hf/io/report.h"
 #include "hf/pipeline.h"
+#include "trace_bindings.h"
 
 namespace py = pybind11;
 
@@ -169,6 +170,7 @@ class Result {
   const py::object& report() const { return report_; }
   const py::object& document() const { return documentDict_; }
   py::list curves() const;
+  const PipelineResult& run() const { return run_; }
 
   void exportTo(const std::filesystem::path& path) const;
 
@@ -605,4 +607,8 @@ PYBIND11_MODULE(hairflow, m) {
                 return nullptr;
               },
               [](std::shared_ptr<const hf::VectorField> field) { return py::cast(fieldOf(field)); }});
+  // trace (python/trace_bindings.cpp).
+  bindTrace(m, {[](const py::handle& o) -> const hf::PipelineResult* {
+              return py::isinstance<Result>(o) ? &o.cast<const Result&>().run() : nullptr;
+            }});
 }

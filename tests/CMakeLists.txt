@@ -30,6 +30,7 @@ add_executable(hf_core_tests
   core/fit/hairstyle_fit_test.cpp
   core/strands/wisp_regions_test.cpp
   core/strands/growth_test.cpp
+  core/strands/growth_trace_test.cpp
   core/strands/members_test.cpp
   core/strands/curl_test.cpp
   core/strands/curl_owner_test.cpp
@@ -114,8 +115,8 @@ set_tests_properties(cli.unknown_format_names_the_extension PROPERTIES LABELS cl
 # characters in names escaped, --seed in the document's range, head and --report by extension.
 set(hf_fig14 ${PROJECT_SOURCE_DIR}/data/styles/fig14_five_straight.json)
 hf_cli_error(unknown_command_is_named
-  "^hairflow: unknown command 'trace' \\(expected generate, render, head, fit or layers; see hairflow --help\\)$"
-  trace ${hf_fig14})
+  "^hairflow: unknown command 'sculpt' \\(expected generate, render, head, fit, layers or trace; see hairflow --help\\)$"
+  sculpt ${hf_fig14})
 hf_cli_error(document_path_is_named_once "^hairflow: no_such_dir/x\\.json: cannot open \\(no such file\\)$"
   generate no_such_dir/x.json)
 hf_cli_error(control_characters_in_names_are_escaped "^hairflow: bad\\\\nname\\.json: cannot open"
@@ -232,6 +233,17 @@ hf_cli_error(layers_after_needs_a_vti "^hairflow: --after: writes the field afte
   layers ${hf_fig14} --after 2 --out ${hf_cli_out}/l.csv)
 hf_cli_error(layers_after_past_the_last_layer "^hairflow: --after 100000: the fill has layers 0 to [0-9]+$"
   layers ${hf_fig14} --after 100000 --out ${hf_cli_out}/l.vti)
+
+# === hairflow trace (issue 11 §2): the file's promises, the steps against the .vtp and .obj
+# masters of the same document, one-line errors (tests/cli/trace_check.py).
+if(HF_PYTHON3)
+  foreach(case steps exports errors)
+    add_test(NAME cli.trace.${case}
+      COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/trace_check.py $<TARGET_FILE:hairflow>
+              ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_trace ${case})
+    set_tests_properties(cli.trace.${case} PROPERTIES LABELS cli)
+  endforeach()
+endif()
 
 # === Many hairstyles (README): the GNU parallel recipe on three documents.
 find_program(HF_GNU_PARALLEL parallel)
