@@ -97,6 +97,8 @@ CLI::App* addGenerate(CLI::App& cli, GenerateArgs& args) {
   generate->add_option("--wisps", args.overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
   generate->add_option("--strands", args.overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
   generate->add_option("--seed", args.overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+  generate->add_option("--field-method", args.overrides.fieldMethod, "Override field.method: propagation or laplace")
+      ->check(CLI::IsMember(std::vector<std::string>(kFieldMethodNames.begin(), kFieldMethodNames.end())));
   generate->add_option("--cache-dir", args.cacheDir,
                        "Folder of the head-samples cache (default $XDG_CACHE_HOME/hairflow or ~/.cache/hairflow)");
   generate->add_flag("--no-cache", args.noCache, "Build the head samples without reading or writing the cache");
@@ -295,6 +297,9 @@ Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
   if (!doc) return Unexpected{doc.error()};
   if (overrides.strands) doc->wisps.strands = *overrides.strands;
   if (overrides.seed) doc->seed = *overrides.seed;
+  for (std::size_t i = 0; overrides.fieldMethod && i < kFieldMethodNames.size(); ++i) {
+    if (*overrides.fieldMethod == kFieldMethodNames[i]) setChoiceIndex(*doc, params::kFieldMethod, i);
+  }
   Pipeline pipeline(PipelineOptions{cacheDir});
   if (overrides.wisps) {
     // Edits keep their hair at the new count: old edits get their roots from a run as saved.

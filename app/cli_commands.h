@@ -18,6 +18,7 @@ struct GenerateOverrides {
   std::optional<int> wisps;
   std::optional<int> strands;
   std::optional<std::uint64_t> seed;
+  std::optional<std::string> fieldMethod;  ///< `field.method`: one of kFieldMethodNames
 };
 
 /// \brief The head-samples cache folder the command line uses by default:

@@ -19,6 +19,7 @@ add_library(hf_core STATIC
   src/field/field_sampling.cpp
   src/field/field_grid.cpp
   src/field/laplace_field.cpp
+  src/field/field_method.cpp
   src/field/grid_multigrid.cpp
   src/field/fill_layers.cpp
   src/strands/strand_set.cpp

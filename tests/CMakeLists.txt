@@ -180,7 +180,14 @@ if(HF_PYTHON3)
               ${PROJECT_SOURCE_DIR}/data/styles ${CMAKE_CURRENT_BINARY_DIR}/cli_outputs ${case})
     set_tests_properties(cli.outputs.${case} PROPERTIES LABELS cli)
   endforeach()
+  # --field-method: the report gives the Laplace solve, and the .vti is the other field.
+  add_test(NAME cli.field_method_laplace_writes_the_other_field
+    COMMAND ${HF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/field_method_check.py $<TARGET_FILE:hairflow>
+            ${hf_fig14} ${CMAKE_CURRENT_BINARY_DIR}/cli_field_method)
+  set_tests_properties(cli.field_method_laplace_writes_the_other_field PROPERTIES LABELS cli)
 endif()
+hf_cli_error(bad_field_method_is_a_user_error "--field-method: poisson not in"
+  generate ${hf_fig14} --field-method poisson)
 
 # === Many hairstyles (README): the GNU parallel recipe on three documents.
 find_program(HF_GNU_PARALLEL parallel)

@@ -10,6 +10,7 @@
 #include "hf/document/size_budget.h"
 #include "hf/exception.h"
 #include "hf/field/field_grid.h"
+#include "hf/field/field_method.h"
 #include "hf/io/head_io.h"
 #include "hf/strands/edited_hair.h"
 #include "hf/strands/masters.h"
@@ -58,6 +59,7 @@ struct FieldKey {
   Ptr<ConstraintSet> constraints;
   Ptr<HeadSamples> samples;
   double sigma = 0.0;  // field.sigma
+  FieldMethod method = FieldMethod::Propagation;  // field.method
   bool operator==(const FieldKey&) const = default;
 };
 struct RegionsKey {
@@ -218,7 +220,7 @@ struct Pipeline::Cache {
   Slot<CurvesKey, Curves> curves;
   Slot<SamplesKey, HeadSamples> samples;
   Slot<ConstraintsKey, ConstraintSet> constraints;
-  Slot<FieldKey, VectorField> field;
+  Slot<FieldKey, MethodField> field;
   Slot<RegionsKey, WispRegions> regions;
   Slot<MastersKey, StrandSet> masters;
   Slot<CurlKey, CurledMasters> curl;
@@ -316,12 +318,17 @@ class Run {
   }
 
   Expected<void> field() {
-    auto ok = refresh(Stage::Field, c_.field, FieldKey{r_.constraints, r_.samples, doc_.field.sigma}, [&] {
-      return Expected<Ptr<VectorField>>(std::make_shared<const VectorField>(
-          solveField(*r_.constraints, *r_.samples, FieldOptions{doc_.field.sigma}, progress_)));
+    FieldKey key{r_.constraints, r_.samples, doc_.field.sigma, doc_.field.method};
+    auto ok = refresh(Stage::Field, c_.field, std::move(key), [&] {
+      return Expected<Ptr<MethodField>>(std::make_shared<const MethodField>(
+          solveMethodField(*r_.constraints, *r_.samples, doc_.field, progress_)));
     });
-    r_.field = c_.field.value;
-    return ok;
+    if (!ok) return ok;
+    const Ptr<MethodField>& solved = c_.field.value;
+    r_.field = Ptr<VectorField>(solved, &solved->field);
+    r_.propagatedField = solved->propagated ? Ptr<VectorField>(solved, &*solved->propagated) : r_.field;
+    r_.laplace = solved->laplace;
+    return {};
   }
 
   Expected<void> regions() {

@@ -182,8 +182,9 @@ HairstyleDocument smallDocument(const HeadModel& head) {
   return doc;
 }
 
-/// Kinds of change: one per parameter, then curves added or removed, then an edit toggled.
-constexpr int kChangeKinds = 18;
+/// Kinds of change: one per parameter, then curves added or removed, then field.method, then
+/// an edit toggled.
+constexpr int kChangeKinds = 19;
 
 /// Changes `doc` by one change of `kind`, to a value it does not have, picked with `rng`.
 void changeOne(HairstyleDocument& doc, int kind, std::mt19937& rng, const std::vector<HairCurve>& curvePool) {
@@ -228,6 +229,9 @@ void changeOne(HairstyleDocument& doc, int kind, std::mt19937& rng, const std::v
       }
       break;
     }
+    case 17:
+      doc.field.method = doc.field.method == FieldMethod::Laplace ? FieldMethod::Propagation : FieldMethod::Laplace;
+      break;
     default: {  // an edit toggled
       WispEdit& edit = doc.edits[rng() % doc.edits.size()];
       edit.enabled = !edit.enabled;

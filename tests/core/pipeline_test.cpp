@@ -63,6 +63,46 @@ TEST(Pipeline, DefaultHeadStraightCurvesGrowValidHair) {
   expectOutside(r, *r.members, 3);
 }
 
+TEST(Pipeline, LaplaceMethodGrowsFromTheHarmonicFieldOfThePropagatedOne) {
+  HairstyleDocument doc = fourCurves(20, 4);
+  doc.field.method = FieldMethod::Laplace;
+  Pipeline pipeline;
+  auto result = pipeline.run(doc, ".");
+  ASSERT_TRUE(result.has_value()) << result.error().message;
+  const PipelineResult& r = *result;
+  ASSERT_TRUE(r.laplace.has_value());
+  ASSERT_TRUE(r.propagatedField && r.field);
+  EXPECT_NE(r.propagatedField.get(), r.field.get());
+  // The propagated field is equation (1)'s; the field is its Laplace solve, node for node.
+  const VectorField propagated = solveField(*r.constraints, *r.samples, FieldOptions{doc.field.sigma});
+  EXPECT_EQ(r.propagatedField->vectors, propagated.vectors);
+  const LaplaceField expected = solveLaplaceField(propagated);
+  EXPECT_EQ(r.field->vectors, expected.field.vectors);
+  EXPECT_EQ(r.field->hops, propagated.hops);
+  EXPECT_EQ(r.laplace->iterations, expected.stats.iterations);
+  EXPECT_EQ(r.laplace->unknowns, expected.stats.unknowns);
+  EXPECT_TRUE(r.laplace->converged);
+  EXPECT_LT(harmonicResidual(*r.field), 1e-4);
+  // Hair grows from it: roots on the scalp, every node finite and outside the head, and growth
+  // ends (a harmonic field does not decay, so mostly by the node limit or the grid's edge).
+  ASSERT_EQ(r.masters->strandCount(), 20u);
+  for (const StrandSet* set : {r.masters.get(), r.members.get()}) {
+    for (std::size_t s = 0; s < set->strandCount(); ++s) {
+      EXPECT_LT(r.head->closestScalpPoint(set->begin(s)[0]).distance, kOnScalp);
+      EXPECT_LE(set->size(s), static_cast<std::size_t>(doc.growth.maxNodes));
+      for (std::size_t k = 0; k < set->size(s); ++k) EXPECT_TRUE(set->begin(s)[k].allFinite());
+    }
+  }
+  expectOutside(r, *r.masters, 1);
+  // Under propagation the two fields are one, and no solve is reported.
+  doc.field.method = FieldMethod::Propagation;
+  auto paper = pipeline.run(doc, ".");
+  ASSERT_TRUE(paper.has_value()) << paper.error().message;
+  EXPECT_FALSE(paper->laplace.has_value());
+  EXPECT_EQ(paper->propagatedField.get(), paper->field.get());
+  EXPECT_EQ(paper->field->vectors, propagated.vectors);
+}
+
 TEST(Pipeline, SameSeedSameStrandsAndCacheSkipsCleanStages) {
   Pipeline a, b;
   HairstyleDocument doc = fourCurves();

@@ -4,6 +4,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "hf/constraints/curve_geometry.h"
 #include "hf/document/hairstyle_document.h"
 #include "hf/expected.h"
+#include "hf/field/laplace_field.h"
 #include "hf/field/vector_field.h"
 #include "hf/geometry/head_samples.h"
 #include "hf/io/samples_cache.h"
@@ -40,7 +42,13 @@ struct PipelineResult {
   std::shared_ptr<const HeadSamples> samples;
   std::shared_ptr<const std::vector<CurveGeometry>> curves;
   std::shared_ptr<const ConstraintSet> constraints;
+  /// The field hair grows from, as `field.method` selects.
   std::shared_ptr<const VectorField> field;
+  /// Equation (1)'s field: `field` itself under `field.method` "propagation", the Laplace
+  /// solve's starting field under "laplace" (for comparing the two).
+  std::shared_ptr<const VectorField> propagatedField;
+  /// `field.method` "laplace": how the solve went (time, iterations, residual, unknowns).
+  std::optional<LaplaceStats> laplace;
   std::shared_ptr<const WispRegions> regions;
   /// Masters as grown from the field, before curl curves curl them.
   std::shared_ptr<const StrandSet> grownMasters;
@@ -99,7 +107,7 @@ struct PipelineOptions {
 /// | curves      | buildCurves (constraints/curves.h)                 | head; `curves`, `field.tie_offset`, `grid.cell`|
 /// | samples     | fieldGrid (field/field_grid.h), cachedHeadSamples  | head, the grid over the scalp and the curves   |
 /// | constraints | buildConstraints (constraints/constraint_set.h)    | curves, samples; `growth.stop`                 |
-/// | field       | solveField (field/vector_field.h): equation 1      | constraints, samples; `field.sigma`            |
+/// | field       | solveMethodField (field/field_method.h): eq. 1, or Laplace | constraints, samples; `field.sigma`, `field.method` |
 /// | regions     | partitionScalp (strands/wisp_regions.h)            | head, the curves' roots; `wisps.count`, `wisps.strands`, `wisps.density`, `seed` |
 /// | masters     | growWispMasters (strands/masters.h): equation 2    | field, samples, regions, curves; `growth`, `field.sampling` |
 /// | curl        | curlMasters (strands/curled_masters.h)             | masters, field, curves, samples, head          |

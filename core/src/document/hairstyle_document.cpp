@@ -137,6 +137,7 @@ ParameterValue parameterValue(HairstyleDocument& d, const Parameter& parameter) 
   if (key == params::kFieldSigma.key) return &d.field.sigma;
   if (key == params::kFieldSampling.key) return &d.field.sampling;
   if (key == params::kTieOffset.key) return &d.field.tieOffset;
+  if (key == params::kFieldMethod.key) return &d.field.method;
   if (key == params::kGrowthStep.key) return &d.growth.step;
   if (key == params::kGrowthStop.key) return &d.growth.stop;
   if (key == params::kMaxNodes.key) return &d.growth.maxNodes;
@@ -174,6 +175,24 @@ void setParameterNumber(HairstyleDocument& d, const Parameter& parameter, double
   }
   HF_ASSERT(std::holds_alternative<double*>(target), "a number or integer parameter");
   *std::get<double*>(target) = value;
+}
+
+std::size_t choiceIndex(const HairstyleDocument& d, const Parameter& parameter) {
+  const ParameterValue value = parameterValue(const_cast<HairstyleDocument&>(d), parameter);
+  if (const auto* sampling = std::get_if<Sampling*>(&value)) return static_cast<std::size_t>(**sampling);
+  HF_ASSERT(std::holds_alternative<FieldMethod*>(value), "a choice parameter");
+  return static_cast<std::size_t>(*std::get<FieldMethod*>(value));
+}
+
+void setChoiceIndex(HairstyleDocument& d, const Parameter& parameter, std::size_t index) {
+  HF_ASSERT(index < parameter.choices.size(), "one of the parameter's choices");
+  const ParameterValue target = parameterValue(d, parameter);
+  if (auto* const* sampling = std::get_if<Sampling*>(&target)) {
+    **sampling = static_cast<Sampling>(index);
+    return;
+  }
+  HF_ASSERT(std::holds_alternative<FieldMethod*>(target), "a choice parameter");
+  *std::get<FieldMethod*>(target) = static_cast<FieldMethod>(index);
 }
 
 namespace {

@@ -36,18 +36,11 @@ void forNeighbours(const Grid& grid, std::int64_t node, Visit&& visit) {
   }
 }
 
-/// The graph Laplacian over the free nodes (Dirichlet at constrained ones), its right-hand
-/// sides and the start vectors: row r is deg(i) x_i - Σ_{free j} x_j = Σ_{constrained j} c_j.
-struct System {
-  std::vector<std::int64_t> nodes;  // free node of each unknown
-  Matrix matrix;
-  Eigen::MatrixX3d rhs;
-  Eigen::MatrixX3d start;
-};
+}  // namespace
 
-System assemble(const VectorField& field) {
+LaplaceSystem laplaceSystem(const VectorField& field) {
   const auto n = static_cast<std::size_t>(field.grid.nodeCount());
-  System s;
+  LaplaceSystem s;
   std::vector<std::int64_t> unknown(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     if (isFree(field, i)) {
@@ -97,6 +90,8 @@ System assemble(const VectorField& field) {
   return s;
 }
 
+namespace {
+
 /// Roles of every node for the multigrid preconditioner: free, fixed (constrained) or out.
 std::vector<detail::NodeRole> nodeRoles(const VectorField& field) {
   std::vector<detail::NodeRole> roles(field.hops.size(), detail::NodeRole::Out);
@@ -109,7 +104,7 @@ std::vector<detail::NodeRole> nodeRoles(const VectorField& field) {
 
 /// Solves the three components with conjugate gradient `cg` (already computed on the matrix).
 template <typename Solver>
-void solveComponents(Solver& cg, const System& s, LaplaceField& out, ProgressSink* progress) {
+void solveComponents(Solver& cg, const LaplaceSystem& s, LaplaceField& out, ProgressSink* progress) {
   for (int c = 0; c < 3; ++c) {
     if (progress) {
       if (progress->cancelled()) throw Cancelled();
@@ -131,7 +126,7 @@ LaplaceField solveLaplaceField(const VectorField& propagated, const LaplaceOptio
   const auto started = Clock::now();
   LaplaceField out;
   out.field = propagated;
-  System s = assemble(propagated);
+  LaplaceSystem s = laplaceSystem(propagated);
   out.stats.unknowns = static_cast<std::int64_t>(s.nodes.size());
   if (s.nodes.empty()) return out;
   if (progress && progress->cancelled()) throw Cancelled();

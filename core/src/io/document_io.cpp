@@ -290,10 +290,11 @@ bool optionalParameter(Reader& reader, const Json& object, const std::string& pa
       if (!reader.string(*value, path, name)) return false;
       for (std::size_t i = 0; i < parameter.choices.size(); ++i) {
         if (name != parameter.choices[i]) continue;
-        *std::get<Sampling*>(target) = static_cast<Sampling>(i);  // the only choice: field.sampling
+        setChoiceIndex(document, parameter, i);
         return true;
       }
-      return reader.fail(path, "unknown sampling " + quoteValue(*value) + " (expected " + rangeText(parameter) + ")");
+      return reader.fail(path, "unknown " + std::string(parameter.name()) + " " + quoteValue(*value) +
+                                   " (expected " + rangeText(parameter) + ")");
     }
     case ParameterType::Knots:
       return readDeviation(reader, *value, path, *std::get<std::vector<Eigen::Vector2d>*>(target));
@@ -708,6 +709,7 @@ Json documentJson(const HairstyleDocument& document) {
   root["field"]["sampling"] =
       document.field.sampling == Sampling::Trilinear ? "trilinear" : "idw";
   root["field"]["tie_offset"] = document.field.tieOffset;
+  root["field"]["method"] = std::string(params::kFieldMethod.choices[choiceIndex(document, params::kFieldMethod)]);
 
   root["growth"] = Json::object();
   root["growth"]["step"] = document.growth.step;

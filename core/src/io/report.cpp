@@ -102,6 +102,14 @@ std::string formatReport(const PipelineResult& result, const HairstyleDocument& 
   grid["reached"] = field.reached;
   grid["blocked"] = field.blocked;
   report["grid"] = grid;
+  // How the field was computed, and for a Laplace solve how the solve went.
+  report["field"] = {{"method", params::kFieldMethod.choices[static_cast<std::size_t>(document.field.method)]}};
+  if (result.laplace) {
+    const LaplaceStats& solve = *result.laplace;
+    report["laplace"] = {{"seconds", solve.seconds},       {"iterations", solve.iterations},
+                         {"residual", solve.residual},     {"converged", solve.converged},
+                         {"unknowns", solve.unknowns}};
+  }
 
   // Every curl curve, then every applied curl edit: what was sketched and what the hair has.
   Json curls = Json::array();

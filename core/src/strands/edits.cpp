@@ -11,6 +11,7 @@
 
 #include "hf/constraints/constraint_set.h"
 #include "hf/constraints/curves.h"
+#include "hf/field/field_method.h"
 #include "hf/field/vector_field.h"
 #include "hf/strands/curl.h"
 #include "hf/strands/wisp_members.h"
@@ -479,7 +480,7 @@ EditChange regenerateWisps(const WispEdit& edit, EditState& state, const EditCon
   constraintOptions.endMagnitude = context.grow.stop;
   const ConstraintSet constraints = buildConstraints(*curves, *context.samples, constraintOptions);
   if (auto ok = checkEveryCurveConstrains(constraints, "curves"); !ok) return refusal(ok.error().message);
-  const VectorField field = solveField(constraints, *context.samples, FieldOptions{context.field.sigma}, progress);
+  const VectorField field = solveMethodField(constraints, *context.samples, context.field, progress).field;
   std::vector<Eigen::Vector3d> roots;
   for (const auto w : edit.wisps) roots.push_back(state.strands[static_cast<std::size_t>(w)].front());
   const StrandSet regrown = growMasters(field, *context.samples, roots, edit.wisps, context.grow, progress);

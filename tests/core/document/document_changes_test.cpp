@@ -99,6 +99,7 @@ TEST(DocumentChanges, ChangedParameterNamesTheOneKeyThatChanged) {
       if (auto* const* seed = std::get_if<std::uint64_t*>(&value)) **seed += 1;
       if (auto* const* text = std::get_if<std::string*>(&value)) **text = "x.obj";
       if (auto* const* sampling = std::get_if<Sampling*>(&value)) **sampling = Sampling::Trilinear;
+      if (auto* const* method = std::get_if<FieldMethod*>(&value)) **method = FieldMethod::Laplace;
       if (auto* const* knots = std::get_if<std::vector<Eigen::Vector2d>*>(&value)) (*knots)->back().y() = 5.0;
       EXPECT_EQ(changedParameter(before, after), std::string(p->key));
     }

@@ -46,7 +46,7 @@ TEST(Parameters, KeysAreUniqueAndStartWithTheirSection) {
       EXPECT_NE(p->meaning.back(), '.') << p->key;
     }
   }
-  EXPECT_EQ(seen.size(), 21U);
+  EXPECT_EQ(seen.size(), 22U);
   EXPECT_EQ(findParameter("grid.cel"), nullptr);
 }
 
@@ -74,6 +74,7 @@ TEST(Parameters, BoundsReadAsTheReferenceAndMessagesWriteThem) {
   EXPECT_EQ(params::kGridCell.range.scaled(1000.0).text(), "> 0");
   EXPECT_EQ(params::kTieOffset.range.scaled(1000.0).text(), "[0, 1000]");
   EXPECT_EQ(rangeText(params::kFieldSampling), "idw or trilinear");
+  EXPECT_EQ(rangeText(params::kFieldMethod), "propagation or laplace");
   EXPECT_EQ(rangeText(params::kDeviation), "s in [0, 1], d in [0, 100]");
 }
 
@@ -89,6 +90,12 @@ TEST(Parameters, DocumentDefaultsAreTheTables) {
   EXPECT_EQ(d.head.mesh, params::kHeadMesh.defaultText);
   EXPECT_EQ(d.head.scalp.mesh, params::kScalpMesh.defaultText);
   EXPECT_EQ(kSamplingNames[static_cast<std::size_t>(d.field.sampling)], params::kFieldSampling.defaultText);
+  EXPECT_EQ(kFieldMethodNames[static_cast<std::size_t>(d.field.method)], params::kFieldMethod.defaultText);
+  for (const Parameter* p : everyParameter()) {
+    if (p->type == ParameterType::Choice) {
+      EXPECT_EQ(p->choices[choiceIndex(d, *p)], p->defaultText) << p->key;
+    }
+  }
   EXPECT_EQ(static_cast<double>(d.seed), params::kSeed.defaultValue);
   ASSERT_EQ(d.wisps.deviation.size(), kDefaultDeviation.size());
   for (std::size_t i = 0; i < kDefaultDeviation.size(); ++i) {
@@ -172,6 +179,12 @@ TEST(Parameters, SameParameterComparesOnlyItsMember) {
   b = a;
   b.field.sampling = Sampling::Trilinear;
   EXPECT_FALSE(sameParameter(a, b, params::kFieldSampling));
+  EXPECT_TRUE(sameParameter(a, b, params::kFieldMethod));
+  b = a;
+  setChoiceIndex(b, params::kFieldMethod, 1);
+  EXPECT_EQ(b.field.method, FieldMethod::Laplace);
+  EXPECT_EQ(choiceIndex(b, params::kFieldMethod), 1U);
+  EXPECT_FALSE(sameParameter(a, b, params::kFieldMethod));
   b = a;
   b.wisps.deviation.back().y() = 3.0;
   EXPECT_FALSE(sameParameter(a, b, params::kDeviation));

@@ -2,6 +2,7 @@
 #include "hf/io/document_io.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <sys/resource.h>
@@ -45,7 +46,7 @@ HairstyleDocument fullDocument() {
   doc.head.scalp.mesh = "heads/lps scalp \"v2\".obj";
   doc.head.scalp.rule = HairlineRule{0.1 + 0.2, 0.04, -0.25};
   doc.grid = GridSpec{0.0061, 0.1};
-  doc.field = FieldSpec{0.9, Sampling::Trilinear, 0.02};
+  doc.field = FieldSpec{0.9, Sampling::Trilinear, 0.02, FieldMethod::Laplace};
   doc.growth = GrowthSpec{1.0 / 3.0, 0.125, 250};
   doc.wisps.count = 64;
   doc.wisps.strands = 80;
@@ -383,6 +384,28 @@ TEST(DocumentIo, BadCurveTypeIsAnError) {
                       "or curl)");
   expectDocumentError(withVersion(R"("field": {"sampling": "cubic"})"),
                       "field.sampling: unknown sampling \"cubic\" (expected idw or trilinear)");
+  expectDocumentError(withVersion(R"("field": {"method": "poisson"})"),
+                      "field.method: unknown method \"poisson\" (expected propagation or laplace)");
+  expectDocumentError(withVersion(R"("field": {"method": 1})"), "field.method: expected a string, got number");
+}
+
+TEST(DocumentIo, FieldMethodDefaultsToPropagationAndRoundTrips) {
+  const auto absent = parseDocument(withVersion(R"("field": {"sigma": 0.9})"));
+  ASSERT_TRUE(absent.has_value()) << absent.error().message;
+  EXPECT_EQ(absent->field.method, FieldMethod::Propagation);
+  const auto laplace = parseDocument(withVersion(R"("field": {"method": "laplace"})"));
+  ASSERT_TRUE(laplace.has_value()) << laplace.error().message;
+  EXPECT_EQ(laplace->field.method, FieldMethod::Laplace);
+  for (const FieldMethod method : {FieldMethod::Propagation, FieldMethod::Laplace}) {
+    HairstyleDocument doc;
+    doc.field.method = method;
+    const std::string text = formatDocument(doc);
+    const auto json = nlohmann::json::parse(text);
+    EXPECT_EQ(json["field"]["method"], method == FieldMethod::Laplace ? "laplace" : "propagation");
+    const auto back = parseDocument(text);
+    ASSERT_TRUE(back.has_value()) << back.error().message;
+    EXPECT_EQ(back->field.method, method);
+  }
 }
 
 TEST(DocumentIo, MissingOrDoubledCurvePointsAreErrors) {

@@ -31,11 +31,12 @@ struct SmallRun {
   PipelineResult result;
 };
 
-SmallRun smallRun() {
+SmallRun smallRun(FieldMethod method = FieldMethod::Propagation) {
   const auto head = test::mannequinHeadModel();
   SmallRun run;
   run.document =
       test::documentWith({test::fallingCurve(*head, 0), test::fallingCurve(*head, 90)}, 12, 4);
+  run.document.field.method = method;
   Pipeline pipeline;
   auto result = pipeline.run(run.document, ".");
   if (!result) throw std::runtime_error(result.error().message);
@@ -116,13 +117,36 @@ TEST(Report, CountsGridAndStopsMatchTheResult) {
   EXPECT_NEAR(report["seconds"]["total"].get<double>(), total, kSecondsTol);
 }
 
+TEST(Report, FieldMethodAndTheLaplaceSolve) {
+  const Json propagation = Json::parse(formatReport(smallRun().result, smallRun().document));
+  EXPECT_EQ(propagation["field"], Json({{"method", "propagation"}}));
+  EXPECT_FALSE(propagation.contains("laplace"));
+
+  const SmallRun run = smallRun(FieldMethod::Laplace);
+  ASSERT_TRUE(run.result.laplace.has_value());
+  const LaplaceStats& stats = *run.result.laplace;
+  const Json report = Json::parse(formatReport(run.result, run.document));
+  EXPECT_EQ(report["field"]["method"], "laplace");
+  const Json& laplace = report["laplace"];
+  EXPECT_EQ(laplace["iterations"], stats.iterations);
+  EXPECT_GT(laplace["iterations"].get<int>(), 0);
+  EXPECT_EQ(laplace["unknowns"], stats.unknowns);
+  EXPECT_EQ(laplace["unknowns"].get<std::int64_t>(),
+            report["grid"]["reached"].get<std::int64_t>() - report["grid"]["constrained"].get<std::int64_t>());
+  EXPECT_EQ(laplace["converged"], true);
+  EXPECT_EQ(laplace["residual"].get<double>(), stats.residual);
+  EXPECT_LE(stats.residual, LaplaceOptions{}.tolerance);
+  EXPECT_EQ(laplace["seconds"].get<double>(), stats.seconds);
+  EXPECT_GT(stats.seconds, 0.0);
+}
+
 TEST(Report, KeysKeepTheirOrder) {
   const SmallRun run = smallRun();
   const std::string text = formatReport(run.result, run.document);
   std::vector<std::size_t> at;
   for (const char* key :
        {"\"hairflow_report\"", "\"wisps\"", "\"masters\"", "\"members\"", "\"strands\"",
-        "\"nodes\"", "\"curves\"", "\"grid\"", "\"curls\"", "\"edits\"", "\"stop\"", "\"seconds\"", "\"curve_fidelity\""}) {
+        "\"nodes\"", "\"curves\"", "\"grid\"", "\"field\"", "\"curls\"", "\"edits\"", "\"stop\"", "\"seconds\"", "\"curve_fidelity\""}) {
     at.push_back(text.find(key));
     ASSERT_NE(at.back(), std::string::npos) << key;
   }

@@ -106,11 +106,15 @@ struct GridSpec {
 };
 
 enum class Sampling { InverseDistance, Trilinear };
+/// \brief How the field is computed (`field.method`): equation (1), or the harmonic field of
+/// the same constraints (hf/field/laplace_field.h).
+enum class FieldMethod { Propagation, Laplace };
 
 struct FieldSpec {
   double sigma = params::kFieldSigma.defaultValue;  ///< decrease parameter of equation (1)
   Sampling sampling = Sampling::InverseDistance;  ///< equation (2), or trilinear
   double tieOffset = params::kTieOffset.defaultValue;  ///< ponytail tie point O above the scalp, metres
+  FieldMethod method = FieldMethod::Propagation;  ///< equation (1), or a Laplace solve
   bool operator==(const FieldSpec&) const = default;
 };
 
@@ -197,7 +201,7 @@ Expected<void> validateDocument(const HairstyleDocument& document);
 
 /// \brief The member of a document that holds one parameter of the table.
 using ParameterValue = std::variant<double*, int*, std::uint64_t*, std::string*, Sampling*,
-                                    std::vector<Eigen::Vector2d>*>;
+                                    FieldMethod*, std::vector<Eigen::Vector2d>*>;
 /// \brief Where `document` holds `parameter`.
 ParameterValue parameterValue(HairstyleDocument& document, const Parameter& parameter);
 /// \brief Whether `a` and `b` hold the same value of `parameter`.
@@ -209,5 +213,11 @@ double parameterNumber(const HairstyleDocument& document, const Parameter& param
 /// \brief Sets a Number or Integer parameter (an Integer's value is rounded).
 /// \pre `parameter.type` is Number or Integer.
 void setParameterNumber(HairstyleDocument& document, const Parameter& parameter, double value);
+/// \brief The index in `parameter.choices` of a Choice parameter's value.
+/// \pre `parameter.type` is Choice.
+std::size_t choiceIndex(const HairstyleDocument& document, const Parameter& parameter);
+/// \brief Sets a Choice parameter to its `index`-th choice.
+/// \pre `parameter.type` is Choice and `index` < `parameter.choices.size()`.
+void setChoiceIndex(HairstyleDocument& document, const Parameter& parameter, std::size_t index);
 
 }  // namespace hf

@@ -81,6 +81,8 @@ struct Parameter {
 
 /// \brief The document's words for the sampling of equation (2), in `Sampling`'s order.
 inline constexpr std::array<std::string_view, 2> kSamplingNames{"idw", "trilinear"};
+/// \brief The document's words for how the field is computed, in `FieldMethod`'s order.
+inline constexpr std::array<std::string_view, 2> kFieldMethodNames{"propagation", "laplace"};
 
 /// \brief Most wisps, strands per wisp and nodes per strand (`wisps.count`, `wisps.strands`,
 /// `growth.max_nodes`), and most entries of an edit's wisp list.
@@ -140,6 +142,11 @@ inline constexpr Parameter kFieldSampling{
     "field.sampling", ParameterType::Choice, 0.0, {}, Unit::None,
     "How v(p) is interpolated between the 8 surrounding nodes (equation 2, or trilinear)", "idw",
     kSamplingNames};
+inline constexpr Parameter kFieldMethod{
+    "field.method", ParameterType::Choice, 0.0, {}, Unit::None,
+    "How the field is computed from the constraints: equation (1)'s propagation, or a "
+    "Laplace solve (every free node the mean of its neighbours, Fu et al. 2007)",
+    "propagation", kFieldMethodNames};
 inline constexpr Parameter kTieOffset{
     "field.tie_offset", ParameterType::Number, 0.03, {0.0, false, kMaxTieOffset, false},
     Unit::Metres, "Height of a ponytail's tie point O above the scalp (§2.1.2)"};
@@ -191,8 +198,8 @@ inline constexpr std::array<const Parameter*, 6> kHeadParameters{
     &params::kCrownDepth, &params::kForeheadDepth, &params::kFaceNormalZ};
 inline constexpr std::array<const Parameter*, 2> kGridParameters{&params::kGridCell,
                                                                  &params::kGridPadding};
-inline constexpr std::array<const Parameter*, 3> kFieldParameters{
-    &params::kFieldSigma, &params::kFieldSampling, &params::kTieOffset};
+inline constexpr std::array<const Parameter*, 4> kFieldParameters{
+    &params::kFieldSigma, &params::kFieldSampling, &params::kTieOffset, &params::kFieldMethod};
 inline constexpr std::array<const Parameter*, 3> kGrowthParameters{
     &params::kGrowthStep, &params::kGrowthStop, &params::kMaxNodes};
 inline constexpr std::array<const Parameter*, 6> kWispParameters{

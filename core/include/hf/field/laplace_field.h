@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <cstdint>
+#include <vector>
 
 #include "hf/field/vector_field.h"
 #include "hf/progress.h"
@@ -60,6 +62,18 @@ struct LaplaceField {
 /// \complexity O(nodes × iterations).
 LaplaceField solveLaplaceField(const VectorField& propagated, const LaplaceOptions& options = {},
                                ProgressSink* progress = nullptr);
+
+/// \brief The linear system solveLaplaceField solves, assembled (for comparing solvers: the
+/// benchmark factors it with CHOLMOD): unknown r is free node `nodes[r]`, and row r reads
+/// deg(i) x_i - Σ_{free j} x_j = Σ_{constrained j} c_j over the reached 6-neighbours j of i.
+struct LaplaceSystem {
+  std::vector<std::int64_t> nodes;     ///< the free node of each unknown, ascending
+  Eigen::SparseMatrix<double> matrix;  ///< symmetric positive (semi-)definite, both triangles stored
+  Eigen::MatrixX3d rhs;                ///< one column per component
+  Eigen::MatrixX3d start;              ///< the propagated vectors, the solve's starting guess
+};
+/// \brief The system of `propagated`'s free nodes (see solveLaplaceField).
+LaplaceSystem laplaceSystem(const VectorField& propagated);
 
 /// \brief The largest |deg(i) v_i - Σ v_j| over free reached nodes i (j their reached
 /// 6-neighbours), relative to the largest constrained |v|: how far `field` is from harmonic.

@@ -27,7 +27,10 @@ namespace hf {
 /// stroke, `wisps` (masters curled), `measured` (of those, long enough for measureCurl) and
 /// `realised` {`amplitude`, `frequency`}, the means over the measured masters, or null when
 /// none was measured; `edits`, one object per document edit with its `edit` index, `type`,
-/// `status` (`applied`, `skipped`, `stale` or `disabled`) and `message`; `seconds` per stage, keyed by `stageName`, and their `total`; `curve_fidelity`, one entry per curve (`curveFidelityOf`).
+/// `status` (`applied`, `skipped`, `stale` or `disabled`) and `message`; `field` {`method`: `field.method`}; `laplace`, only under `field.method` "laplace":
+/// {`seconds`, `iterations` (conjugate-gradient iterations over x, y and z), `residual` (the
+/// largest relative residual of the three), `converged`, `unknowns` (free nodes solved for)};
+/// `seconds` per stage, keyed by `stageName`, and their `total`; `curve_fidelity`, one entry per curve (`curveFidelityOf`).
 /// \param result a successful `Pipeline::run` result; stages it lacks count as empty.
 /// \param document the document that was run (with any overrides applied).
 /// \returns pretty-printed JSON text ending in a newline.

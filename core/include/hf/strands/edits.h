@@ -70,7 +70,7 @@ struct EditResult {
 
 /// \brief What replaying edits needs: the head samples, the regions (to resolve roots) and the
 /// document's growth and field settings (a regenerate edit solves a field of its own with
-/// `field.sigma`, builds its curves with `field`, grows with `grow`).
+/// `field.sigma` and `field.method`, builds its curves with `field`, grows with `grow`).
 struct EditContext {
   const HeadSamples* samples = nullptr;
   const WispRegions* regions = nullptr;
