@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hf/document/document_changes.h"
 #include "hf/document/parameters.h"
 #include "qt_fixture.h"
 
@@ -151,6 +153,26 @@ TEST_F(ParametersPanelTest, AnEditChangesOnlyItsParameterInStoredUnits) {
   type(integer(hf::params::kMaxNodes), QStringLiteral("80"));
   expected.growth.maxNodes = 80;
   EXPECT_EQ(panel_->document(), expected);
+}
+
+TEST_F(ParametersPanelTest, TheFieldMethodIsAComboBoxOfItsChoices) {
+  auto* method = panel_->findChild<QComboBox*>(name(hf::params::kFieldMethod));
+  ASSERT_NE(method, nullptr);
+  ASSERT_EQ(method->count(), 2);
+  EXPECT_EQ(method->currentIndex(), 0);  // the default, propagation
+  EXPECT_TRUE(method->toolTip().contains(QStringLiteral("field.method")));
+  EditCount edited(*panel_);
+  method->setFocus();
+  QTest::keyClick(method, Qt::Key_Down);  // activates the next item, "laplace"
+  ASSERT_EQ(edited.count(), 1);
+  hf::HairstyleDocument expected;
+  expected.field.method = hf::FieldMethod::Laplace;
+  EXPECT_EQ(panel_->document(), expected);
+  EXPECT_EQ(hf::changedParameter(hf::HairstyleDocument{}, panel_->document()), std::string("field.method"));
+  panel_->setDocument(hf::HairstyleDocument{});  // a new document shows its own method
+  EXPECT_EQ(method->currentIndex(), 0);
+  panel_->setDocument(expected);
+  EXPECT_EQ(method->currentIndex(), 1);
 }
 
 }  // namespace

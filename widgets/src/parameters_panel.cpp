@@ -28,6 +28,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hf/assert.h"
+
 namespace hf::widgets {
 namespace {
 
@@ -214,8 +216,10 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   column->addWidget(group(tr("Grid (§1.2)"), &form));
   addRows(form, kGridRows);
   column->addWidget(group(tr("Field (equations 1, 2)"), &form));
+  addChoice(form, params::kFieldMethod, tr("Method"),
+            {tr("Propagation (eq. 1)"), tr("Laplace (harmonic)")});
   addRows(form, kSigmaRows);
-  addSampling(form);
+  addChoice(form, params::kFieldSampling, tr("Sampling"), {tr("Inverse distance (eq. 2)"), tr("Trilinear")});
   addRows(form, kTieRows);
   column->addWidget(group(tr("Growth (§1.2)"), &form));
   addRows(form, kGrowthRows);
@@ -347,21 +351,19 @@ void ParametersPanel::addHeadRows(QFormLayout* form) {
   addRows(form, kHeadRows);
 }
 
-void ParametersPanel::addSampling(QFormLayout* form) {
-  auto* sampling = new QComboBox;
-  prepare(sampling, params::kFieldSampling);
-  sampling->addItem(tr("Inverse distance (eq. 2)"), static_cast<int>(Sampling::InverseDistance));
-  sampling->addItem(tr("Trilinear"), static_cast<int>(Sampling::Trilinear));
-  sampling->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  sampling->setMinimumContentsLength(8);
-  form->addRow(tr("Sampling"), sampling);
-  fillers_.push_back([this, sampling] {
-    sampling->setCurrentIndex(sampling->findData(static_cast<int>(document_.field.sampling)));
-  });
-  connect(sampling, qOverload<int>(&QComboBox::activated), this, [this, sampling](int) {
-    edit([&](HairstyleDocument& d) {
-      d.field.sampling = static_cast<Sampling>(sampling->currentData().toInt());
-    });
+void ParametersPanel::addChoice(QFormLayout* form, const Parameter& parameter, const QString& label,
+                                const QStringList& items) {
+  HF_ASSERT(static_cast<std::size_t>(items.size()) == parameter.choices.size(), "one item per choice");
+  auto* box = new QComboBox;
+  prepare(box, parameter);
+  for (int i = 0; i < items.size(); ++i) box->addItem(items[i], i);  // data: the choice's index
+  box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  box->setMinimumContentsLength(8);
+  form->addRow(label, box);
+  const Parameter* p = &parameter;
+  fillers_.push_back([this, box, p] { box->setCurrentIndex(box->findData(static_cast<int>(choiceIndex(document_, *p)))); });
+  connect(box, qOverload<int>(&QComboBox::activated), this, [this, box, p](int) {
+    edit([&](HairstyleDocument& d) { setChoiceIndex(d, *p, static_cast<std::size_t>(box->currentData().toInt())); });
   });
 }
 

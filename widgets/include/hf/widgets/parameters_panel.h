@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 #include <functional>
 #include <vector>
@@ -19,7 +20,7 @@ namespace hf::widgets {
 // === Parameters panel
 
 /// \brief A form of every generation parameter of the document: the head's scale and hairline
-/// rule, the grid (cell, padding), the field (σ of equation (1), the sampling of equation (2),
+/// rule, the grid (cell, padding), the field (its method, σ of equation (1), the sampling of equation (2),
 /// the ponytail tie offset), growth (l, s, maximum nodes), wisps (K, N, density, L, the
 /// deviation d(s) as editable knots or an a·s + b line, twist θ) and the seed.
 ///
@@ -66,7 +67,8 @@ class ParametersPanel : public QWidget {
                  double step);
   void addInteger(QFormLayout* form, const Parameter& parameter, const QString& label);
   void addHeadRows(QFormLayout* form);
-  void addSampling(QFormLayout* form);
+  /// A combo box for a Choice parameter: `items` shows its choices, in the table's order.
+  void addChoice(QFormLayout* form, const Parameter& parameter, const QString& label, const QStringList& items);
   void addDeviation(QFormLayout* form);
   QLayout* deviationButtons();
   static void addKnotTo(HairstyleDocument& document);
