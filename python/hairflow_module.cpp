@@ -281,6 +281,20 @@ std::optional<std::uint64_t> seedOverride(const py::handle& value) {
   return static_cast<std::uint64_t>(v);
 }
 
+/// The `field.method` of `field_method=`: one of kFieldMethodNames, or none.
+std::optional<std::size_t> fieldMethodOverride(const py::handle& value) {
+  if (value.is_none()) return std::nullopt;
+  if (!py::isinstance<py::str>(value)) {
+    throw py::type_error("generate: field_method= must be a str or None, got " +
+                         std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+  }
+  const auto name = value.cast<std::string>();
+  for (std::size_t i = 0; i < kFieldMethodNames.size(); ++i) {
+    if (name == kFieldMethodNames[i]) return i;
+  }
+  throw UserError("field.method: unknown method \"" + name + "\" (expected " + rangeText(params::kFieldMethod) + ")");
+}
+
 /// Names the first non-finite number in `value` (parsed JSON: dicts, lists, numbers, strings)
 /// by its key path, as the document parser names keys ("curves[0].points[2]").
 void rejectNonFinite(const py::handle& value, const std::string& key) {
@@ -319,7 +333,7 @@ std::string documentText(const py::handle& doc) {
 }
 
 Result generate(const py::object& doc, const py::object& wisps, const py::object& strands,
-                const py::object& seed, const py::object& cacheDir) {
+                const py::object& seed, const py::object& cacheDir, const py::object& fieldMethod) {
   HairstyleDocument document;
   std::filesystem::path baseDir;
   const py::module_ os = py::module_::import("os");
@@ -348,6 +362,7 @@ Result generate(const py::object& doc, const py::object& wisps, const py::object
   const auto count = intOverride(wisps, "wisps", "wisps.count");
   if (const auto n = intOverride(strands, "strands", "wisps.strands")) document.wisps.strands = *n;
   if (const auto s = seedOverride(seed)) document.seed = *s;
+  if (const auto m = fieldMethodOverride(fieldMethod)) setChoiceIndex(document, params::kFieldMethod, *m);
 
   PipelineOptions options;
   if (!cacheDir.is_none()) options.samplesCacheDir = pathArgument(cacheDir);
@@ -405,6 +420,9 @@ strands : int, optional
     Overrides ``wisps.strands`` (N), like ``--strands``.
 seed : int, optional
     Overrides ``seed``, like ``--seed``.
+field_method : str, optional
+    Overrides ``field.method`` (``"propagation"`` or ``"laplace"``), like ``--field-method``;
+    with ``"laplace"`` the result's ``laplace`` gives the solve's figures.
 cache_dir : str or os.PathLike, optional
     Folder of the on-disk head-samples cache, like ``--cache-dir`` (the report's
     ``samples_cache`` says whether it was a hit). None (the default) builds the samples without
@@ -553,6 +571,16 @@ PYBIND11_MODULE(hairflow, m) {
           "report's ``curve_fidelity``: ``mean_distance_mm`` of the master rooted at a straight or "
           "curl curve, ``followed_share`` of its length with hair within 5 mm in the same "
           "direction, curl ``fitted``/``realised`` A and P, ponytail ``through_tie``).")
+      .def_property_readonly(
+          "laplace",
+          [](const Result& r) -> py::object {
+            const py::object report = r.report();
+            return report.contains("laplace") ? py::object(report["laplace"]) : py::none();
+          },
+          "dict or None: under ``field.method`` \"laplace\", the solve's ``seconds``, ``iterations`` "
+          "(conjugate-gradient iterations over x, y and z), ``residual`` (largest relative "
+          "residual), ``converged`` and ``unknowns`` (free nodes), as the report's ``laplace``; "
+          "None under \"propagation\".")
       .def_property_readonly("document", &Result::document,
                              "dict: the document that ran, overrides applied, every key written.")
       .def(
@@ -562,5 +590,5 @@ PYBIND11_MODULE(hairflow, m) {
 
   m.def("generate", &generate, py::arg("doc"), py::kw_only(), py::arg("wisps") = py::none(),
         py::arg("strands") = py::none(), py::arg("seed") = py::none(),
-        py::arg("cache_dir") = py::none(), kGenerateDoc);
+        py::arg("cache_dir") = py::none(), py::arg("field_method") = py::none(), kGenerateDoc);
 }
