@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace hf::detail {
 namespace {
@@ -25,16 +26,21 @@ std::array<std::int64_t, 6> neighbourOffsets(const std::array<int, 3>& d) {
   return {-1, 1, -nx, nx, -nxy, nxy};
 }
 
-/// Runs `work(first, last)` over the free nodes of `level`, in parallel on large levels.
+/// Runs `work(first, last)` over `n` items, in parallel when there are many.
 template <typename Work>
-void forFree(const MultigridLevel& level, Work&& work) {
-  const std::size_t n = level.freeNodes.size();
+void forRange(std::size_t n, Work&& work) {
   if (n < kParallelNodes) {
     work(std::size_t{0}, n);
     return;
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) { work(range.begin(), range.end()); });
+}
+
+/// Runs `work(first, last)` over the free nodes of `level`, in parallel on large levels.
+template <typename Work>
+void forFree(const MultigridLevel& level, Work&& work) {
+  forRange(level.freeNodes.size(), std::forward<Work>(work));
 }
 
 MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> roles, double scale) {
@@ -79,11 +85,18 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
       }
     }
   }
+  for (std::size_t q = 0; q < level.freeNodes.size(); ++q) {
+    const std::array<int, 3>& ijk = level.freeIjk[q];
+    ColourNodes& colour = level.colours[static_cast<std::size_t>((ijk[0] + ijk[1] + ijk[2]) & 1)];
+    colour.nodes.push_back(level.freeNodes[q]);
+    colour.degree.push_back(level.degree[q]);
+    colour.freeMask.push_back(level.freeMask[q]);
+  }
   level.role = std::move(roles);
   const auto n = static_cast<std::size_t>(nodeCount(dims));
-  level.x.assign(n, 0.0);
-  level.b.assign(n, 0.0);
-  level.r.assign(n, 0.0);
+  level.x.assign(n, Eigen::Vector3d::Zero());
+  level.b.assign(n, Eigen::Vector3d::Zero());
+  level.r.assign(n, Eigen::Vector3d::Zero());
   return level;
 }
 
@@ -126,9 +139,10 @@ void residual(const MultigridLevel& level) {
   forFree(level, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
       const auto n = static_cast<std::size_t>(level.freeNodes[q]);
-      double neighbours = 0.0;
+      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();
+      const unsigned mask = level.freeMask[q];
       for (int b = 0; b < 6; ++b) {
-        if (level.freeMask[q] & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
+        if (mask & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
       }
       level.r[n] = level.b[n] - level.scale * (level.degree[q] * level.x[n] - neighbours);
     }
@@ -139,16 +153,17 @@ void residual(const MultigridLevel& level) {
 /// the value that zeroes its residual, from neighbours of the other colour only.
 void relaxColour(const MultigridLevel& level, int parity) {
   const auto offsets = neighbourOffsets(level.dims);
-  forFree(level, [&](std::size_t first, std::size_t last) {
+  const ColourNodes& colour = level.colours[static_cast<std::size_t>(parity)];
+  const double inverseScale = 1.0 / level.scale;
+  forRange(colour.nodes.size(), [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
-      const std::array<int, 3>& ijk = level.freeIjk[q];
-      if (((ijk[0] + ijk[1] + ijk[2]) & 1) != parity) continue;
-      const auto n = static_cast<std::size_t>(level.freeNodes[q]);
-      double neighbours = 0.0;
+      const auto n = static_cast<std::size_t>(colour.nodes[q]);
+      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();
+      const unsigned mask = colour.freeMask[q];
       for (int b = 0; b < 6; ++b) {
-        if (level.freeMask[q] & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
+        if (mask & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
       }
-      level.x[n] = (level.b[n] / level.scale + neighbours) / level.degree[q];
+      level.x[n] = (inverseScale * level.b[n] + neighbours) / static_cast<double>(colour.degree[q]);
     }
   });
 }
@@ -177,7 +192,7 @@ void forFineSupport(const std::array<int, 3>& fine, const std::array<int, 3>& ij
 void restrictResidual(const MultigridLevel& fine, const MultigridLevel& coarse) {
   forFree(coarse, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
-      double sum = 0.0;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       forFineSupport(fine.dims, coarse.freeIjk[q], [&](std::size_t f, double w) {
         if (fine.role[f] == NodeRole::Free) sum += w * fine.r[f];
       });
@@ -197,7 +212,7 @@ void prolongCorrection(const MultigridLevel& coarse, const MultigridLevel& fine)
         lo[a] = ijk[static_cast<std::size_t>(a)] / 2;
         hi[a] = (ijk[static_cast<std::size_t>(a)] % 2) ? lo[a] + 1 : lo[a];
       }
-      double sum = 0.0;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int ck = lo[2]; ck <= hi[2]; ++ck) {
         for (int cj = lo[1]; cj <= hi[1]; ++cj) {
           for (int ci = lo[0]; ci <= hi[0]; ++ci) {
@@ -252,7 +267,7 @@ void GridMultigrid::factorCoarsest() {
 
 void GridMultigrid::cycle(std::size_t l) const {
   const MultigridLevel& level = levels_[l];
-  for (const std::int64_t n : level.freeNodes) level.x[static_cast<std::size_t>(n)] = 0.0;
+  for (const std::int64_t n : level.freeNodes) level.x[static_cast<std::size_t>(n)].setZero();
   if (l + 1 == levels_.size()) {
     if (!coarsest_) {
       for (int sweep = 0; sweep < kCoarsestSweeps; ++sweep) {
@@ -263,10 +278,10 @@ void GridMultigrid::cycle(std::size_t l) const {
       }
       return;
     }
-    Eigen::VectorXd b(static_cast<Eigen::Index>(level.freeNodes.size()));
-    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) b[static_cast<Eigen::Index>(q)] = level.b[static_cast<std::size_t>(level.freeNodes[q])];
-    const Eigen::VectorXd x = coarsest_->solve(b);
-    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) level.x[static_cast<std::size_t>(level.freeNodes[q])] = x[static_cast<Eigen::Index>(q)];
+    Eigen::MatrixX3d b(static_cast<Eigen::Index>(level.freeNodes.size()), 3);
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) b.row(static_cast<Eigen::Index>(q)) = level.b[static_cast<std::size_t>(level.freeNodes[q])].transpose();
+    const Eigen::MatrixX3d x = coarsest_->solve(b);
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) level.x[static_cast<std::size_t>(level.freeNodes[q])] = x.row(static_cast<Eigen::Index>(q)).transpose();
     return;
   }
   for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {
@@ -286,12 +301,12 @@ void GridMultigrid::cycle(std::size_t l) const {
 Eigen::VectorXd GridMultigrid::apply(const Eigen::VectorXd& residual) const {
   const MultigridLevel& top = levels_.front();
   for (std::size_t q = 0; q < top.freeNodes.size(); ++q) {
-    top.b[static_cast<std::size_t>(top.freeNodes[q])] = residual[static_cast<Eigen::Index>(q)];
+    top.b[static_cast<std::size_t>(top.freeNodes[q])] = residual.segment<3>(3 * static_cast<Eigen::Index>(q));
   }
   cycle(0);
-  Eigen::VectorXd out(static_cast<Eigen::Index>(top.freeNodes.size()));
+  Eigen::VectorXd out(3 * static_cast<Eigen::Index>(top.freeNodes.size()));
   for (std::size_t q = 0; q < top.freeNodes.size(); ++q) {
-    out[static_cast<Eigen::Index>(q)] = top.x[static_cast<std::size_t>(top.freeNodes[q])];
+    out.segment<3>(3 * static_cast<Eigen::Index>(q)) = top.x[static_cast<std::size_t>(top.freeNodes[q])];
   }
   return out;
 }

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Internal: a geometric multigrid V-cycle for the masked 7-point Laplacian of laplace_field.cpp,
-// used as the preconditioner of Eigen's conjugate gradient.
+// used as the preconditioner of Eigen's conjugate gradient. The three components of the field
+// are solved together: every vector holds (x, y, z) per unknown, interleaved.
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -19,6 +21,14 @@ enum class NodeRole : std::uint8_t {
   Out,    ///< not part of the system (inside the head, or never reached)
 };
 
+/// \brief The free nodes of one colour ((i + j + k) even or odd) of a level, for red-black
+/// Gauss-Seidel: each node with its stencil.
+struct ColourNodes {
+  std::vector<std::int64_t> nodes;    ///< ascending
+  std::vector<std::uint8_t> degree;   ///< neighbours that are not Out
+  std::vector<std::uint8_t> freeMask;  ///< bit b set when neighbour b is Free
+};
+
 /// \brief One level of the hierarchy: the masked stencil deg(i) x_i - Σ_{free j} x_j scaled by
 /// `scale`, on a node-centred grid of `dims` nodes.
 struct MultigridLevel {
@@ -28,8 +38,9 @@ struct MultigridLevel {
   std::vector<std::array<int, 3>> freeIjk;  ///< (i, j, k) of each free node
   std::vector<std::uint8_t> degree;       ///< per free node: neighbours that are not Out
   std::vector<std::uint8_t> freeMask;     ///< per free node: bit b set when neighbour b is Free
+  std::array<ColourNodes, 2> colours;     ///< the free nodes split by parity of i + j + k
   double scale = 1.0;
-  mutable std::vector<double> x, b, r;  ///< workspace, one value per node
+  mutable std::vector<Eigen::Vector3d> x, b, r;  ///< workspace, one value per node
 };
 
 /// \brief A V-cycle hierarchy over a node grid: symmetric and positive definite on the free nodes,
@@ -42,7 +53,8 @@ class GridMultigrid {
   /// else Free when the fine node under it is Free, else Out.
   GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRole> roles);
 
-  /// \brief One V-cycle applied to `residual` (one value per fine free node, in freeNodes order).
+  /// \brief One V-cycle applied to `residual`: (x, y, z) of each fine free node in freeNodes
+  /// order, interleaved (3 values per node).
   Eigen::VectorXd apply(const Eigen::VectorXd& residual) const;
 
   int levelCount() const { return static_cast<int>(levels_.size()); }
@@ -66,11 +78,17 @@ class MultigridPreconditioner {
   MultigridPreconditioner& factorize(const Matrix&) { return *this; }
   template <typename Matrix>
   MultigridPreconditioner& compute(const Matrix&) { return *this; }
-  Eigen::VectorXd solve(const Eigen::VectorXd& residual) const { return multigrid_->apply(residual); }
+  /// \brief Called before every application (the solve's iterations): may throw to stop it.
+  void setOnApply(std::function<void()> onApply) { onApply_ = std::move(onApply); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& residual) const {
+    if (onApply_) onApply_();
+    return multigrid_->apply(residual);
+  }
   Eigen::ComputationInfo info() const { return Eigen::Success; }
 
  private:
   std::shared_ptr<const GridMultigrid> multigrid_;
+  std::function<void()> onApply_;
 };
 
 }  // namespace hf::detail

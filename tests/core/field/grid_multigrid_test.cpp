@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace hf::detail {
@@ -37,14 +38,28 @@ TEST(GridMultigrid, CoarsensToADirectSolve) {
   EXPECT_EQ(mg.level(1).dims, (std::array<int, 3>{17, 10, 9}));
   EXPECT_LE(mg.level(mg.levelCount() - 1).freeNodes.size(), 1500u);
   for (int l = 0; l < mg.levelCount(); ++l) {
-    for (std::size_t q = 0; q < mg.level(l).freeNodes.size(); ++q) EXPECT_GT(mg.level(l).degree[q], 0) << "level " << l;
+    const MultigridLevel& level = mg.level(l);
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) EXPECT_GT(level.degree[q], 0) << "level " << l;
+    // The two colours hold every free node once, each with its own stencil.
+    EXPECT_EQ(level.colours[0].nodes.size() + level.colours[1].nodes.size(), level.freeNodes.size()) << "level " << l;
+    for (std::size_t c = 0; c < 2; ++c) {
+      for (std::size_t q = 0; q < level.colours[c].nodes.size(); ++q) {
+        const auto at = std::lower_bound(level.freeNodes.begin(), level.freeNodes.end(), level.colours[c].nodes[q]);
+        ASSERT_NE(at, level.freeNodes.end());
+        const auto p = static_cast<std::size_t>(at - level.freeNodes.begin());
+        const std::array<int, 3>& ijk = level.freeIjk[p];
+        EXPECT_EQ(static_cast<std::size_t>((ijk[0] + ijk[1] + ijk[2]) & 1), c);
+        EXPECT_EQ(level.colours[c].degree[q], level.degree[p]);
+        EXPECT_EQ(level.colours[c].freeMask[q], level.freeMask[p]);
+      }
+    }
   }
 }
 
 // Conjugate gradient needs a symmetric positive definite preconditioner.
 TEST(GridMultigrid, CycleIsSymmetricAndPositive) {
   const GridMultigrid mg = holedBox();
-  const auto n = static_cast<Eigen::Index>(mg.level(0).freeNodes.size());
+  const auto n = 3 * static_cast<Eigen::Index>(mg.level(0).freeNodes.size());  // x, y, z interleaved
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const Eigen::VectorXd x = randomVector(n, seed), y = randomVector(n, seed + 100);
     const Eigen::VectorXd mx = mg.apply(x), my = mg.apply(y);

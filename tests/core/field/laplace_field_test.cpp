@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "hf/exception.h"
 
 #include "support/builders.h"
@@ -81,6 +83,38 @@ TEST(LaplaceField, InterpolatesBetweenDifferentConstraints) {
     lastX = v.x();
     lastY = v.y();
   }
+}
+
+TEST(LaplaceField, EveryPreconditionerGivesTheSameField) {
+  TwoSlabs s;
+  const LaplaceField multigrid = solveLaplaceField(s.propagated, LaplaceOptions{1e-9, 5000});
+  for (const auto preconditioner : {LaplacePreconditioner::IncompleteCholesky, LaplacePreconditioner::Jacobi}) {
+    const LaplaceField other = solveLaplaceField(s.propagated, LaplaceOptions{1e-9, 5000, preconditioner});
+    EXPECT_TRUE(other.stats.converged);
+    EXPECT_EQ(other.stats.unknowns, multigrid.stats.unknowns);
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < other.field.vectors.size(); ++i) {
+      worst = std::max(worst, (other.field.vectors[i] - multigrid.field.vectors[i]).norm());
+    }
+    EXPECT_LT(worst, 1e-5f) << "preconditioner " << static_cast<int>(preconditioner);
+  }
+  // The multigrid solve needs far fewer iterations than Jacobi's (x, y and z are solved together).
+  const LaplaceField jacobi = solveLaplaceField(s.propagated, LaplaceOptions{1e-9, 5000, LaplacePreconditioner::Jacobi});
+  EXPECT_LT(multigrid.stats.iterations * 3, jacobi.stats.iterations);
+}
+
+TEST(LaplaceField, CancelledDuringTheSolveThrows) {
+  TwoSlabs s;
+  // Cancels at the second progress report, which the multigrid solve makes from its iterations:
+  // the next iteration throws.
+  struct CancelOnProgress : ProgressSink {
+    int reports = 0;
+    void progress(double) override {
+      if (++reports == 2) cancel();
+    }
+  } sink;
+  EXPECT_THROW((void)solveLaplaceField(s.propagated, LaplaceOptions{1e-12, 5000}, &sink), Cancelled);
+  EXPECT_EQ(sink.reports, 2);
 }
 
 TEST(LaplaceField, NoConstraintsSolvesNothing) {

@@ -21,9 +21,11 @@ enum class LaplacePreconditioner {
 
 /// \brief Stopping rule and preconditioner of the conjugate-gradient solve.
 struct LaplaceOptions {
-  /// Relative residual |b - A x| / |b| at which each component's solve stops.
+  /// Relative residual |b - A x| / |b| at which the solve stops: of x, y and z together under
+  /// Multigrid (one solve of the interleaved components), of each component otherwise.
   double tolerance = 1e-6;
-  /// Iterations per component before the solve gives up (reported, not thrown).
+  /// Iterations (per component, except under Multigrid) before the solve gives up (reported,
+  /// not thrown).
   int maxIterations = 2000;
   LaplacePreconditioner preconditioner = LaplacePreconditioner::Multigrid;
 };
@@ -34,8 +36,8 @@ struct LaplaceOptions {
 struct LaplaceStats {
   double seconds = 0.0;        ///< assembly, preconditioner and the three solves
   std::int64_t unknowns = 0;   ///< free nodes solved for
-  int iterations = 0;          ///< CG iterations, summed over x, y and z
-  double residual = 0.0;       ///< largest relative residual |b - A x| / |b| of the three
+  int iterations = 0;          ///< CG iterations: of the one solve under Multigrid, else summed over x, y and z
+  double residual = 0.0;       ///< final relative residual |b - A x| / |b| (the largest of the three per-component solves)
   bool converged = true;       ///< every component reached `tolerance`
 };
 
@@ -55,9 +57,13 @@ struct LaplaceField {
 /// copied unchanged); blocked and unreached nodes stay zero. At the head and the grid's edge a
 /// node averages the neighbours it has (a zero-flux boundary). Unlike equation (1) the field
 /// does not decay with distance from the curves: its magnitude stays between the constraints'.
-/// Solved per component by Eigen's conjugate gradient, starting from the propagated vectors,
-/// preconditioned by a geometric multigrid V-cycle over the grid (damped Jacobi smoothing,
-/// full-weighting restriction, trilinear prolongation; see `options.preconditioner`).
+/// Solved by Eigen's conjugate gradient, starting from the propagated vectors. The default
+/// preconditioner is a geometric multigrid V-cycle over the grid (red-black Gauss-Seidel
+/// smoothing, full-weighting restriction, trilinear prolongation, a dense Cholesky solve on the
+/// coarsest level), and the matrix is not assembled: a stencil operator (Eigen's matrix-free
+/// interface) applies it to the three components at once, interleaved, so x, y and z are one
+/// solve. The other preconditioners (`options.preconditioner`, for the benchmark) solve the
+/// assembled matrix (laplaceSystem) one component at a time.
 /// \throws hf::Cancelled when `progress` is cancelled.
 /// \complexity O(nodes × iterations).
 LaplaceField solveLaplaceField(const VectorField& propagated, const LaplaceOptions& options = {},
