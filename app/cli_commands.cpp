@@ -80,10 +80,11 @@ void addOverrideOptions(CLI::App& command, GenerateOverrides& overrides) {
   command.add_option("--wisps", overrides.wisps, "Override wisps.count (K)")->check(CLI::Range(1, 100000));
   command.add_option("--strands", overrides.strands, "Override wisps.strands (N)")->check(CLI::Range(1, 100000));
   command.add_option("--seed", overrides.seed, "Override the random seed (0 to 2^64 - 1)")->check(unsignedSeed());
+  command.add_option("--field-method", overrides.fieldMethod, "Override field.method: propagation or laplace")
+      ->check(CLI::IsMember(std::vector<std::string>(kFieldMethodNames.begin(), kFieldMethodNames.end())));
 }
 
 namespace {
-
 
 // === The three commands' arguments
 
@@ -301,6 +302,9 @@ Expected<PipelineResult> runDocument(const std::filesystem::path& documentPath,
   if (!doc) return Unexpected{doc.error()};
   if (overrides.strands) doc->wisps.strands = *overrides.strands;
   if (overrides.seed) doc->seed = *overrides.seed;
+  for (std::size_t i = 0; overrides.fieldMethod && i < kFieldMethodNames.size(); ++i) {
+    if (*overrides.fieldMethod == kFieldMethodNames[i]) setChoiceIndex(*doc, params::kFieldMethod, i);
+  }
   Pipeline pipeline(PipelineOptions{cacheDir});
   if (overrides.wisps) {
     // Edits keep their hair at the new count: old edits get their roots from a run as saved.
