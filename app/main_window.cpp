@@ -79,7 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   status_ = new RunStatus(statusBar(), *runner_, actions_.cancel);
   presenter_ = new ResultPresenter(*session_,
                                    {viewport_, curvesPanel_, editsPanel_, wispsPanel_,
-                                    statisticsPanel_, status_->summaryLabel()},
+                                    statisticsPanel_, status_->summaryLabel(), layersPanel_},
                                    this);
   intents_ = new EditIntents(*session_, presenter_->shown(), this);
   fileMenu_ = new FileMenu(*session_, presenter_->shown(), this, recentMenu_);
@@ -371,6 +371,7 @@ void MainWindow::connectViewport() {
 void MainWindow::connectPanels() {
   // Layers: view state only, never the document.
   widgets::bindLayers(*layersPanel_, *viewport_);
+  widgets::bindFillLayerPlot(*layersPanel_, *statisticsPanel_);
   // Curves: selection and hiding are view state; deletion is a command.
   connect(curvesPanel_, &widgets::CurvesPanel::currentCurveChanged, this, [this](int index) {
     const auto result = lastResult();

@@ -7,10 +7,12 @@
 #include <utility>
 
 #include "document_session.h"
+#include "hf/field/fill_layers.h"
 #include "hf/io/report.h"
 #include "hf/widgets/curves_panel.h"
 #include "hf/widgets/edits_panel.h"
 #include "hf/widgets/hair_viewport.h"
+#include "hf/widgets/layers_panel.h"
 #include "hf/widgets/statistics_panel.h"
 #include "hf/widgets/wisps_panel.h"
 
@@ -42,6 +44,11 @@ void ResultPresenter::present(std::shared_ptr<const PipelineResult> result,
   targets_.viewport->highlightCurve(selected < curves ? selected : -1);
   targets_.statistics->setResult(shown, wallSeconds);
   targets_.summary->setText(summary(shown, wallSeconds));
+  // Last: a slider that no longer fits moves, and its layer reaches the viewport and the plot.
+  if (targets_.layers != nullptr) {
+    targets_.layers->setFillLayerCount(
+        shown.field ? static_cast<int>(fillLayers(*shown.field).size()) : 0);
+  }
 }
 
 QString ResultPresenter::summary(const PipelineResult& result, double wallSeconds) {

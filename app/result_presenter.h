@@ -15,6 +15,7 @@ namespace hf::widgets {
 class CurvesPanel;
 class EditsPanel;
 class HairViewport;
+class LayersPanel;
 class StatisticsPanel;
 class WispsPanel;
 }  // namespace hf::widgets
@@ -40,13 +41,14 @@ struct ShownResult {
 
 /// \brief What happens on screen when a result arrives: the viewport shows it (framed from the
 /// front after a new document or head), the curves, edits, wisps and statistics panels follow,
-/// the curves hidden or selected in the curves panel stay so, and the status bar's summary
-/// counts strands and nodes.
+/// the curves hidden or selected in the curves panel stay so, the layers panel's fill-layer
+/// slider spans the field's layers, and the status bar's summary counts strands and nodes.
 class ResultPresenter : public QObject {
   Q_OBJECT
 
  public:
-  /// \brief The widgets a result reaches; none may be null, all outlive the presenter.
+  /// \brief The widgets a result reaches; none but `layers` may be null, all outlive the
+  /// presenter.
   struct Targets {
     widgets::HairViewport* viewport = nullptr;
     widgets::CurvesPanel* curves = nullptr;
@@ -54,6 +56,7 @@ class ResultPresenter : public QObject {
     widgets::WispsPanel* wisps = nullptr;
     widgets::StatisticsPanel* statistics = nullptr;
     QLabel* summary = nullptr;
+    widgets::LayersPanel* layers = nullptr;  ///< its fill-layer slider follows the field
   };
 
   /// \brief Presents results of `session`'s documents on `targets`.

@@ -8,6 +8,8 @@ add_library(hf_widgets STATIC
   src/hair_viewport.cpp
   src/field_layers.cpp
   src/layers_panel.cpp
+  src/layer_player.cpp
+  src/layer_plot.cpp
   src/layers_binding.cpp
   src/curves_panel.cpp
   src/parameters_panel.cpp
@@ -16,6 +18,8 @@ add_library(hf_widgets STATIC
   src/wisps_panel.cpp
   include/hf/widgets/hair_viewport.h
   include/hf/widgets/layers_panel.h
+  include/hf/widgets/layer_player.h
+  include/hf/widgets/layer_plot.h
   include/hf/widgets/layers_binding.h
   include/hf/widgets/curves_panel.h
   include/hf/widgets/parameters_panel.h

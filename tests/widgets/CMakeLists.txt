@@ -11,6 +11,7 @@ add_executable(hf_widgets_tests
   wisps_panel_test.cpp
   parameters_panel_test.cpp
   statistics_panel_test.cpp
+  fill_layer_view_test.cpp
   tiny_result.h
 )
 target_include_directories(hf_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -175,8 +175,9 @@ TEST(FieldLayers, StartsHiddenAndEmpty) {
 
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   layers.attach(renderer);
-  // Constraints, glyphs, the slice outline, weak nodes, streamlines and the colour bar.
-  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 6);
+  // Constraints, glyphs, the newest layer, the slice outline, weak nodes, streamlines and the
+  // colour bar.
+  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 7);
   EXPECT_EQ(visibleProps(renderer), 0);
 }
 
@@ -429,7 +430,7 @@ TEST(FieldLayers, LayerTogglesShowTheirActors) {
   auto other = vtkSmartPointer<vtkRenderer>::New();
   layers.attach(other);
   EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 0);
-  EXPECT_EQ(other->GetViewProps()->GetNumberOfItems(), 6);
+  EXPECT_EQ(other->GetViewProps()->GetNumberOfItems(), 7);
   EXPECT_EQ(visibleProps(other), shown - 1);
 
   // Slice glyphs come with the slice plane's outline.

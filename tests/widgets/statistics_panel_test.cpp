@@ -10,6 +10,8 @@
 #include <QProgressBar>
 #include <memory>
 
+#include "hf/widgets/field_layers.h"
+#include "hf/widgets/layer_plot.h"
 #include "qt_fixture.h"
 #include "tiny_result.h"
 
@@ -30,6 +32,12 @@ hf::PipelineResult resultWithField() {
   constexpr std::int32_t B = hf::VectorField::kBlocked, U = hf::VectorField::kUnreached;
   field.hops = {0, 0, 1, 2, 1, B, B, B, B, U, U, U};
   field.constrained = {1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  // |v| 1 at the constraints, 0.5 and 0.25 one and two layers out; zero elsewhere.
+  field.vectors.assign(12, Eigen::Vector3f::Zero());
+  field.vectors[0] = field.vectors[1] = Eigen::Vector3f(0.0f, -1.0f, 0.0f);
+  field.vectors[2] = field.vectors[4] = Eigen::Vector3f(0.0f, -0.5f, 0.0f);
+  field.vectors[3] = Eigen::Vector3f(0.0f, -0.25f, 0.0f);
+  field.curve.assign(12, -1);
   result.field = std::make_shared<const hf::VectorField>(std::move(field));
   return result;
 }
@@ -58,6 +66,31 @@ TEST_F(StatisticsPanelTest, ShowsTheCountsOfTheResult) {
   EXPECT_EQ(bar->value(), 1000 * 96 / 108);
   EXPECT_EQ(bar->toolTip(), QStringLiteral("%1 of %2 strands").arg(count(96), count(108)));
   EXPECT_EQ(panel_->valueText("wall"), QStringLiteral("250 ms"));
+}
+
+TEST_F(StatisticsPanelTest, PlotsTheFillLayersAndMarksTheCurrentOne) {
+  panel_->setResult(resultWithField(), 0.25);
+  const hf::widgets::LayerPlot* plot = panel_->layerPlot();
+  ASSERT_NE(plot, nullptr);
+  // hops 0, 0, 1, 2, 1: three layers of 2, 2 and 1 nodes, mean |v| 1, 0.5, 0.25.
+  ASSERT_EQ(plot->pointCount(), 3);
+  EXPECT_EQ(plot->layers()[0].nodes, 2);
+  EXPECT_EQ(plot->layers()[1].nodes, 2);
+  EXPECT_EQ(plot->layers()[2].nodes, 1);
+  EXPECT_DOUBLE_EQ(plot->layers()[1].meanMagnitude, 0.5);
+  EXPECT_EQ(plot->currentLayer(), -1);
+  EXPECT_EQ(panel_->valueText("layer"),
+            QStringLiteral("3 layers; mean |v| 1.000 at layer 0, 0.250 at layer 2"));
+  panel_->setCurrentFillLayer(1);
+  EXPECT_EQ(plot->currentLayer(), 1);
+  EXPECT_EQ(panel_->valueText("layer"), QStringLiteral("Layer 1: 2 nodes, mean |v| 0.500"));
+  // A new result keeps the mark while the layer exists.
+  panel_->setResult(resultWithField(), 0.25);
+  EXPECT_EQ(plot->currentLayer(), 1);
+  panel_->setCurrentFillLayer(hf::widgets::kAllLayers);
+  EXPECT_EQ(plot->currentLayer(), -1);
+  panel_->clear();
+  EXPECT_EQ(plot->pointCount(), 0);
 }
 
 }  // namespace

@@ -38,6 +38,7 @@
 #include <utility>
 
 #include "hf/assert.h"
+#include "hf/field/fill_layers.h"
 #include "hf/widgets/vtk_convert.h"
 
 namespace hf::widgets {
@@ -54,6 +55,9 @@ constexpr std::array<double, 3> kWeakGrey{0.47, 0.47, 0.50};
 constexpr std::array<double, 3> kSliceFrameColour{0.25, 0.27, 0.32};
 constexpr std::array<double, 3> kNoCurveColour{0.25, 0.25, 0.25};
 constexpr std::array<double, 3> kWidgetColour{0.95, 0.45, 0.10};
+// The newest fill layer: red (far from every viridis colour), drawn larger than the glyphs.
+constexpr std::array<double, 3> kFrontColour{0.84, 0.15, 0.16};
+constexpr double kFrontScale = 1.35;
 
 /// Viridis (matplotlib, van der Walt and Smith 2015) at 0, 0.1, ..., 1: perceptually uniform,
 /// readable in greyscale and by colour-blind users, and dark at the low end so the grey of the
@@ -152,6 +156,14 @@ vtkSmartPointer<vtkPoints> floatPoints(std::size_t reserve) {
   return points;
 }
 
+/// An empty float array named `name` with `components` per tuple.
+vtkSmartPointer<vtkFloatArray> namedFloats(const char* name, int components) {
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  return array;
+}
+
 vtkSmartPointer<vtkActor> actorFor(vtkPolyDataMapper* mapper) {
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -193,6 +205,9 @@ struct FieldLayers::Impl {
   double seedRadius = 0.0;
   bool seedCentreChosen = false;  // by setSeedCentre or a drag: kept across fields
   bool seedRadiusChosen = false;  // by scaling the widget
+  std::int32_t fillLayer = kAllLayers;
+  // The field after `fillLayer` (fieldAfterLayer), or null for the whole field.
+  std::shared_ptr<const VectorField> layered;
 
   // What is out of date; each is rebuilt on first need (a visible layer or a count).
   bool constraintsStale = true;
@@ -201,6 +216,8 @@ struct FieldLayers::Impl {
   bool imageStale = true;   // the streamline tracer's image data
   bool seedsStale = true;
   bool seedPlacementStale = true;  // the default seed centre and radius for this field
+  bool layeredStale = true;
+  bool frontStale = true;  // the newest layer's highlighted arrows
 
   vtkWeakPointer<vtkRenderer> renderer;
   vtkWeakPointer<vtkRenderWindowInteractor> interactor;
@@ -226,6 +243,12 @@ struct FieldLayers::Impl {
   vtkNew<vtkPolyDataMapper> frameMapper;
   vtkSmartPointer<vtkActor> frameActor = actorFor(frameMapper);
 
+  // The newest fill layer: larger arrows in the highlight colour, with the glyphs.
+  vtkNew<vtkPolyData> frontInput;
+  vtkNew<vtkGlyph3D> frontGlyphs;
+  vtkNew<vtkPolyDataMapper> frontMapper;
+  vtkSmartPointer<vtkActor> frontActor = actorFor(frontMapper);
+
   // Weak nodes: grey points.
   vtkNew<vtkPolyData> weakInput;
   vtkNew<vtkPolyDataMapper> weakMapper;
@@ -249,13 +272,20 @@ struct FieldLayers::Impl {
   Impl& operator=(const Impl&) = delete;
 
   double cell() const { return field ? field->grid.cell : 1.0; }
-  std::array<vtkActor*, 5> actors() const {
+  std::array<vtkActor*, 6> actors() const {
     return {constraintActor.Get(), glyphActor.Get(), frameActor.Get(), weakActor.Get(),
-            streamActor.Get()};
+            streamActor.Get(), frontActor.Get()};
   }
   int sliceIndex() const;
+  /// Calls `visit(i, j, k, node)` for every sampled node of the glyph mode (a lattice of every
+  /// `stride`-th node, or one whole node plane), in grid order.
+  template <typename Visit>
+  void forEachSampledNode(Visit&& visit) const;
+  /// The field glyphs and weak nodes sample: the whole field, or the field after `fillLayer`.
+  const VectorField* sampledField();
   void ensureConstraints();
   void ensureSample();
+  void ensureFront();
   void ensureRange();
   void ensureStreamInputs();
   void ensureSeedPlacement();
@@ -269,6 +299,7 @@ struct FieldLayers::Impl {
   void setupGlyphs();
   void setupColorBar();
   void setupFrameAndWeakNodes();
+  void setupFront();
   void setupStreamlines();
   void setupSeedWidget();
   void observeErrors();
@@ -288,6 +319,7 @@ FieldLayers::Impl::Impl() {
   setupGlyphs();
   setupColorBar();
   setupFrameAndWeakNodes();
+  setupFront();
   setupStreamlines();
   setupSeedWidget();
   observeErrors();
@@ -404,6 +436,29 @@ void FieldLayers::Impl::setupFrameAndWeakNodes() {
   weakLook->SetDiffuse(0.6);
 }
 
+/// The newest fill layer: the glyphs' arrow, larger and in one highlight colour.
+void FieldLayers::Impl::setupFront() {
+  frontGlyphs->SetInputData(frontInput);
+  frontGlyphs->SetSourceConnection(glyphArrow->GetOutputPort());
+  frontGlyphs->OrientOn();
+  frontGlyphs->SetVectorModeToUseVector();
+  frontGlyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "glyph length");
+  frontGlyphs->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "vectors");
+  frontGlyphs->SetScaleModeToScaleByScalar();
+  frontGlyphs->ClampingOff();
+  frontMapper->SetInputConnection(frontGlyphs->GetOutputPort());
+  frontMapper->ScalarVisibilityOff();
+  auto* look = frontActor->GetProperty();
+  look->SetColor(kFrontColour[0], kFrontColour[1], kFrontColour[2]);
+  look->SetInterpolationToPhong();
+  look->SetAmbient(0.25);
+  look->SetDiffuse(0.85);
+  look->SetSpecular(0.3);
+  look->SetSpecularPower(25.0);
+}
+
 /// Streamlines: RK4 through the field, drawn as tubes coloured by |v|.
 void FieldLayers::Impl::setupStreamlines() {
   tracer->SetSourceData(seeds);
@@ -444,8 +499,8 @@ void FieldLayers::Impl::setupSeedWidget() {
 
 void FieldLayers::Impl::observeErrors() {
   for (vtkObject* object : std::initializer_list<vtkObject*>{
-           constraintGlyphs, fieldGlyphs, tracer, tubes, constraintMapper, glyphMapper,
-           weakMapper, streamMapper}) {
+           constraintGlyphs, fieldGlyphs, frontGlyphs, tracer, tubes, constraintMapper,
+           glyphMapper, frontMapper, weakMapper, streamMapper}) {
     object->AddObserver(vtkCommand::ErrorEvent, errorCommand);
     // Tube and tracer warnings (a degenerate segment, a seed outside the grid) are routine
     // here; observing them keeps VTK from printing them.
@@ -542,48 +597,28 @@ void FieldLayers::Impl::ensureSample() {
   if (!sampleStale) return;
   sampleStale = false;
   auto glyphPoints = floatPoints(0);
-  auto vectors = vtkSmartPointer<vtkFloatArray>::New();
-  vectors->SetName("vectors");
-  vectors->SetNumberOfComponents(3);
-  auto magnitudes = vtkSmartPointer<vtkFloatArray>::New();
-  magnitudes->SetName("magnitude");
-  auto lengths = vtkSmartPointer<vtkFloatArray>::New();
-  lengths->SetName("glyph length");
+  auto vectors = namedFloats("vectors", 3);
+  auto magnitudes = namedFloats("magnitude", 1);
+  auto lengths = namedFloats("glyph length", 1);
   const double shortest = std::max(0.0, style.minGlyphLength);
   auto weakPoints = floatPoints(0);
 
-  if (field) {
-    const Grid& grid = field->grid;
-    // The sampled nodes: a lattice of every `stride`-th node, or one whole node plane.
-    std::array<int, 3> first{0, 0, 0};
-    std::array<int, 3> end = grid.dims;
-    std::array<int, 3> step{1, 1, 1};
-    if (glyphMode == GlyphMode::Subsampled) {
-      step.fill(std::max(1, style.stride));
-    } else {
-      const auto a = static_cast<std::size_t>(sliceAxis);
-      first[a] = sliceIndex();
-      end[a] = std::min(grid.dims[a], first[a] + 1);
-    }
-    for (int k = first[2]; k < end[2]; k += step[2]) {
-      for (int j = first[1]; j < end[1]; j += step[1]) {
-        for (int i = first[0]; i < end[0]; i += step[0]) {
-          const auto node = static_cast<std::size_t>(grid.index(i, j, k));
-          if (field->hops[node] < 0) continue;  // blocked (inside the head) or unreached
-          const Eigen::Vector3f& v = field->vectors[node];
-          const double magnitude = v.cast<double>().norm();
-          const Eigen::Vector3d p = grid.position(i, j, k);
-          if (magnitude < stop) {
-            weakPoints->InsertNextPoint(p.data());
-          } else {
-            glyphPoints->InsertNextPoint(p.data());
-            vectors->InsertNextTypedTuple(v.data());
-            magnitudes->InsertNextValue(static_cast<float>(magnitude));
-            lengths->InsertNextValue(static_cast<float>(std::max(magnitude, shortest)));
-          }
-        }
+  if (const VectorField* sampled = sampledField()) {
+    const Grid& grid = sampled->grid;
+    forEachSampledNode([&](int i, int j, int k, std::size_t node) {
+      if (sampled->hops[node] < 0) return;  // blocked (inside the head) or unreached
+      const Eigen::Vector3f& v = sampled->vectors[node];
+      const double magnitude = v.cast<double>().norm();
+      const Eigen::Vector3d p = grid.position(i, j, k);
+      if (magnitude < stop) {
+        weakPoints->InsertNextPoint(p.data());
+      } else {
+        glyphPoints->InsertNextPoint(p.data());
+        vectors->InsertNextTypedTuple(v.data());
+        magnitudes->InsertNextValue(static_cast<float>(magnitude));
+        lengths->InsertNextValue(static_cast<float>(std::max(magnitude, shortest)));
       }
-    }
+    });
   }
   glyphInput->Initialize();
   glyphInput->SetPoints(glyphPoints);
@@ -624,6 +659,64 @@ void FieldLayers::Impl::ensureSample() {
   weakInput->Initialize();
   weakInput->SetPoints(weakPoints);
   weakInput->SetVerts(vertices);
+}
+
+template <typename Visit>
+void FieldLayers::Impl::forEachSampledNode(Visit&& visit) const {
+  if (!field) return;
+  const Grid& grid = field->grid;
+  std::array<int, 3> first{0, 0, 0};
+  std::array<int, 3> end = grid.dims;
+  std::array<int, 3> step{1, 1, 1};
+  if (glyphMode == GlyphMode::Subsampled) {
+    step.fill(std::max(1, style.stride));
+  } else {
+    const auto a = static_cast<std::size_t>(sliceAxis);
+    first[a] = sliceIndex();
+    end[a] = std::min(grid.dims[a], first[a] + 1);
+  }
+  for (int k = first[2]; k < end[2]; k += step[2]) {
+    for (int j = first[1]; j < end[1]; j += step[1]) {
+      for (int i = first[0]; i < end[0]; i += step[0]) {
+        visit(i, j, k, static_cast<std::size_t>(grid.index(i, j, k)));
+      }
+    }
+  }
+}
+
+const VectorField* FieldLayers::Impl::sampledField() {
+  if (!field) return nullptr;
+  if (fillLayer == kAllLayers) return field.get();
+  if (layeredStale) {
+    layeredStale = false;
+    layered = std::make_shared<const VectorField>(fieldAfterLayer(*field, fillLayer));
+  }
+  return layered.get();
+}
+
+void FieldLayers::Impl::ensureFront() {
+  if (!frontStale) return;
+  frontStale = false;
+  auto points = floatPoints(0);
+  auto vectors = namedFloats("vectors", 3);
+  auto lengths = namedFloats("glyph length", 1);
+  const double shortest = std::max(0.0, style.minGlyphLength);
+  if (field && fillLayer != kAllLayers) {
+    const Grid& grid = field->grid;
+    forEachSampledNode([&](int i, int j, int k, std::size_t node) {
+      if (field->hops[node] != fillLayer) return;
+      const Eigen::Vector3f& v = field->vectors[node];
+      const Eigen::Vector3d p = grid.position(i, j, k);
+      points->InsertNextPoint(p.data());
+      vectors->InsertNextTypedTuple(v.data());
+      lengths->InsertNextValue(static_cast<float>(std::max(v.cast<double>().norm(), shortest)));
+    });
+  }
+  frontInput->Initialize();
+  frontInput->SetPoints(points);
+  frontInput->GetPointData()->SetVectors(vectors);
+  frontInput->GetPointData()->SetScalars(lengths);
+  frontGlyphs->SetScaleFactor(kFrontScale * style.glyphScale * cell());
 }
 
 void FieldLayers::Impl::ensureRange() {
@@ -741,6 +834,8 @@ void FieldLayers::Impl::sync() {
   auto shown = [&](FieldLayer layer) { return hasField && visible[layerIndex(layer)]; };
   if (shown(FieldLayer::Constraints)) ensureConstraints();
   if (shown(FieldLayer::Glyphs) || shown(FieldLayer::WeakNodes)) ensureSample();
+  const bool front = shown(FieldLayer::Glyphs) && fillLayer != kAllLayers;
+  if (front) ensureFront();
   if (shown(FieldLayer::Glyphs) || shown(FieldLayer::Streamlines) ||
       shown(FieldLayer::ColorBar)) {
     ensureRange();
@@ -749,6 +844,7 @@ void FieldLayers::Impl::sync() {
 
   constraintActor->SetVisibility(shown(FieldLayer::Constraints) ? 1 : 0);
   glyphActor->SetVisibility(shown(FieldLayer::Glyphs) ? 1 : 0);
+  frontActor->SetVisibility(front ? 1 : 0);
   frameActor->SetVisibility(shown(FieldLayer::Glyphs) && glyphMode == GlyphMode::Slice ? 1 : 0);
   weakActor->SetVisibility(shown(FieldLayer::WeakNodes) ? 1 : 0);
   // An empty seed set makes the tracer warn, so it is not run at all.
@@ -807,6 +903,9 @@ void FieldLayers::setField(std::shared_ptr<const VectorField> field, double stop
   impl.imageStale = true;
   impl.seedsStale = true;
   impl.seedPlacementStale = true;
+  impl.layeredStale = true;
+  impl.frontStale = true;
+  impl.layered = nullptr;
   impl.image = nullptr;
   impl.sync();
 }
@@ -824,6 +923,7 @@ void FieldLayers::setGlyphMode(GlyphMode mode) {
   if (impl_->glyphMode == mode) return;
   impl_->glyphMode = mode;
   impl_->sampleStale = true;
+  impl_->frontStale = true;
   impl_->sync();
 }
 
@@ -841,6 +941,7 @@ void FieldLayers::setSlice(int axis, double fraction) {
   // Dragging a slider moves the fraction far more often than it changes the node plane.
   if (impl.glyphMode == GlyphMode::Slice && (beforeAxis != axis || before != impl.sliceIndex())) {
     impl.sampleStale = true;
+    impl.frontStale = true;
     impl.sync();
   }
 }
@@ -855,11 +956,30 @@ void FieldLayers::setStride(int stride) {
   impl_->style.stride = clamped;
   if (impl_->glyphMode == GlyphMode::Subsampled) {
     impl_->sampleStale = true;
+    impl_->frontStale = true;
     impl_->sync();
   }
 }
 
 int FieldLayers::stride() const { return impl_->style.stride; }
+
+void FieldLayers::setFillLayer(std::int32_t k) {
+  auto& impl = *impl_;
+  if (impl.fillLayer == k) return;
+  impl.fillLayer = k;
+  impl.layeredStale = true;
+  impl.layered = nullptr;
+  impl.sampleStale = true;
+  impl.frontStale = true;
+  impl.sync();
+}
+
+std::int32_t FieldLayers::fillLayer() const { return impl_->fillLayer; }
+
+int FieldLayers::frontCount() const {
+  impl_->ensureFront();
+  return static_cast<int>(impl_->frontInput->GetNumberOfPoints());
+}
 
 void FieldLayers::setSeedMode(SeedMode mode) {
   if (impl_->seedMode == mode) return;

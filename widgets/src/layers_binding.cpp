@@ -5,6 +5,7 @@
 #include "hf/widgets/hair_scene.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
+#include "hf/widgets/statistics_panel.h"
 
 namespace hf::widgets {
 namespace {
@@ -25,6 +26,7 @@ void syncLayers(LayersPanel& panel, HairViewport& viewport) {
   viewport.fieldLayers().setSlice(panel.sliceAxis(), panel.slicePosition());
   viewport.fieldLayers().setSeedMode(panel.seedMode());
   viewport.setStrandColoring(panel.strandColoring());
+  viewport.fieldLayers().setFillLayer(kAllLayers);
 }
 
 }  // namespace
@@ -63,6 +65,16 @@ void bindLayers(LayersPanel& panel, HairViewport& viewport) {
     view->fieldLayers().setSeedMode(mode);
     view->renderNow();
   });
+  QObject::connect(&panel, &LayersPanel::fillLayerChanged, view, [view](int layer) {
+    view->fieldLayers().setFillLayer(layer);
+    view->renderNow();
+  });
+}
+
+void bindFillLayerPlot(LayersPanel& panel, StatisticsPanel& statistics) {
+  StatisticsPanel* stats = &statistics;
+  QObject::connect(&panel, &LayersPanel::fillLayerChanged, stats,
+                   [stats](int layer) { stats->setCurrentFillLayer(layer); });
 }
 
 }  // namespace hf::widgets

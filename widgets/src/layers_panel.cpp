@@ -12,6 +12,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "hf/widgets/layer_player.h"
+
 namespace hf::widgets {
 namespace {
 
@@ -138,6 +140,17 @@ QGroupBox* LayersPanel::createFieldGroup() {
       ++row;
     }
   }
+  // The fill of equation (1), layer by layer: what the glyphs and the slice show.
+  player_ = new LayerPlayer;
+  auto* fillLayout = new QHBoxLayout;
+  auto* fillLabel = new QLabel(tr("Layer"));
+  fillLabel->setToolTip(tr("The layers of equation (1): constrained nodes are layer 0, each "
+                           "next layer the unset neighbours of the one before"));
+  fillLayout->addWidget(fillLabel);
+  fillLayout->addWidget(player_, 1);
+  fieldGrid->addWidget(indented(fillLayout), row++, 0, 1, 2);
+  connect(player_, &LayerPlayer::layerChanged, this,
+          [this](int layer) { emit fillLayerChanged(layer); });
   return field;
 }
 
@@ -230,6 +243,8 @@ int LayersPanel::stride() const { return stride_->value(); }
 SeedMode LayersPanel::seedMode() const {
   return static_cast<SeedMode>(seedMode_->currentData().toInt());
 }
+
+void LayersPanel::setFillLayerCount(int count) { player_->setLayerCount(count); }
 
 void LayersPanel::updateGlyphRows() {
   const bool slice = glyphMode() == GlyphMode::Slice;

@@ -11,7 +11,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "hf/field/fill_layers.h"
 #include "hf/io/statistics.h"
+#include "hf/widgets/field_layers.h"
+#include "hf/widgets/layer_plot.h"
 
 namespace hf::widgets {
 namespace {
@@ -83,6 +86,15 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
   gridForm->addRow(tr("Reached"), valueLabel("stats.reached"));
   gridForm->addRow(tr("Inside head"), valueLabel("stats.blocked"));
 
+  auto* layers = new QGroupBox(tr("Layers of equation (1)"));
+  auto* layerBox = new QVBoxLayout(layers);
+  layerPlot_ = new LayerPlot;
+  layerBox->addWidget(layerPlot_);
+  auto* layerText = valueLabel("stats.layer");
+  layerText->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  layerText->setWordWrap(true);
+  layerBox->addWidget(layerText);
+
   auto* stops = new QGroupBox(tr("Why strands stopped"));
   auto* stopGrid = new QGridLayout(stops);
   stopGrid->setColumnStretch(1, 1);
@@ -124,6 +136,7 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(counts);
   layout->addWidget(grid);
+  layout->addWidget(layers);
   layout->addWidget(stops);
   layout->addWidget(times);
   layout->addStretch(1);
@@ -160,6 +173,13 @@ void StatisticsPanel::setResult(const PipelineResult& result, double wallSeconds
     value("reached")->setText(QStringLiteral("%1 (%2%)").arg(count(f.reached)).arg(share, 0, 'f', 0));
     value("blocked")->setText(count(f.blocked));
   }
+  // A field without vectors (never one of the pipeline's) has no layers to plot.
+  if (result.field && result.field->vectors.size() == result.field->hops.size()) {
+    layerPlot_->setLayers(fillLayers(*result.field), result.grow.stop);
+  } else {
+    layerPlot_->setLayers({}, 0.0);
+  }
+  setCurrentFillLayer(layerPlot_->currentLayer() >= 0 ? layerPlot_->currentLayer() : kAllLayers);
 
   const std::size_t total = std::max<std::size_t>(1, stats.strands);
   for (int i = 0; i < kStopReasonCount; ++i) {
@@ -186,6 +206,28 @@ void StatisticsPanel::setResult(const PipelineResult& result, double wallSeconds
   value("wall")->setText(milliseconds(wallSeconds));
 }
 
+void StatisticsPanel::setCurrentFillLayer(std::int32_t k) {
+  layerPlot_->setCurrentLayer(k);
+  const auto& layers = layerPlot_->layers();
+  const std::int32_t shown = layerPlot_->currentLayer();
+  QLabel* text = value("layer");
+  if (layers.empty()) {
+    text->setText(QStringLiteral("–"));
+  } else if (shown < 0) {
+    text->setText(tr("%1 layers; mean |v| %2 at layer 0, %3 at layer %4")
+                      .arg(layers.size())
+                      .arg(layers.front().meanMagnitude, 0, 'f', 3)
+                      .arg(layers.back().meanMagnitude, 0, 'f', 3)
+                      .arg(layers.size() - 1));
+  } else {
+    const FillLayer& layer = layers[static_cast<std::size_t>(shown)];
+    text->setText(tr("Layer %1: %2 nodes, mean |v| %3")
+                      .arg(shown)
+                      .arg(count(static_cast<std::size_t>(layer.nodes)))
+                      .arg(layer.meanMagnitude, 0, 'f', 3));
+  }
+}
+
 void StatisticsPanel::setFrameTime(double ms) {
   frame_->setText(QStringLiteral("%1 ms").arg(ms, 0, 'f', 1));
 }
@@ -196,6 +238,7 @@ void StatisticsPanel::clear() {
       label->setText(QStringLiteral("–"));
   }
   for (QProgressBar* bar : stopBars_) bar->setValue(0);
+  layerPlot_->setLayers({}, 0.0);
 }
 
 InspectorPanel::InspectorPanel(QWidget* parent) : QWidget(parent) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +32,9 @@ enum class SeedMode {
 /// \brief The field inspection layers a `FieldLayers` can show.
 enum class FieldLayer { Constraints, Glyphs, WeakNodes, Streamlines, ColorBar };
 inline constexpr int kFieldLayerCount = 5;
+
+/// \brief The fill layer that means "every layer": the whole field, no layer highlighted.
+inline constexpr std::int32_t kAllLayers = std::numeric_limits<std::int32_t>::max();
 
 /// \brief Sizes and sampling of the field layers; cells are the field grid's node spacing.
 struct FieldLayerStyle {
@@ -106,6 +111,14 @@ class FieldLayers {
   void setSeedMode(SeedMode mode);
   /// \brief Where streamlines start; `SeedMode::Widget` at first.
   SeedMode seedMode() const;
+  /// \brief Shows the field as equation (1) left it after fill layer `k` (hf::fieldAfterLayer):
+  /// glyphs, weak nodes and the slice sample only nodes with hops <= k, and the nodes of layer
+  /// k itself (the newest) are drawn again, larger, in the highlight colour. `kAllLayers` (the
+  /// default) shows the whole field without a highlight. Constraints (layer 0), the colour
+  /// bar's range and the streamlines always use the whole field.
+  void setFillLayer(std::int32_t k);
+  /// \brief The fill layer shown; `kAllLayers` at first.
+  std::int32_t fillLayer() const;
   /// \brief Moves the seed widget's centre (metres); its radius is a few cells.
   ///
   /// Until this is called (or the user drags the widget) the centre follows each new field: the
@@ -121,10 +134,14 @@ class FieldLayers {
   // Each is what its layer draws, or would draw when shown, for the current field and settings;
   // hidden layers are computed on demand. 0 without a field.
 
-  /// \brief Glyph arrows: reached nodes (hops >= 0) with |v| >= stop among the sampled nodes,
+  /// \brief Glyph arrows: reached nodes (0 <= hops <= `fillLayer()`) with |v| >= stop among the
+  /// sampled nodes,
   /// which are the nodes (i, j, k) with i, j, k multiples of `stride()` (Subsampled) or every
   /// node of the plane `sliceIndex()` (Slice). |v| is taken in double precision.
   int glyphCount() const;
+  /// \brief Highlighted arrows of the newest layer: sampled nodes (as for the glyphs) whose hops
+  /// is exactly `fillLayer()`, whatever their |v|; 0 with `kAllLayers`. Drawn with the glyphs.
+  int frontCount() const;
   /// \brief Constraint arrows: one per constrained node.
   int constraintArrowCount() const;
   /// \brief Each constraint arrow's colour (RGB in [0, 1], 8 bits each), in grid node order

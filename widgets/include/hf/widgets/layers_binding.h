@@ -5,6 +5,7 @@ namespace hf::widgets {
 
 class HairViewport;
 class LayersPanel;
+class StatisticsPanel;
 
 // === Layers panel -> viewport
 
@@ -16,5 +17,8 @@ class LayersPanel;
 /// layers and strand colouring take the panel's style controls (whose defaults they keep).
 /// The connections live as long as both objects.
 void bindLayers(LayersPanel& panel, HairViewport& viewport);
+
+/// \brief Marks the fill layer `panel` shows on `statistics`' layer plot.
+void bindFillLayerPlot(LayersPanel& panel, StatisticsPanel& statistics);
 
 }  // namespace hf::widgets

@@ -17,12 +17,15 @@ class QWidget;
 
 namespace hf::widgets {
 
+class LayerPlayer;
+
 // === Layers panel
 
 /// \brief Check boxes for every layer of the scene (head, scalp, masters, members, curves, scalp
 /// regions) and of the field inspection (constraints, glyphs, weak nodes, streamlines, colour
 /// bar), with each layer's style next to it: strand colouring, glyph mode (sub-sampled stride or
-/// a slice plane with its axis and position), and the streamline seeds.
+/// a slice plane with its axis and position), the streamline seeds, and the fill layer the
+/// glyphs and slice show (a `LayerPlayer`: slider and play button, named `fill.*`).
 ///
 /// A plain Qt form: it owns no scene and changes nothing by itself. Every control emits an
 /// intent signal; the application forwards it to the viewport. Each control's objectName is
@@ -55,6 +58,10 @@ class LayersPanel : public QWidget {
   int stride() const;
   /// \brief The streamline seed mode shown.
   SeedMode seedMode() const;
+  /// \brief The fill of the field on screen has `count` layers (see `LayerPlayer::setLayerCount`).
+  void setFillLayerCount(int count);
+  /// \brief The fill layer's slider and play button.
+  LayerPlayer* layerPlayer() const noexcept { return player_; }
 
  signals:
   /// \brief The user checked or unchecked a scene layer.
@@ -73,6 +80,8 @@ class LayersPanel : public QWidget {
   void strideChanged(int stride);
   /// \brief The user chose where streamlines start.
   void seedModeChanged(hf::widgets::SeedMode mode);
+  /// \brief The fill layer to show changed (a layer k, or kAllLayers), by the slider or play.
+  void fillLayerChanged(int layer);
 
  private:
   QGroupBox* createSceneGroup();
@@ -93,6 +102,7 @@ class LayersPanel : public QWidget {
   QComboBox* seedMode_ = nullptr;
   QWidget* strideRow_ = nullptr;
   QWidget* sliceRow_ = nullptr;
+  LayerPlayer* player_ = nullptr;
 };
 
 }  // namespace hf::widgets

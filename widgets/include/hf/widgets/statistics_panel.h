@@ -15,11 +15,15 @@ class QProgressBar;
 
 namespace hf::widgets {
 
+class LayerPlot;
+
 // === Statistics panel
 
 /// \brief What the last run produced and what it cost: wisp, strand and node counts, the grid
-/// and how much of it the field reached, a histogram of why strands stopped, and the seconds of
-/// each stage (greyed when the stage came from the pipeline's cache), plus the last frame time.
+/// and how much of it the field reached, the layers of equation (1)'s fill (nodes and mean |v|
+/// per layer as a `LayerPlot`, with the layer the field panel shows marked), a histogram of why
+/// strands stopped, and the seconds of each stage (greyed when the stage came from the
+/// pipeline's cache), plus the last frame time.
 ///
 /// Read-only; it keeps no reference to the result. Value labels are named `stats.<what>`
 /// (`stats.strands`, `stats.nodes`, `stats.stop.weak_field`, `stats.stage.field`, ...).
@@ -33,6 +37,11 @@ class StatisticsPanel : public QWidget {
 
   /// \brief Shows the counts and times of `result`, which took `wallSeconds` end to end.
   void setResult(const PipelineResult& result, double wallSeconds);
+  /// \brief Marks fill layer `k` on the layer plot and describes it in `stats.layer`
+  /// (kAllLayers: no mark, the layer count).
+  void setCurrentFillLayer(std::int32_t k);
+  /// \brief The plot of the fill's layers (empty without a field).
+  LayerPlot* layerPlot() const noexcept { return layerPlot_; }
   /// \brief Shows the time of the last rendered frame, milliseconds.
   void setFrameTime(double milliseconds);
   /// \brief Empties every value.
@@ -47,6 +56,7 @@ class StatisticsPanel : public QWidget {
   std::array<QProgressBar*, kStopReasonCount> stopBars_{};
   std::array<QLabel*, kStageCount> stageLabels_{};
   QLabel* frame_ = nullptr;
+  LayerPlot* layerPlot_ = nullptr;
 };
 
 // === Inspector panel
