@@ -31,6 +31,7 @@
 #include "about_dialog.h"
 #include "document_session.h"
 #include "edit_intents.h"
+#include "field_comparison.h"
 #include "file_dialogs.h"
 #include "file_menu.h"
 #include "hf/widgets/curves_panel.h"
@@ -71,6 +72,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewport_->setMinimumSize(320, 240);
   setCentralWidget(viewport_);
   createDocks();
+  comparison_ = new FieldComparison(*viewport_, *layersPanel_, this);
   actions_ = createWindowActions(this, session_->undoStack());
   curvesDock_->addAction(actions_.deleteCurve);  // Delete means a curve in the list and the view
   viewport_->addAction(actions_.deleteCurve);
@@ -202,6 +204,8 @@ void MainWindow::createViewMenu(QMenu* menu) {
     menu->addAction(action);
   }
   menu->addSeparator();
+  comparison_->addActions(menu);
+  menu->addSeparator();
   QMenu* panels = menu->addMenu(tr("&Panels"));
   for (QDockWidget* dock : {layersDock_, curvesDock_, parametersDock_, inspectorDock_,
                             statisticsDock_, editsDock_, wispsDock_}) {
@@ -305,6 +309,7 @@ void MainWindow::connectSession() {
   connect(intents_, &EditIntents::refused, this, &MainWindow::showError);
   connect(intents_, &EditIntents::accepted, this, &MainWindow::clearError);
   connect(intents_, &EditIntents::status, this, &MainWindow::showStatus);
+  connect(comparison_, &FieldComparison::status, this, &MainWindow::showStatus);
 }
 
 void MainWindow::connectRunner() {
@@ -440,6 +445,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
                           const HairstyleDocument& document, double wallSeconds) {
   try {
     presenter_->present(std::move(result), document, wallSeconds);
+    comparison_->setResult(lastResult(), document);
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);

@@ -29,6 +29,7 @@ namespace hf::app {
 
 class DocumentSession;
 class EditIntents;
+class FieldComparison;
 class FileMenu;
 class PipelineRunner;
 class ResultPresenter;
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
   PipelineRunner* runner() const noexcept { return runner_; }
   /// \brief The document, its history and its files.
   DocumentSession* session() const noexcept { return session_; }
+  /// \brief The A/B view of the document's field against the other field method.
+  FieldComparison* comparison() const noexcept { return comparison_; }
   /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
@@ -145,6 +148,7 @@ class MainWindow : public QMainWindow {
   DocumentSession* session_ = nullptr;
   PipelineRunner* runner_ = nullptr;
   ResultPresenter* presenter_ = nullptr;
+  FieldComparison* comparison_ = nullptr;
   EditIntents* intents_ = nullptr;
   FileMenu* fileMenu_ = nullptr;
   WindowActions actions_;

@@ -10,6 +10,7 @@ add_library(hf_widgets STATIC
   src/layers_panel.cpp
   src/layer_player.cpp
   src/layer_plot.cpp
+  src/angle_map.cpp
   src/layers_binding.cpp
   src/curves_panel.cpp
   src/parameters_panel.cpp
@@ -20,6 +21,7 @@ add_library(hf_widgets STATIC
   include/hf/widgets/layers_panel.h
   include/hf/widgets/layer_player.h
   include/hf/widgets/layer_plot.h
+  include/hf/widgets/angle_map.h
   include/hf/widgets/layers_binding.h
   include/hf/widgets/curves_panel.h
   include/hf/widgets/parameters_panel.h

@@ -10,6 +10,7 @@ set(hf_app_test_sources
   edit_intents_test.cpp
   result_presenter_test.cpp
   layers_binding_test.cpp
+  field_panel_test.cpp
   tool_icons_test.cpp
   about_dialog_test.cpp)
 add_executable(hf_app_tests app_test_main.cpp app_test.h ${hf_app_test_sources})
@@ -58,3 +59,9 @@ target_link_libraries(hf_gui_measure PRIVATE hf_app_lib Qt5::Test VTK::Rendering
 target_compile_features(hf_gui_measure PRIVATE cxx_std_20)
 target_compile_definitions(hf_gui_measure PRIVATE HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 vtk_module_autoinit(TARGETS hf_gui_measure MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
+
+# Not a test: screenshots of the fill layers and the A/B view (hf_field_shots OUTDIR docs...).
+add_executable(hf_field_shots field_shots.cpp)
+target_link_libraries(hf_field_shots PRIVATE hf_app_lib Qt5::Test hf_warnings)
+target_compile_features(hf_field_shots PRIVATE cxx_std_20)
+vtk_module_autoinit(TARGETS hf_field_shots MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "field_comparison.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QKeySequence>
+#include <QMenu>
+#include <QtConcurrent/QtConcurrentRun>
+#include <exception>
+#include <utility>
+
+#include "hf/field/laplace_field.h"
+#include "hf/widgets/angle_map.h"
+#include "hf/widgets/hair_scene.h"
+#include "hf/widgets/hair_viewport.h"
+#include "hf/widgets/layers_panel.h"
+
+namespace hf::app {
+
+std::shared_ptr<const PipelineResult> otherMethodResult(const PipelineResult& a) {
+  if (!a.field) return nullptr;
+  auto b = std::make_shared<PipelineResult>(a);
+  b->field = std::make_shared<const VectorField>(solveLaplaceField(*a.field).field);
+  return b;
+}
+
+FieldComparison::FieldComparison(widgets::HairViewport& viewport, widgets::LayersPanel& layers,
+                                 QObject* parent)
+    : QObject(parent),
+      viewport_(viewport),
+      layers_(layers),
+      angles_(std::make_unique<widgets::AngleMapLayer>()) {
+  angles_->attach(viewport_.scene().renderer());
+  angles_->setSlice(layers_.sliceAxis(), layers_.slicePosition());
+
+  compare_ = new QAction(tr("Compare &Field Methods"), this);
+  compare_->setObjectName("action.compareFields");
+  compare_->setCheckable(true);
+  compare_->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+B")));
+  compare_->setToolTip(tr("Compare the document's field (A, equation 1) with a Laplace solve "
+                          "(B): the angle between them on the slice, and B's field and hair"));
+  toggle_ = new QAction(tr("Show Field &B"), this);
+  toggle_->setObjectName("action.showFieldB");
+  toggle_->setCheckable(true);
+  toggle_->setEnabled(false);
+  toggle_->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
+  toggle_->setToolTip(tr("Switch the view between field A (the document's) and field B"));
+
+  connect(compare_, &QAction::toggled, this, &FieldComparison::setComparing);
+  connect(toggle_, &QAction::toggled, this, &FieldComparison::showOther);
+  connect(&layers_, &widgets::LayersPanel::sliceChanged, this, [this](int axis, double fraction) {
+    angles_->setSlice(axis, fraction);
+    if (comparing()) viewport_.renderNow();
+  });
+  connect(&watcher_, &QFutureWatcher<std::shared_ptr<const PipelineResult>>::finished, this,
+          &FieldComparison::onOtherDone);
+}
+
+FieldComparison::~FieldComparison() { watcher_.waitForFinished(); }
+
+void FieldComparison::addActions(QMenu* menu) const {
+  menu->addAction(compare_);
+  menu->addAction(toggle_);
+}
+
+bool FieldComparison::comparing() const noexcept { return compare_->isChecked(); }
+
+bool FieldComparison::busy() const { return watcher_.isRunning(); }
+
+void FieldComparison::setResult(std::shared_ptr<const PipelineResult> result,
+                                const HairstyleDocument& document) {
+  a_ = std::move(result);
+  document_ = document;
+  b_ = nullptr;
+  showingOther_ = false;
+  {
+    const QSignalBlocker block(toggle_);
+    toggle_->setChecked(false);
+  }
+  toggle_->setEnabled(false);
+  angles_->setFields(nullptr, nullptr);
+  if (comparing()) start();
+}
+
+void FieldComparison::setComparing(bool on) {
+  if (compare_->isChecked() != on) {
+    compare_->setChecked(on);  // comes back here through toggled
+    return;
+  }
+  if (on) {
+    // The angle map lies on the slice plane: show the glyphs there too.
+    if (auto* mode = layers_.findChild<QComboBox*>(QStringLiteral("glyphs.mode"))) {
+      mode->setCurrentIndex(mode->findData(static_cast<int>(widgets::GlyphMode::Slice)));
+    }
+    angles_->setVisible(true);
+    if (!b_) start();
+  } else {
+    if (showingOther_) showOther(false);
+    angles_->setVisible(false);
+    toggle_->setEnabled(false);
+  }
+  viewport_.renderNow();
+}
+
+void FieldComparison::start() {
+  if (!a_ || !a_->field) return;
+  if (watcher_.isRunning()) {
+    restart_ = true;
+    return;
+  }
+  restart_ = false;
+  emit status(tr("Computing field B (Laplace solve)…"), 0);
+  watcher_.setFuture(QtConcurrent::run([a = a_]() -> std::shared_ptr<const PipelineResult> {
+    try {
+      return otherMethodResult(*a);
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }));
+}
+
+void FieldComparison::onOtherDone() {
+  auto b = watcher_.result();
+  if (restart_) {
+    start();
+    return;
+  }
+  if (!comparing()) return;
+  if (!b || !b->field) {
+    emit status(tr("Could not compute field B"), 5000);
+    return;
+  }
+  b_ = std::move(b);
+  angles_->setFields(a_->field, b_->field);
+  angles_->setVisible(true);
+  toggle_->setEnabled(true);
+  viewport_.renderNow();
+  describe();
+  emit otherReady();
+}
+
+void FieldComparison::showOther(bool other) {
+  if (toggle_->isChecked() != other) {
+    toggle_->setChecked(other);  // comes back here through toggled
+    return;
+  }
+  if (other && !b_) {
+    const QSignalBlocker block(toggle_);
+    toggle_->setChecked(false);
+    return;
+  }
+  if (other == showingOther_) return;
+  showingOther_ = other;
+  viewport_.showResult(other ? b_ : a_, document_);
+  describe();
+}
+
+void FieldComparison::describe() {
+  emit status(tr("Showing field %1 (%2) · angle A–B: mean %3°, max %4°")
+                  .arg(showingOther_ ? QStringLiteral("B") : QStringLiteral("A"),
+                       showingOther_ ? tr("Laplace solve") : tr("the document's"))
+                  .arg(angles_->meanAngle(), 0, 'f', 1)
+                  .arg(angles_->maxAngle(), 0, 'f', 1),
+              8000);
+}
+
+}  // namespace hf::app
