@@ -155,13 +155,32 @@ void FieldComparison::showOther(bool other) {
   describe();
 }
 
+namespace {
+
+/// Mean |v| over the nodes `field` reached.
+double meanMagnitude(const VectorField& field) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < field.vectors.size(); ++i) {
+    if (field.hops[i] < 0) continue;
+    sum += field.vectors[i].cast<double>().norm();
+    ++n;
+  }
+  return n == 0 ? 0.0 : sum / static_cast<double>(n);
+}
+
+}  // namespace
+
 void FieldComparison::describe() {
-  emit status(tr("Showing field %1 (%2) · angle A–B: mean %3°, max %4°")
-                  .arg(showingOther_ ? QStringLiteral("B") : QStringLiteral("A"),
-                       showingOther_ ? tr("Laplace solve") : tr("the document's"))
+  if (!a_ || !b_ || !a_->field || !b_->field) return;
+  emit status(tr("Showing field %1 · angle A–B: mean %2°, max %3° · mean |v|: A (equation 1) "
+                 "%4, B (Laplace) %5 · B's hair is A's until field.method is available")
+                  .arg(showingOther_ ? QStringLiteral("B") : QStringLiteral("A"))
                   .arg(angles_->meanAngle(), 0, 'f', 1)
-                  .arg(angles_->maxAngle(), 0, 'f', 1),
-              8000);
+                  .arg(angles_->maxAngle(), 0, 'f', 1)
+                  .arg(meanMagnitude(*a_->field), 0, 'f', 3)
+                  .arg(meanMagnitude(*b_->field), 0, 'f', 3),
+              0);
 }
 
 }  // namespace hf::app

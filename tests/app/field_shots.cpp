@@ -14,6 +14,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSurfaceFormat>
@@ -27,7 +28,9 @@
 #include "hf/widgets/hair_scene.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layer_player.h"
+#include "hf/widgets/layer_plot.h"
 #include "hf/widgets/layers_panel.h"
+#include "hf/widgets/statistics_panel.h"
 #include "main_window.h"
 #include "pipeline_runner.h"
 
@@ -61,6 +64,13 @@ void shootDocument(hf::app::MainWindow& window, const QString& path, const QDir&
   QDir().mkpath(folder.path());
   // Members off so the field shows; glyphs and weak nodes on a side (x) slice through the middle.
   child<QCheckBox>(window, "layer.members")->setChecked(false);
+  child<QCheckBox>(window, "layer.masters")->setChecked(false);
+  child<QSlider>(window, "head.opacity")->setValue(35);
+  // The statistics scrolled to the layer plot.
+  if (auto* scroll = qobject_cast<QScrollArea*>(
+          window.findChild<QDockWidget*>(QStringLiteral("statisticsDock"))->widget())) {
+    scroll->ensureWidgetVisible(window.statisticsPanel()->layerPlot(), 0, 120);
+  }
   child<QCheckBox>(window, "field.glyphs")->setChecked(true);
   child<QCheckBox>(window, "field.weak")->setChecked(true);
   child<QCheckBox>(window, "field.colorbar")->setChecked(true);
@@ -76,6 +86,19 @@ void shootDocument(hf::app::MainWindow& window, const QString& path, const QDir&
   }
   player->setLayer(hf::widgets::kAllLayers);
   shoot(window, folder, QStringLiteral("layer_all"));
+  // From the top, a horizontal (y) slice through the crown: the layers spread around the head.
+  auto* axis = child<QComboBox>(window, "slice.axis");
+  axis->setCurrentIndex(1);
+  child<QSlider>(window, "slice.position")->setValue(70);
+  window.viewport()->setView("top");
+  for (const int k : {3, 6, 10}) {
+    player->setLayer(k);
+    shoot(window, folder, QStringLiteral("top_layer_%1").arg(k, 2, 10, QLatin1Char('0')));
+  }
+  player->setLayer(hf::widgets::kAllLayers);
+  axis->setCurrentIndex(0);
+  child<QSlider>(window, "slice.position")->setValue(50);
+  window.viewport()->setView("side");
 
   hf::app::FieldComparison* comparison = window.comparison();
   QSignalSpy ready(comparison, &hf::app::FieldComparison::otherReady);
@@ -87,9 +110,17 @@ void shootDocument(hf::app::MainWindow& window, const QString& path, const QDir&
   shoot(window, folder, QStringLiteral("ab_angle"));
   comparison->toggleAction()->setChecked(true);
   shoot(window, folder, QStringLiteral("ab_fieldB"));
+  // The hair of each field, from the front with the members.
+  child<QCheckBox>(window, "layer.masters")->setChecked(true);
+  child<QCheckBox>(window, "field.glyphs")->setChecked(false);
+  window.viewport()->setView("front");
+  shoot(window, folder, QStringLiteral("ab_hairB"));
+  comparison->toggleAction()->setChecked(false);
+  shoot(window, folder, QStringLiteral("ab_hairA"));
   comparison->toggleAction()->setChecked(false);
   comparison->compareAction()->setChecked(false);
   child<QCheckBox>(window, "layer.members")->setChecked(true);
+  child<QCheckBox>(window, "layer.masters")->setChecked(true);
 }
 
 }  // namespace

@@ -97,12 +97,12 @@ struct AngleMapLayer::Impl {
     actor->GetProperty()->SetOpacity(kOpacity);
     actor->VisibilityOff();
     bar->SetLookupTable(table);
-    bar->SetTitle("angle A-B (deg)");
+    bar->SetTitle("angle A-B\n(degrees)");
     bar->SetNumberOfLabels(7);
     bar->SetLabelFormat("%.0f");
     bar->UnconstrainedFontSizeOn();
     bar->SetBarRatio(0.28);
-    bar->SetPosition(0.01, 0.12);
+    bar->SetPosition(0.015, 0.12);
     bar->SetWidth(0.10);
     bar->SetHeight(0.72);
     bar->SetMaximumWidthInPixels(170);

@@ -57,7 +57,8 @@ constexpr std::array<double, 3> kNoCurveColour{0.25, 0.25, 0.25};
 constexpr std::array<double, 3> kWidgetColour{0.95, 0.45, 0.10};
 // The newest fill layer: red (far from every viridis colour), drawn larger than the glyphs.
 constexpr std::array<double, 3> kFrontColour{0.84, 0.15, 0.16};
-constexpr double kFrontScale = 1.35;
+constexpr double kFrontScale = 1.6;
+constexpr double kFrontShortest = 0.8;  // shortest highlighted arrow per glyphScale, |v| units
 
 /// Viridis (matplotlib, van der Walt and Smith 2015) at 0, 0.1, ..., 1: perceptually uniform,
 /// readable in greyscale and by colour-blind users, and dark at the low end so the grey of the
@@ -700,7 +701,7 @@ void FieldLayers::Impl::ensureFront() {
   auto points = floatPoints(0);
   auto vectors = namedFloats("vectors", 3);
   auto lengths = namedFloats("glyph length", 1);
-  const double shortest = std::max(0.0, style.minGlyphLength);
+  const double shortest = std::max(kFrontShortest, style.minGlyphLength);
   if (field && fillLayer != kAllLayers) {
     const Grid& grid = field->grid;
     forEachSampledNode([&](int i, int j, int k, std::size_t node) {
