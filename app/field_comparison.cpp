@@ -14,10 +14,11 @@
 #include "hf/widgets/hair_scene.h"
 #include "hf/widgets/hair_viewport.h"
 #include "hf/widgets/layers_panel.h"
+#include "pipeline_runner.h"
 
 namespace hf::app {
 
-std::shared_ptr<const PipelineResult> otherMethodResult(const PipelineResult& a) {
+std::shared_ptr<const PipelineResult> laplaceOf(const PipelineResult& a) {
   if (!a.field) return nullptr;
   auto b = std::make_shared<PipelineResult>(a);
   b->field = std::make_shared<const VectorField>(solveLaplaceField(*a.field).field);
@@ -29,7 +30,8 @@ FieldComparison::FieldComparison(widgets::HairViewport& viewport, widgets::Layer
     : QObject(parent),
       viewport_(viewport),
       layers_(layers),
-      angles_(std::make_unique<widgets::AngleMapLayer>()) {
+      angles_(std::make_unique<widgets::AngleMapLayer>()),
+      runner_(new PipelineRunner(this)) {
   angles_->attach(viewport_.scene().renderer());
   angles_->setSlice(layers_.sliceAxis(), layers_.slicePosition());
 
@@ -54,6 +56,14 @@ FieldComparison::FieldComparison(widgets::HairViewport& viewport, widgets::Layer
   });
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<const PipelineResult>>::finished, this,
           &FieldComparison::onOtherDone);
+  connect(runner_, &PipelineRunner::resultReady, this,
+          [this](std::shared_ptr<const PipelineResult> b, const HairstyleDocument& document,
+                 double /*wallSeconds*/) {
+            if (otherDocument_ && document == *otherDocument_) showOtherResult(std::move(b));
+          });
+  connect(runner_, &PipelineRunner::failed, this, [this](const QString& message) {
+    emit status(tr("Could not compute field B: %1").arg(message), 8000);
+  });
 }
 
 FieldComparison::~FieldComparison() { watcher_.waitForFinished(); }
@@ -65,12 +75,15 @@ void FieldComparison::addActions(QMenu* menu) const {
 
 bool FieldComparison::comparing() const noexcept { return compare_->isChecked(); }
 
-bool FieldComparison::busy() const { return watcher_.isRunning(); }
+bool FieldComparison::busy() const { return watcher_.isRunning() || runner_->busy(); }
 
 void FieldComparison::setResult(std::shared_ptr<const PipelineResult> result,
-                                const HairstyleDocument& document) {
+                                const HairstyleDocument& document,
+                                const std::filesystem::path& baseDir) {
   a_ = std::move(result);
   document_ = document;
+  baseDir_ = baseDir;
+  otherDocument_.reset();
   b_ = nullptr;
   showingOther_ = false;
   {
@@ -93,7 +106,11 @@ void FieldComparison::setComparing(bool on) {
       mode->setCurrentIndex(mode->findData(static_cast<int>(widgets::GlyphMode::Slice)));
     }
     angles_->setVisible(true);
-    if (!b_) start();
+    if (b_) {
+      toggle_->setEnabled(true);
+    } else {
+      start();
+    }
   } else {
     if (showingOther_) showOther(false);
     angles_->setVisible(false);
@@ -104,6 +121,13 @@ void FieldComparison::setComparing(bool on) {
 
 void FieldComparison::start() {
   if (!a_ || !a_->field) return;
+  if (auto other = withOtherFieldMethod(document_)) {
+    // The pipeline grows B's hair too; a newer submit replaces a queued one.
+    emit status(tr("Computing field B and its hair…"), 0);
+    otherDocument_ = *other;
+    runner_->submit(*other, baseDir_);
+    return;
+  }
   if (watcher_.isRunning()) {
     restart_ = true;
     return;
@@ -112,7 +136,7 @@ void FieldComparison::start() {
   emit status(tr("Computing field B (Laplace solve)…"), 0);
   watcher_.setFuture(QtConcurrent::run([a = a_]() -> std::shared_ptr<const PipelineResult> {
     try {
-      return otherMethodResult(*a);
+      return laplaceOf(*a);
     } catch (const std::exception&) {
       return nullptr;
     }
@@ -125,8 +149,12 @@ void FieldComparison::onOtherDone() {
     start();
     return;
   }
-  if (!comparing()) return;
-  if (!b || !b->field) {
+  showOtherResult(std::move(b));
+}
+
+void FieldComparison::showOtherResult(std::shared_ptr<const PipelineResult> b) {
+  if (!comparing() || !a_ || !a_->field) return;
+  if (!b || !b->field || b->field->grid.dims != a_->field->grid.dims) {
     emit status(tr("Could not compute field B"), 5000);
     return;
   }
@@ -173,13 +201,15 @@ double meanMagnitude(const VectorField& field) {
 
 void FieldComparison::describe() {
   if (!a_ || !b_ || !a_->field || !b_->field) return;
-  emit status(tr("Showing field %1 · angle A–B: mean %2°, max %3° · mean |v|: A (equation 1) "
-                 "%4, B (Laplace) %5 · B's hair is A's until field.method is available")
+  const bool regrown = withOtherFieldMethod(document_).has_value();
+  emit status(tr("Showing field %1 · angle A–B: mean %2°, max %3° · mean |v|: A (the document's) "
+                 "%4, B (the other method) %5%6")
                   .arg(showingOther_ ? QStringLiteral("B") : QStringLiteral("A"))
                   .arg(angles_->meanAngle(), 0, 'f', 1)
                   .arg(angles_->maxAngle(), 0, 'f', 1)
                   .arg(meanMagnitude(*a_->field), 0, 'f', 3)
-                  .arg(meanMagnitude(*b_->field), 0, 'f', 3),
+                  .arg(meanMagnitude(*b_->field), 0, 'f', 3)
+                  .arg(regrown ? QString() : tr(" · B is a Laplace solve, with A's hair")),
               0);
 }
 

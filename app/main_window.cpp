@@ -445,7 +445,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
                           const HairstyleDocument& document, double wallSeconds) {
   try {
     presenter_->present(std::move(result), document, wallSeconds);
-    comparison_->setResult(lastResult(), document);
+    comparison_->setResult(lastResult(), document, session_->baseDir());
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);

@@ -41,6 +41,7 @@ class FieldPanelTest : public QObject {
   void playStepsThroughTheLayersAndStops();
   void angleMapIsZeroWhereTheFieldsAgree();
   void toggleSwitchesTheFieldAndHairShown();
+  void otherFieldMethodFlipsTheMethod();
 
  private:
   bool compare();
@@ -190,6 +191,29 @@ void FieldPanelTest::toggleSwitchesTheFieldAndHairShown() {
   QVERIFY(!comparison->comparing());
   QVERIFY(!comparison->angleMap().visible());
   QCOMPARE(window_->viewport()->result(), a);
+}
+
+enum class FakeMethod { Propagation, Laplace };
+struct FakeDocument {
+  struct {
+    FakeMethod method = FakeMethod::Propagation;
+  } field;
+};
+struct FakeDocumentWithoutMethod {
+  struct {
+    double sigma = 0.9;
+  } field;
+};
+
+void FieldPanelTest::otherFieldMethodFlipsTheMethod() {
+  // The pipeline route B takes once documents have field.method: each method to the other.
+  const auto laplace = hf::app::withOtherFieldMethod(FakeDocument{});
+  QVERIFY(laplace.has_value());
+  QVERIFY(laplace->field.method == FakeMethod::Laplace);
+  const auto back = hf::app::withOtherFieldMethod(*laplace);
+  QVERIFY(back.has_value());
+  QVERIFY(back->field.method == FakeMethod::Propagation);
+  QVERIFY(!hf::app::withOtherFieldMethod(FakeDocumentWithoutMethod{}).has_value());
 }
 
 }  // namespace
