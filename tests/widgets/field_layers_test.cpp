@@ -1,18 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Field layers on real fields from the core pipeline. Counts and streamlines are computed without
-// a render window, so these tests need no OpenGL context.
+// a render window, so these tests need no OpenGL context (StreamlinesRenderAsTubes alone renders,
+// and skips without an X display).
 #include "hf/widgets/field_layers.h"
 
 #include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hf/pipeline.h"
@@ -29,13 +39,15 @@ using hf::widgets::SeedMode;
 constexpr double kStop = 0.05;               // the documents' growth.stop
 constexpr double kPointTolerance = 1e-5;     // float points in VTK, metres
 constexpr double kAlignedFraction = 0.95;    // streamline segments that must follow v(p)
-constexpr double kTipGapCells = 2.0;         // median streamline end to master tip, cells
 
 struct FieldCase {
   std::shared_ptr<const VectorField> field;
   std::vector<Eigen::Vector3d> roots;
   std::vector<Eigen::Vector3d> colours;
   std::shared_ptr<const hf::StrandSet> masters;  ///< grown from `roots`, in root order
+  std::shared_ptr<const hf::HeadSamples> samples;
+  hf::GrowOptions grow;
+  std::shared_ptr<const hf::StrandSet> grownMasters;  ///< before curl and edits
 };
 
 FieldCase runPipeline(std::vector<hf::HairCurve> curves) {
@@ -45,7 +57,8 @@ FieldCase runPipeline(std::vector<hf::HairCurve> curves) {
   EXPECT_TRUE(result.has_value());
   if (!result.has_value()) return {};
   FieldCase out{result.value().field, result.value().regions->centres, {},
-                result.value().masters};
+                result.value().masters, result.value().samples, result.value().grow,
+                result.value().grownMasters};
   for (std::size_t c = 0; c < curveCount; ++c) {
     out.colours.emplace_back(c % 2 == 0 ? 0.0 : 1.0, 0.8, c % 2 == 0 ? 1.0 : 0.1);
   }
@@ -68,6 +81,7 @@ const FieldCase& twoCurves() {
 }
 
 void setCase(FieldLayers& layers, const FieldCase& c) {
+  layers.setGrowth(c.samples, c.grow);
   layers.setField(c.field, kStop, c.roots, c.colours);
 }
 
@@ -273,19 +287,16 @@ TEST(FieldLayers, RootStreamlinesStartAtEachRootAndFollowTheField) {
   // Forward only: at most one per root, and one for each root whose field is not below stop.
   ASSERT_EQ(lines.size(), c.roots.size());
 
-  const double maxLength = hf::widgets::FieldLayerStyle{}.streamlineLength;
+  const double maxLength = (c.grow.maxNodes - 1) * c.grow.step;  // a master's longest
   int aligned = 0;
   int segments = 0;
   for (std::size_t r = 0; r < lines.size(); ++r) {
     const auto& line = lines[r];
     ASSERT_GE(line.size(), 2u);
     EXPECT_LT((line.front() - c.roots[r]).norm(), kPointTolerance) << "root " << r;
-    EXPECT_LE(polylineLength(line), maxLength + grid.cell) << "root " << r;
+    EXPECT_LE(polylineLength(line), maxLength + kPointTolerance) << "root " << r;
     for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-      // VTK's tracer ends a line that leaves the grid with the step that left it, a fraction
-      // of a step outside; every earlier point is inside.
-      const double slack = k + 2 == line.size() ? 0.1 * grid.cell : kPointTolerance;
-      EXPECT_TRUE(insideGrid(grid, line[k + 1], slack))
+      EXPECT_TRUE(insideGrid(grid, line[k + 1], kPointTolerance))
           << "root " << r << " point " << k + 1 << " of " << line.size() << " at " << line[k + 1].transpose();
       const Eigen::Vector3d mid = 0.5 * (line[k] + line[k + 1]);
       const Eigen::Vector3d v = c.field->sample(mid, hf::Sampling::Trilinear);
@@ -296,26 +307,85 @@ TEST(FieldLayers, RootStreamlinesStartAtEachRootAndFollowTheField) {
   EXPECT_GE(aligned, kAlignedFraction * segments);
 }
 
-TEST(FieldLayers, RootStreamlinesEndNearTheMastersTips) {
-  // Masters grow from the same roots through the same field until |v| < stop (§1.2), with
-  // equation (2)'s weights and scalp collision handling; streamlines use RK4 and trilinear
-  // weights, so most end within a couple of cells of their master's tip.
+TEST(FieldLayers, RootStreamlinesAreTheMasters) {
+  // Core's growth loop (equation (2) and the collision rule) traces them: from a root, the
+  // streamline is that root's master, node for node.
   const auto& c = oneCurve();
-  ASSERT_TRUE(c.field && c.masters);
-  ASSERT_EQ(c.masters->strandCount(), c.roots.size());
+  ASSERT_TRUE(c.field && c.grownMasters);
+  ASSERT_EQ(c.grownMasters->strandCount(), c.roots.size());
   FieldLayers layers;
   setCase(layers, c);
   layers.setSeedMode(SeedMode::WispRoots);
   const auto lines = layers.streamlines();
   ASSERT_EQ(lines.size(), c.roots.size());
-  std::vector<double> gaps;
   for (std::size_t w = 0; w < lines.size(); ++w) {
-    const Eigen::Vector3d tip = c.masters->points[c.masters->offsets[w + 1] - 1];
-    gaps.push_back((lines[w].back() - tip).norm());
+    ASSERT_EQ(lines[w].size(), c.grownMasters->size(w)) << "wisp " << w;
+    EXPECT_TRUE(std::equal(lines[w].begin(), lines[w].end(), c.grownMasters->begin(w))) << "wisp " << w;
   }
-  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
-                   gaps.end());
-  EXPECT_LT(gaps[gaps.size() / 2], kTipGapCells * c.field->grid.cell);
+}
+
+TEST(FieldLayers, NoStreamlinesWithoutTheHeadSamples) {
+  const auto& c = oneCurve();
+  FieldLayers layers;
+  layers.setField(c.field, kStop, c.roots, c.colours);
+  EXPECT_EQ(layers.streamlineCount(), 0);
+  layers.setGrowth(c.samples, c.grow);
+  EXPECT_GT(layers.streamlineCount(), 0);
+}
+
+/// Pixels of `window`'s image that differ from the white background; with HF_SCREENSHOT_DIR set,
+/// the image is also written there as `name`.png (to look at).
+int drawnPixels(vtkRenderWindow* window, const std::string& name) {
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  const int* dims = image->GetDimensions();
+  int drawn = 0;
+  for (int y = 0; y < dims[1]; ++y) {
+    for (int x = 0; x < dims[0]; ++x) {
+      const auto* rgb = static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+      drawn += (rgb[0] < 250 || rgb[1] < 250 || rgb[2] < 250) ? 1 : 0;
+    }
+  }
+  if (const char* dir = std::getenv("HF_SCREENSHOT_DIR")) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName((std::filesystem::path(dir) / (name + ".png")).string().c_str());
+    writer->Write();
+  }
+  return drawn;
+}
+
+TEST(FieldLayers, StreamlinesRenderAsTubes) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no X display (run under xvfb-run)";
+  const auto& c = oneCurve();
+  FieldLayers layers;
+  setCase(layers, c);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->OffScreenRenderingOn();
+  window->SetSize(900, 700);
+  window->AddRenderer(renderer);
+  layers.attach(renderer);
+  layers.setLayerVisible(FieldLayer::Streamlines, true);
+  layers.setLayerVisible(FieldLayer::ColorBar, true);
+  // From the head's left, the back (where the curve is) to the right.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(1.0, 0.2, 0.0);
+  camera->SetFocalPoint(0.0, 0.2, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  layers.setSeedMode(SeedMode::WispRoots);
+  renderer->ResetCamera();
+  const int roots = drawnPixels(window, "streamlines_roots");
+  layers.setSeedMode(SeedMode::Widget);
+  const int widget = drawnPixels(window, "streamlines_widget");
+  // The colour bar alone draws a few thousand pixels; the tubes many more.
+  EXPECT_GT(roots, 20000);
+  EXPECT_GT(widget, 5000);
+  EXPECT_TRUE(layers.lastError().empty()) << layers.lastError();
 }
 
 TEST(FieldLayers, WidgetStreamlinesStartInTheSeedSphereAndFollowIt) {

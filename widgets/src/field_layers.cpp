@@ -5,12 +5,10 @@
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
-#include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -23,7 +21,6 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereWidget.h>
-#include <vtkStreamTracer.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
@@ -38,18 +35,17 @@
 #include <utility>
 
 #include "hf/assert.h"
-#include "hf/widgets/vtk_convert.h"
+#include "hf/strands/growth.h"
 
 namespace hf::widgets {
 
 namespace {
 
 constexpr double kSeedRadiusCells = 3.0;       // default seed sphere radius
-constexpr double kStepCells = 0.2;             // RK4 step, in cell lengths
 constexpr double kTubeRadiusCells = 0.12;      // streamline tubes: just wider than masters
 constexpr int kTubeSides = 6;
 constexpr double kWeakPointPixels = 6.0;       // weak-node points, screen pixels
-constexpr double kWidgetTerminalSpeed = 1e-6;  // widget streamlines run until the field vanishes
+constexpr double kWidgetTerminalSpeed = 1e-6;  // widget streamlines run until the field vanishes (s)
 constexpr std::array<double, 3> kWeakGrey{0.47, 0.47, 0.50};
 constexpr std::array<double, 3> kSliceFrameColour{0.25, 0.27, 0.32};
 constexpr std::array<double, 3> kNoCurveColour{0.25, 0.25, 0.25};
@@ -106,43 +102,11 @@ std::vector<Eigen::Vector3d> ballSeeds(const Eigen::Vector3d& centre, double rad
   return seeds;
 }
 
-/// Gives each blocked node next to reached ones the mean `vectors` and `magnitude` of its reached
-/// 6-neighbours. VTK interpolates trilinearly over all 8 corners, so without this a streamline
-/// near the scalp would mix in the zero vectors inside the head, slow down and look weak; the
-/// core's v(p) leaves those nodes out and renormalises (equation (2)), and one such layer of
-/// nodes makes VTK agree with it wherever a cell has a reached corner.
-void extendIntoHead(const VectorField& field, vtkImageData* image) {
-  auto* vectors = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("vectors"));
-  auto* magnitudes = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("magnitude"));
-  if (vectors == nullptr || magnitudes == nullptr) return;
-  const Grid& grid = field.grid;
-  const auto& dims = grid.dims;
-  constexpr std::array<std::array<int, 3>, 6> kFaces{
-      {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
-  for (int k = 0; k < dims[2]; ++k) {
-    for (int j = 0; j < dims[1]; ++j) {
-      for (int i = 0; i < dims[0]; ++i) {
-        const auto node = static_cast<std::size_t>(grid.index(i, j, k));
-        if (field.hops[node] != VectorField::kBlocked) continue;
-        Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-        float magnitudeSum = 0.0f;
-        int count = 0;
-        for (const auto& d : kFaces) {
-          const int a = i + d[0], b = j + d[1], c = k + d[2];
-          if (a < 0 || b < 0 || c < 0 || a >= dims[0] || b >= dims[1] || c >= dims[2]) continue;
-          const auto neighbour = static_cast<std::size_t>(grid.index(a, b, c));
-          if (field.hops[neighbour] < 0) continue;
-          sum += field.vectors[neighbour];
-          magnitudeSum += field.vectors[neighbour].norm();
-          ++count;
-        }
-        if (count == 0) continue;
-        const Eigen::Vector3f mean = sum / static_cast<float>(count);
-        vectors->SetTypedTuple(toId(node), mean.data());
-        magnitudes->SetValue(toId(node), magnitudeSum / static_cast<float>(count));
-      }
-    }
-  }
+/// `field` with every vector negated: growing through it traces a streamline backwards.
+std::shared_ptr<const VectorField> reversedField(const VectorField& field) {
+  auto reversed = std::make_shared<VectorField>(field);
+  for (Eigen::Vector3f& v : reversed->vectors) v = -v;
+  return reversed;
 }
 
 vtkSmartPointer<vtkPoints> floatPoints(std::size_t reserve) {
@@ -182,6 +146,8 @@ struct FieldLayers::Impl {
   double stop = 0.0;
   std::vector<Eigen::Vector3d> roots;
   std::vector<Eigen::Vector3d> curveColors;
+  std::shared_ptr<const HeadSamples> samples;  // the collision rule of streamlines
+  GrowOptions grow;
 
   // Settings.
   std::array<bool, kFieldLayerCount> visible{};
@@ -198,8 +164,7 @@ struct FieldLayers::Impl {
   bool constraintsStale = true;
   bool sampleStale = true;  // glyph and weak-node points
   bool rangeStale = true;   // the colour map's |v| range
-  bool imageStale = true;   // the streamline tracer's image data
-  bool seedsStale = true;
+  bool seedsStale = true;  // the seeds and their streamlines
   bool seedPlacementStale = true;  // the default seed centre and radius for this field
 
   vtkWeakPointer<vtkRenderer> renderer;
@@ -231,10 +196,10 @@ struct FieldLayers::Impl {
   vtkNew<vtkPolyDataMapper> weakMapper;
   vtkSmartPointer<vtkActor> weakActor = actorFor(weakMapper);
 
-  // Streamlines: image data -> tracer (seeds) -> tubes coloured by |v|.
-  vtkSmartPointer<vtkImageData> image;
-  vtkNew<vtkPolyData> seeds;
-  vtkNew<vtkStreamTracer> tracer;
+  // Streamlines: core's growth from each seed -> polylines -> tubes coloured by |v|.
+  std::shared_ptr<const VectorField> reversed;  // -v, for the widget's backward lines
+  std::vector<std::vector<Eigen::Vector3d>> lines;
+  vtkNew<vtkPolyData> streamInput;
   vtkNew<vtkTubeFilter> tubes;
   vtkNew<vtkPolyDataMapper> streamMapper;
   vtkSmartPointer<vtkActor> streamActor = actorFor(streamMapper);
@@ -404,15 +369,9 @@ void FieldLayers::Impl::setupFrameAndWeakNodes() {
   weakLook->SetDiffuse(0.6);
 }
 
-/// Streamlines: RK4 through the field, drawn as tubes coloured by |v|.
+/// Streamlines: core's growth loop through the field, drawn as tubes coloured by |v|.
 void FieldLayers::Impl::setupStreamlines() {
-  tracer->SetSourceData(seeds);
-  tracer->SetIntegratorTypeToRungeKutta4();
-  tracer->SetIntegrationStepUnit(vtkStreamTracer::CELL_LENGTH_UNIT);
-  tracer->SetInitialIntegrationStep(kStepCells);
-  tracer->SetComputeVorticity(false);
-  tracer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "vectors");
-  tubes->SetInputConnection(tracer->GetOutputPort());
+  tubes->SetInputData(streamInput);
   tubes->SetNumberOfSides(kTubeSides);
   tubes->CappingOff();
   streamMapper->SetInputConnection(tubes->GetOutputPort());
@@ -444,10 +403,10 @@ void FieldLayers::Impl::setupSeedWidget() {
 
 void FieldLayers::Impl::observeErrors() {
   for (vtkObject* object : std::initializer_list<vtkObject*>{
-           constraintGlyphs, fieldGlyphs, tracer, tubes, constraintMapper, glyphMapper,
+           constraintGlyphs, fieldGlyphs, tubes, constraintMapper, glyphMapper,
            weakMapper, streamMapper}) {
     object->AddObserver(vtkCommand::ErrorEvent, errorCommand);
-    // Tube and tracer warnings (a degenerate segment, a seed outside the grid) are routine
+    // Tube warnings (a degenerate segment) are routine
     // here; observing them keeps VTK from printing them.
     object->AddObserver(vtkCommand::WarningEvent, errorCommand);
   }
@@ -476,7 +435,7 @@ void FieldLayers::Impl::onError(vtkObject* /*caller*/, unsigned long event, void
 
 void FieldLayers::Impl::onWidgetInteraction(vtkObject* /*caller*/, unsigned long /*event*/,
                                             void* clientData, void* /*callData*/) {
-  // The widget renders right after this event, which re-runs the tracer on the new seeds.
+  // The widget renders right after this event, which shows the streamlines of the new seeds.
   auto* self = static_cast<Impl*>(clientData);
   double centre[3];
   self->seedWidget->GetCenter(centre);
@@ -678,34 +637,54 @@ void FieldLayers::Impl::ensureSeedPlacement() {
 void FieldLayers::Impl::ensureStreamInputs() {
   if (!field) return;
   ensureSeedPlacement();
-  if (imageStale) {
-    imageStale = false;
-    image = toImageData(*field);
-    extendIntoHead(*field, image);
-    tracer->SetInputData(image);
-    const double stepLength = kStepCells * field->grid.cell;
-    tracer->SetMaximumPropagation(style.streamlineLength);
-    tracer->SetMaximumNumberOfSteps(
-        static_cast<vtkIdType>(std::ceil(style.streamlineLength / stepLength)) + 16);
-    tubes->SetRadius(kTubeRadiusCells * field->grid.cell);
-  }
+  tubes->SetRadius(kTubeRadiusCells * field->grid.cell);
   if (!seedsStale) return;
   seedsStale = false;
-  std::vector<Eigen::Vector3d> points;
-  if (seedMode == SeedMode::Widget) {
-    points = ballSeeds(seedCentre, seedRadius, style.streamlineSeeds);
-    tracer->SetIntegrationDirectionToBoth();
-    tracer->SetTerminalSpeed(kWidgetTerminalSpeed);
-  } else {
-    // Hair grows forward from its root until |v(p)| < s (§1.2); streamlines do the same.
-    points = roots;
-    tracer->SetIntegrationDirectionToForward();
-    tracer->SetTerminalSpeed(std::max(stop, kWidgetTerminalSpeed));
+  lines.clear();
+  if (samples) {
+    if (seedMode == SeedMode::Widget) {
+      // Both ways from each seed, by the growth loop with the masters' l, until the field
+      // vanishes or the line is streamlineLength long.
+      GrowOptions options = grow;
+      options.stop = kWidgetTerminalSpeed;
+      options.maxNodes = 1 + static_cast<int>(std::floor(style.streamlineLength / grow.step));
+      if (!reversed) reversed = reversedField(*field);
+      for (const Eigen::Vector3d& seed : ballSeeds(seedCentre, seedRadius, style.streamlineSeeds)) {
+        for (const VectorField* through : {field.get(), reversed.get()}) {
+          GrownStrand line = growStrand(*through, *samples, seed, options);
+          if (line.points.size() >= 2) lines.push_back(std::move(line.points));
+        }
+      }
+    } else {
+      // Hair grows forward from its root until |v(p)| < s (§1.2): these are the masters.
+      std::vector<std::int32_t> ids(roots.size());
+      for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<std::int32_t>(i);
+      const StrandSet grown = growMasters(*field, *samples, roots, ids, grow);
+      for (std::size_t i = 0; i < grown.strandCount(); ++i) {
+        if (grown.size(i) >= 2) lines.emplace_back(grown.begin(i), grown.begin(i) + grown.size(i));
+      }
+    }
   }
-  auto seedPoints = floatPoints(points.size());
-  for (const auto& p : points) seedPoints->InsertNextPoint(p.data());
-  seeds->Initialize();
-  seeds->SetPoints(seedPoints);
+  // Polylines with |v(p)| per node for the colour map.
+  std::size_t count = 0;
+  for (const auto& line : lines) count += line.size();
+  auto points = floatPoints(count);
+  auto magnitudes = vtkSmartPointer<vtkFloatArray>::New();
+  magnitudes->SetName("magnitude");
+  magnitudes->Allocate(toId(count));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->AllocateExact(toId(lines.size()), toId(count));
+  for (const auto& line : lines) {
+    cells->InsertNextCell(static_cast<int>(line.size()));
+    for (const Eigen::Vector3d& p : line) {
+      cells->InsertCellPoint(points->InsertNextPoint(p.data()));
+      magnitudes->InsertNextValue(static_cast<float>(field->sample(p, grow.sampling).norm()));
+    }
+  }
+  streamInput->Initialize();
+  streamInput->SetPoints(points);
+  streamInput->SetLines(cells);
+  streamInput->GetPointData()->AddArray(magnitudes);
 }
 
 void FieldLayers::Impl::placeWidget() {
@@ -751,9 +730,7 @@ void FieldLayers::Impl::sync() {
   glyphActor->SetVisibility(shown(FieldLayer::Glyphs) ? 1 : 0);
   frameActor->SetVisibility(shown(FieldLayer::Glyphs) && glyphMode == GlyphMode::Slice ? 1 : 0);
   weakActor->SetVisibility(shown(FieldLayer::WeakNodes) ? 1 : 0);
-  // An empty seed set makes the tracer warn, so it is not run at all.
-  const bool anySeeds = seeds->GetNumberOfPoints() > 0;
-  streamActor->SetVisibility(shown(FieldLayer::Streamlines) && anySeeds ? 1 : 0);
+  streamActor->SetVisibility(shown(FieldLayer::Streamlines) && !lines.empty() ? 1 : 0);
   colorBar->SetVisibility(shown(FieldLayer::ColorBar) ? 1 : 0);
   syncWidget();
 }
@@ -804,10 +781,19 @@ void FieldLayers::setField(std::shared_ptr<const VectorField> field, double stop
   impl.constraintsStale = true;
   impl.sampleStale = true;
   impl.rangeStale = true;
-  impl.imageStale = true;
   impl.seedsStale = true;
   impl.seedPlacementStale = true;
-  impl.image = nullptr;
+  impl.reversed = nullptr;
+  impl.lines.clear();
+  impl.sync();
+}
+
+void FieldLayers::setGrowth(std::shared_ptr<const HeadSamples> samples, const GrowOptions& grow) {
+  HF_ASSERT(grow.step > 0.0 && grow.maxNodes >= 1, "streamlines need a positive step and a node limit");
+  auto& impl = *impl_;
+  impl.samples = std::move(samples);
+  impl.grow = grow;
+  impl.seedsStale = true;
   impl.sync();
 }
 
@@ -920,34 +906,13 @@ int FieldLayers::weakNodeCount() const {
   return static_cast<int>(impl_->weakInput->GetNumberOfPoints());
 }
 
-int FieldLayers::streamlineCount() const {
-  auto& impl = *impl_;
-  if (!impl.field) return 0;
-  impl.ensureStreamInputs();
-  if (impl.seeds->GetNumberOfPoints() == 0) return 0;
-  impl.tracer->Update();
-  return static_cast<int>(impl.tracer->GetOutput()->GetNumberOfLines());
-}
+int FieldLayers::streamlineCount() const { return static_cast<int>(streamlines().size()); }
 
 std::vector<std::vector<Eigen::Vector3d>> FieldLayers::streamlines() const {
-  std::vector<std::vector<Eigen::Vector3d>> result;
-  if (streamlineCount() == 0) return result;
-  vtkPolyData* output = impl_->tracer->GetOutput();
-  auto iterator = vtk::TakeSmartPointer(output->GetLines()->NewIterator());
-  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell()) {
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    iterator->GetCurrentCell(n, ids);
-    std::vector<Eigen::Vector3d> line;
-    line.reserve(static_cast<std::size_t>(n));
-    for (vtkIdType k = 0; k < n; ++k) {
-      double p[3];
-      output->GetPoint(ids[k], p);
-      line.emplace_back(p[0], p[1], p[2]);
-    }
-    result.push_back(std::move(line));
-  }
-  return result;
+  auto& impl = *impl_;
+  if (!impl.field) return {};
+  impl.ensureStreamInputs();
+  return impl.lines;
 }
 
 const std::string& FieldLayers::lastError() const noexcept { return impl_->error; }

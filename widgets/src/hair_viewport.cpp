@@ -589,6 +589,8 @@ void HairViewport::showResult(std::shared_ptr<const PipelineResult> result,
         const auto rgb = curveIdentityColor(i);
         colours.emplace_back(rgb[0], rgb[1], rgb[2]);
       }
+      // Streamlines grow as the masters do (the samples' collision rule, the run's l and s).
+      impl.fieldLayers.setGrowth(impl.result->samples, impl.result->grow);
       impl.fieldLayers.setField(impl.result->field, document.growth.stop, std::move(roots),
                                 std::move(colours));
     }

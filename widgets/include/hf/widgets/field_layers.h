@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "hf/field/vector_field.h"
+#include "hf/geometry/head_samples.h"
+#include "hf/strands/growth.h"
 
 class vtkRenderer;
 class vtkRenderWindowInteractor;
@@ -49,8 +51,9 @@ struct FieldLayerStyle {
 /// \brief The field's inspection layers in a renderer: constrained nodes as arrows coloured by
 /// the curve that set them; field glyphs (arrows) on a sub-sampled grid or a movable slice
 /// plane, scaled and coloured by |v| with a colour bar, nodes with |v| < s drawn as grey points
-/// (hair stops there); streamlines through the field (vtkStreamTracer) from a movable seed
-/// widget or from the wisp roots.
+/// (hair stops there); streamlines through the field from a movable seed widget or from the wisp
+/// roots, traced by core's own growth loop (growStrand: equation (2) and the collision rule), so
+/// a streamline from a root is that root's master.
 ///
 /// Owns its VTK objects; touch it on the GUI thread only. Every layer starts hidden.
 class FieldLayers {
@@ -78,6 +81,13 @@ class FieldLayers {
   /// \see Wang 2009, Sketch-based method for interactive hairstyling, §1.2
   void setField(std::shared_ptr<const VectorField> field, double stop,
                 std::vector<Eigen::Vector3d> roots, std::vector<Eigen::Vector3d> curveColors);
+  /// \brief What streamlines are grown with: the head samples of `field`'s grid (the collision
+  /// rule) and the growth options (l, s, node limit, sampling, clearance; PipelineResult::grow).
+  /// Without samples no streamline is traced. Root streamlines use `grow` as it is, so each is
+  /// its root's master node for node; widget streamlines run both ways (through v and -v) with
+  /// the same l until the field vanishes or they are `streamlineLength` long.
+  /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §1.2
+  void setGrowth(std::shared_ptr<const HeadSamples> samples, const GrowOptions& grow);
 
   /// \brief Shows or hides one layer; takes effect on the next render.
   void setLayerVisible(FieldLayer layer, bool visible);
@@ -102,7 +112,7 @@ class FieldLayers {
   /// \brief The Subsampled glyph mode's node stride.
   int stride() const;
   /// \brief Chooses where streamlines start: the seed widget (traced both ways, until the field
-  /// vanishes) or the master roots (traced forward, until |v| < stop, like hair growth).
+  /// vanishes) or the master roots (grown forward exactly as the masters, until |v| < s).
   void setSeedMode(SeedMode mode);
   /// \brief Where streamlines start; `SeedMode::Widget` at first.
   SeedMode seedMode() const;
@@ -134,10 +144,11 @@ class FieldLayers {
   /// the glyphs.
   int weakNodeCount() const;
   /// \brief Streamline polylines traced from the current seeds (the widget's seeds give up to two
-  /// per seed, one each way; each root gives at most one). Runs the tracer when stale.
+  /// per seed, forward then backward; each root gives one, its master, unless that stopped at
+  /// the root). Lines of one point are left out. Traces when stale.
   int streamlineCount() const;
   /// \brief The streamlines `streamlineCount` counts, as polylines in head space (metres), in
-  /// the tracer's order. Runs the tracer when stale.
+  /// seed order. Traces when stale.
   std::vector<std::vector<Eigen::Vector3d>> streamlines() const;
   /// \brief The first error VTK reported while building the layers since the last `setField`,
   /// or empty.
