@@ -164,6 +164,46 @@ def step3_layers(run, out):
     save(fig, out, "step3_layers.png")
 
 
+def step4_trace(run, out):
+    """Step 4: one master traced by equation (2) and the collision rule (§1.2)."""
+    # The master whose growth the collision rule shaped most (ties: the longer one).
+    best, trace = None, None
+    for wisp in range(len(run.masters)):
+        t = hairflow.trace(run, wisp)
+        score = (int(np.count_nonzero(t["projected"])), len(t["p"]))
+        if best is None or score > best:
+            best, trace, chosen = score, t, wisp
+    p, mag, projected = trace["p"], trace["magnitude"], trace["projected"]
+    s = trace["s"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    k = np.arange(len(p))
+    axes[0].plot(k, mag, "-", color="tab:blue", label="|v(p)|, equation (2)")
+    axes[0].plot(k[projected], mag[projected], "o", color="tab:red", ms=4,
+                 label="direction projected on the scalp's tangent plane")
+    axes[0].axhline(s, color="k", lw=1)
+    axes[0].text(0, s, " s: growth stops below", va="bottom")
+    axes[0].set_xlabel("step (strand node)")
+    axes[0].set_ylabel("|v(p)|")
+    axes[0].set_title(f"wisp {chosen}: {len(p)} nodes, stopped: {trace['stop']}")
+    axes[0].legend(fontsize=8)
+    f = run.field
+    draw_head_side(axes[1], f)
+    axes[1].plot(p[:, 2], p[:, 1], "-", color="tab:blue", lw=1.5)
+    axes[1].plot(p[projected, 2], p[projected, 1], "o", color="tab:red", ms=3)
+    # The grid nodes equation (2) read at one step, sized by their weight.
+    step = int(np.flatnonzero(projected)[0]) if np.any(projected) else len(p) // 2
+    n = int(trace["node_count"][step])
+    nodes, weights = trace["node_positions"][step, :n], trace["weights"][step, :n]
+    axes[1].scatter(nodes[:, 2], nodes[:, 1], s=600 * weights, facecolors="none",
+                    edgecolors="tab:green", label=f"the {n} nodes of step {step}, sized by weight")
+    axes[1].set_xlim(p[:, 2].min() - 0.04, p[:, 2].max() + 0.04)
+    axes[1].set_ylim(p[:, 1].min() - 0.04, p[:, 1].max() + 0.04)
+    axes[1].legend(fontsize=8, loc="lower left")
+    axes[1].set_title("the path (side); red: the collision rule projected")
+    fig.suptitle("Step 4 · a master grows by p_next = p + l v(p)/|v(p)| until |v(p)| < s")
+    save(fig, out, "step4_trace.png")
+
+
 def step5_members(run, out):
     """Step 5: one wisp, its master and the members equation (3) builds around it."""
     masters, members = run.masters, run.members
@@ -226,7 +266,7 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
     run = hairflow.generate(FIG10, **LESSON_RUN)
     steps = {1: lambda: step1_curves(run, args.out), 2: lambda: step2_constraints(run, args.out),
-             3: lambda: step3_layers(run, args.out), 5: lambda: step5_members(run, args.out),
+             3: lambda: step3_layers(run, args.out), 4: lambda: step4_trace(run, args.out), 5: lambda: step5_members(run, args.out),
              6: lambda: step6_edits(args.hairflow, args.out)}
     for n, make in steps.items():
         if args.step in (None, n):
