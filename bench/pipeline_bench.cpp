@@ -3,7 +3,9 @@
 // shared lps_head.obj, on a 64^3 grid. Run: build/release/bench/hf_bench (see README).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +15,10 @@
 #include <vector>
 
 #include <unistd.h>
+
+#ifdef HF_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include "hf/constraints/constraint_set.h"
 #include "hf/field/laplace_field.h"
@@ -144,7 +150,9 @@ void fieldFill(benchmark::State& state) {
 
 /// The Laplace solve (field.method "laplace") on the same constraints, warm-started from the
 /// propagated field, with each preconditioner (0 multigrid, 1 incomplete Cholesky, 2 Jacobi):
-/// counters give the CG iterations (x + y + z) and the final relative residual.
+/// counters give the CG iterations (multigrid: of its one solve of x, y and z interleaved, on
+/// the matrix-free stencil; the others: x + y + z on the assembled matrix) and the final
+/// relative residual. CPU time is the process's (every thread's).
 void laplaceField(benchmark::State& state) {
   const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
   LaplaceOptions options;
@@ -159,6 +167,50 @@ void laplaceField(benchmark::State& state) {
   state.counters["iterations"] = stats.iterations;
   state.counters["residual"] = stats.residual;
 }
+
+#ifdef HF_HAVE_CHOLMOD
+/// The same system (laplaceSystem) solved directly by CHOLMOD's supernodal Cholesky through
+/// Eigen's CholmodSupport: assembly, analysis (fill-reducing ordering), factorisation and the
+/// three solves, as solveLaplaceField would do them. Counters: the time of each part of the last
+/// iteration, the factor's non-zeros and the largest relative residual |b - A x| / |b|.
+void laplaceCholmod(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  double assemble = 0.0, analyse = 0.0, factor = 0.0, solve = 0.0, residual = 0.0, factorNonZeros = 0.0;
+  LaplaceSystem system;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    system = laplaceSystem(*f.field);
+    const auto t1 = Clock::now();
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+    llt.analyzePattern(system.matrix);
+    const auto t2 = Clock::now();
+    llt.factorize(system.matrix);
+    const auto t3 = Clock::now();
+    if (llt.info() != Eigen::Success) state.SkipWithError("CHOLMOD could not factor the matrix");
+    const Eigen::MatrixX3d x = llt.solve(system.rhs);
+    const auto t4 = Clock::now();
+    benchmark::DoNotOptimize(x.data());
+    assemble = seconds(t0, t1);
+    analyse = seconds(t1, t2);
+    factor = seconds(t2, t3);
+    solve = seconds(t3, t4);
+    residual = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      residual = std::max(residual, (system.rhs.col(c) - system.matrix * x.col(c)).norm() / system.rhs.col(c).norm());
+    }
+    factorNonZeros = static_cast<double>(llt.cholmod().lnz);
+  }
+  state.counters["unknowns"] = static_cast<double>(system.nodes.size());
+  state.counters["assemble_ms"] = 1e3 * assemble;
+  state.counters["analyse_ms"] = 1e3 * analyse;
+  state.counters["factor_ms"] = 1e3 * factor;
+  state.counters["solve_ms"] = 1e3 * solve;
+  state.counters["factor_nnz"] = factorNonZeros;
+  state.counters["residual"] = residual;
+}
+#endif
 
 void regions(benchmark::State& state) {
   const Fixture& f = fixture(static_cast<HeadId>(state.range(0)));
@@ -334,7 +386,17 @@ BENCHMARK(laplaceField)
         for (const int pc : {0, 1, 2}) b->Args({head, pc});
       }
     })
+    ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
+#ifdef HF_HAVE_CHOLMOD
+BENCHMARK(laplaceCholmod)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      b->ArgNames({"head"});
+      for (const int head : heads()) b->Args({head});
+    })
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
 BENCHMARK(regions)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(masters)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(members)->Apply(sizeArgs)->Unit(benchmark::kMillisecond);
