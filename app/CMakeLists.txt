@@ -31,7 +31,10 @@ if(HF_BUILD_WIDGETS)
     tool_icons.cpp tool_icons.h
     about_dialog.cpp about_dialog.h
     commands.cpp commands.h
-    pipeline_runner.cpp pipeline_runner.h)
+    pipeline_runner.cpp pipeline_runner.h
+    reference_fit.cpp reference_fit.h
+    reference_menu.cpp reference_menu.h
+    fit_dialog.cpp fit_dialog.h)
   target_include_directories(hf_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(hf_app_lib PUBLIC hf::widgets hf::core hf_cli Qt5::Widgets Qt5::Concurrent PRIVATE hf_warnings)
   target_compile_features(hf_app_lib PUBLIC cxx_std_20)

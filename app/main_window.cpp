@@ -42,6 +42,8 @@
 #include "hf/widgets/statistics_panel.h"
 #include "hf/widgets/wisps_panel.h"
 #include "pipeline_runner.h"
+#include "reference_fit.h"
+#include "reference_menu.h"
 #include "result_presenter.h"
 #include "run_status.h"
 #include "tool_icons.h"
@@ -84,6 +86,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   intents_ = new EditIntents(*session_, presenter_->shown(), this);
   fileMenu_ = new FileMenu(*session_, presenter_->shown(), this, recentMenu_);
   new DocumentUndoKeys(parametersPanel_, actions_.undo, actions_.redo, this);
+  referenceFit_ = new ReferenceFit(*session_, presenter_->shown(), this);
+  referenceMenu_ = new ReferenceMenu(
+      *referenceFit_,
+      {actions_.openReference, actions_.fitReference, actions_.closeReference}, viewport_,
+      statusBar(), this);
   connectActions();
   connectSession();
   connectRunner();
@@ -169,6 +176,10 @@ void MainWindow::createMenus() {
   file->addAction(actions_.saveAs);
   file->addSeparator();
   file->addAction(actions_.openHead);
+  file->addSeparator();
+  file->addAction(actions_.openReference);
+  file->addAction(actions_.fitReference);
+  file->addAction(actions_.closeReference);
   file->addSeparator();
   file->addAction(actions_.exportStrands);
   file->addAction(actions_.exportField);
@@ -305,6 +316,9 @@ void MainWindow::connectSession() {
   connect(intents_, &EditIntents::refused, this, &MainWindow::showError);
   connect(intents_, &EditIntents::accepted, this, &MainWindow::clearError);
   connect(intents_, &EditIntents::status, this, &MainWindow::showStatus);
+  connect(referenceFit_, &ReferenceFit::error, this, &MainWindow::showError);
+  connect(referenceFit_, &ReferenceFit::fileError, this, &MainWindow::showFileError);
+  connect(referenceFit_, &ReferenceFit::status, this, &MainWindow::showStatus);
 }
 
 void MainWindow::connectRunner() {
@@ -442,6 +456,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);
+    referenceFit_->resultShown(document, lastResult());
   } catch (const std::exception& e) {
     showError(tr("Could not show the result: %1").arg(QString::fromUtf8(e.what())));
   }

@@ -31,6 +31,8 @@ class DocumentSession;
 class EditIntents;
 class FileMenu;
 class PipelineRunner;
+class ReferenceFit;
+class ReferenceMenu;
 class ResultPresenter;
 class RunStatus;
 
@@ -102,6 +104,10 @@ class MainWindow : public QMainWindow {
   PipelineRunner* runner() const noexcept { return runner_; }
   /// \brief The document, its history and its files.
   DocumentSession* session() const noexcept { return session_; }
+  /// \brief The reference strands and the fit to them (issue 11 §4).
+  ReferenceFit* referenceFit() const noexcept { return referenceFit_; }
+  /// \brief The reference actions' dialogs and the fit distances label.
+  ReferenceMenu* referenceMenu() const noexcept { return referenceMenu_; }
   /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
@@ -147,6 +153,8 @@ class MainWindow : public QMainWindow {
   ResultPresenter* presenter_ = nullptr;
   EditIntents* intents_ = nullptr;
   FileMenu* fileMenu_ = nullptr;
+  ReferenceFit* referenceFit_ = nullptr;
+  ReferenceMenu* referenceMenu_ = nullptr;
   WindowActions actions_;
   QString lastError_;
   QByteArray defaultLayout_;

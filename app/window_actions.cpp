@@ -45,6 +45,15 @@ void createFileActions(WindowActions& a, QWidget* owner) {
                                QKeySequence(QStringLiteral("Ctrl+E")));
   a.exportField = makeAction(owner, {}, tr("Export &Field…"), "action.exportField",
                              QKeySequence(QStringLiteral("Ctrl+Shift+E")));
+  a.openReference =
+      makeAction(owner, {}, tr("Open &Reference Strands…"), "action.openReference",
+                 QKeySequence(QStringLiteral("Ctrl+Shift+R")),
+                 tr("Show strands of a .hair, .obj, .vtp or .usda file beside the grown hair"));
+  a.fitReference = makeAction(owner, {}, tr("&Fit Hairstyle to Reference…"),
+                              "action.fitReference", {},
+                              tr("Replace the curves by guides chosen among the reference strands"));
+  a.closeReference = makeAction(owner, {}, tr("C&lose Reference Strands"), "action.closeReference",
+                                {});
   a.screenshot = makeAction(owner, {}, tr("Save Screens&hot…"), "action.screenshot",
                             QKeySequence(Qt::Key_F12));
   a.quit = makeAction(owner, {}, tr("&Quit"), "action.quit", QKeySequence::Quit);

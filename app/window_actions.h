@@ -25,6 +25,9 @@ struct WindowActions {
   QAction* openHead = nullptr;
   QAction* exportStrands = nullptr;
   QAction* exportField = nullptr;
+  QAction* openReference = nullptr;   ///< issue 11 §4: reference strands beside the hair
+  QAction* fitReference = nullptr;    ///< ... and a document fitted to them
+  QAction* closeReference = nullptr;
   QAction* screenshot = nullptr;
   QAction* quit = nullptr;
   QAction* undo = nullptr;  ///< the undo stack's own

@@ -582,7 +582,7 @@ struct HairScene::Impl {
   std::array<std::vector<vtkSmartPointer<vtkActor>>, kLayerCount> actors;
   std::vector<vtkSmartPointer<vtkActor>> ghosts;  ///< see-through copies of the curve actors
   vtkSmartPointer<vtkActor> occluder;  ///< depth-only head in the overlay, hides ghosts behind it
-  std::array<bool, kLayerCount> visible{true, true, true, true, true, false};
+  std::array<bool, kLayerCount> visible{true, true, true, true, true, false, true};
   double headOpacity = 1.0;
 
   /// Applies `headOpacity` to the head-surface layers; a see-through head no longer hides the
@@ -613,6 +613,7 @@ struct HairScene::Impl {
     renderer->SetUseFXAA(!preview);
   }
   std::shared_ptr<const StrandSet> masterSet;  ///< the result's masters, for the selection
+  std::shared_ptr<const StrandSet> reference;  ///< reference strands (Layer::Reference)
   std::vector<std::int32_t> selected;          ///< sorted, unique
   vtkSmartPointer<vtkActor> selectedMasters;   ///< thick tubes of the selected masters
   vtkSmartPointer<vtkActor> selectedGhost;     ///< their see-through copy in the overlay
@@ -871,11 +872,12 @@ struct HairScene::Impl {
 
   // --- A new result, piece by piece (setResult)
 
-  /// Removes every actor of the last result.
+  /// Removes every actor of the last result (the reference strands are not the result's).
   void clear() {
-    for (auto& layer : actors) {
-      for (const auto& actor : layer) renderer->RemoveActor(actor);
-      layer.clear();
+    for (std::size_t l = 0; l < actors.size(); ++l) {
+      if (l == layerIndex(Layer::Reference)) continue;
+      for (const auto& actor : actors[l]) renderer->RemoveActor(actor);
+      actors[l].clear();
     }
     for (const auto& ghost : ghosts) overlay->RemoveActor(ghost);
     ghosts.clear();
@@ -1224,6 +1226,31 @@ vtkActor* HairScene::selectedMastersActor() const { return impl_->selectedMaster
 vtkActor* HairScene::mastersActor() const { return impl_->masters.Get(); }
 
 vtkActor* HairScene::membersActor() const { return impl_->members.Get(); }
+
+void HairScene::setReferenceStrands(std::shared_ptr<const StrandSet> strands) {
+  auto& impl = *impl_;
+  auto& layer = impl.actors[layerIndex(Layer::Reference)];
+  for (const auto& actor : layer) impl.renderer->RemoveActor(actor);
+  layer.clear();
+  impl.reference = nullptr;
+  if (!strands || strands->strandCount() == 0) return;
+  impl.reference = std::move(strands);
+  auto actor = actorFor(toPolyData(*impl.reference));
+  auto* property = actor->GetProperty();
+  setColour(property, impl.style.reference);
+  property->SetLineWidth(static_cast<float>(impl.style.referenceLineWidth));
+  property->SetOpacity(impl.style.referenceOpacity);
+  property->LightingOff();  // flat grey: a reference, not hair
+  actor->PickableOff();
+  impl.add(Layer::Reference, actor);
+}
+
+std::shared_ptr<const StrandSet> HairScene::referenceStrands() const { return impl_->reference; }
+
+vtkActor* HairScene::referenceActor() const {
+  const auto& layer = impl_->actors[layerIndex(Layer::Reference)];
+  return layer.empty() ? nullptr : layer.front().Get();
+}
 
 Box3 HairScene::bounds() const { return impl_->bounds; }
 

@@ -31,6 +31,8 @@ constexpr std::array<LayerInfo, kLayerCount> kLayers{{
     {"layer.curves", "Hairstyle curves", "Straight, ponytail and curl curves (§2.1)"},
     {"layer.regions", "Scalp regions",
      "The scalp coloured by wisp region, one region per wisp (§1.3)"},
+    {"layer.reference", "Reference strands",
+     "Strands read with File > Open Reference Strands, drawn thin and grey"},
 }};
 
 constexpr std::array<LayerInfo, kFieldLayerCount> kFieldLayers{{
@@ -70,9 +72,11 @@ QGroupBox* LayersPanel::createSceneGroup() {
     box->setObjectName(kLayers[static_cast<std::size_t>(i)].name);
     box->setToolTip(tr(kLayers[static_cast<std::size_t>(i)].tip));
     box->setChecked(static_cast<Layer>(i) != Layer::Regions);
-    sceneGrid->addWidget(box, i, 0);
-    layerBoxes_[static_cast<std::size_t>(i)] = box;
     const auto layer = static_cast<Layer>(i);
+    // The strand colouring row goes under the strand layers, above the (last) reference layer.
+    const int row = layer == Layer::Reference ? kLayerCount : i;
+    sceneGrid->addWidget(box, row, 0);
+    layerBoxes_[static_cast<std::size_t>(i)] = box;
     connect(box, &QCheckBox::toggled, this,
             [this, layer](bool on) { emit layerToggled(layer, on); });
     if (layer == Layer::Head) {
@@ -81,12 +85,13 @@ QGroupBox* LayersPanel::createSceneGroup() {
       opacity->setRange(0, 100);
       opacity->setValue(100);
       opacity->setToolTip(tr("Head opacity: lower it to see curves and hair behind the head"));
-      sceneGrid->addWidget(opacity, i, 1);
+      sceneGrid->addWidget(opacity, row, 1);
       connect(opacity, &QSlider::valueChanged, this,
               [this](int value) { emit headOpacityChanged(static_cast<double>(value) / 100.0); });
     }
   }
-  addColoringRow(sceneGrid, kLayerCount);
+  static_assert(static_cast<int>(Layer::Reference) == kLayerCount - 1);
+  addColoringRow(sceneGrid, kLayerCount - 1);
   return scene;
 }
 

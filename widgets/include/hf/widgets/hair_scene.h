@@ -45,6 +45,9 @@ struct HairSceneStyle {
   double wavyTubeRadius = 0.0008;    ///< curl curves' wavy line, metres
   double tieSphereRadius = 0.003;    ///< ponytail tie point marker, metres
   double curveGhostOpacity = 0.45;   ///< curves seen through hair (not the head), in [0, 1]
+  std::array<double, 3> reference{0.56, 0.57, 0.60};  ///< reference strands: a neutral grey
+  double referenceLineWidth = 1.0;   ///< pixels
+  double referenceOpacity = 0.7;     ///< in [0, 1]
   /// Draw a legend for `StrandColoring::StopReason` (reasons with their strand counts) and a
   /// colour bar for `StrandColoring::Parameter`, bottom left in the overlay.
   bool strandLegend = true;
@@ -58,8 +61,9 @@ enum class Layer {
   Members,
   Curves,
   Regions,  ///< the scalp coloured by wisp region (nearest master root); starts hidden
+  Reference,  ///< reference strands read from a file (`setReferenceStrands`), thin and grey
 };
-inline constexpr int kLayerCount = 6;
+inline constexpr int kLayerCount = 7;
 
 /// \brief How strands (masters and members) are coloured.
 enum class StrandColoring {
@@ -192,6 +196,16 @@ class HairScene {
   bool preview() const;
   /// \brief The preview's member lines (null without members): every fourth member.
   vtkActor* membersPreviewActor() const;
+
+  // === Reference strands (issue 11 §4)
+
+  /// \brief Draws `strands` (head space, metres) as thin grey lines in `Layer::Reference`,
+  /// beside the grown hair; kept across `setResult`. Null or empty removes them. Not pickable.
+  void setReferenceStrands(std::shared_ptr<const StrandSet> strands);
+  /// \brief The reference strands drawn, or null.
+  std::shared_ptr<const StrandSet> referenceStrands() const;
+  /// \brief The reference lines' actor (null without reference strands).
+  vtkActor* referenceActor() const;
 
   /// \brief Bounds of the head, strands and curves (empty before `setResult`), metres.
   Box3 bounds() const;

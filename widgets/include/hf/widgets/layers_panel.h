@@ -20,9 +20,9 @@ namespace hf::widgets {
 // === Layers panel
 
 /// \brief Check boxes for every layer of the scene (head, scalp, masters, members, curves, scalp
-/// regions) and of the field inspection (constraints, glyphs, weak nodes, streamlines, colour
-/// bar), with each layer's style next to it: strand colouring, glyph mode (sub-sampled stride or
-/// a slice plane with its axis and position), and the streamline seeds.
+/// regions, reference strands) and of the field inspection (constraints, glyphs, weak nodes,
+/// streamlines, colour bar), with each layer's style next to it: strand colouring, glyph mode
+/// (sub-sampled stride or a slice plane with its axis and position), and the streamline seeds.
 ///
 /// A plain Qt form: it owns no scene and changes nothing by itself. Every control emits an
 /// intent signal; the application forwards it to the viewport. Each control's objectName is

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Reference strands in the real main window (issue 11 §4): File > Open Reference Strands draws
+// them in their own layer, a bad file is a one-line error, and Fit Hairstyle to Reference
+// replaces the document as one undo step and measures the distances. Needs an X display.
+#include <vtkActor.h>
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <memory>
+
+#include "app/app_test.h"
+#include "fit_dialog.h"
+#include "hf/io/document_io.h"
+#include "hf/widgets/hair_viewport.h"
+#include "hf/widgets/layers_panel.h"
+#include "main_window.h"
+#include "pipeline_runner.h"
+#include "reference_fit.h"
+#include "reference_menu.h"
+
+namespace {
+
+constexpr int kRunTimeoutMs = 120000;
+constexpr int kWisps = 30;
+constexpr int kStrands = 10;
+constexpr double kOneCentimetre = 0.01;
+
+class ReferenceFitTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void init();
+  void cleanup();
+
+  void suggestedScaleFollowsTheExtent();
+  void referenceIsDrawnInItsOwnLayerAndKeptAcrossResults();
+  void badFileIsAOneLineErrorAndKeepsTheReference();
+  void centimetreFileIsDrawnInMetres();
+  void fitReplacesTheDocumentAsOneUndoStepAndMeasures();
+
+ private:
+  bool settle();
+  /// Closes the message boxes the window opened (file errors).
+  static int closeMessageBoxes();
+
+  QTemporaryDir folder_;
+  QString document_;
+  QString exported_;
+  std::unique_ptr<hf::app::MainWindow> window_;
+  bool haveDisplay_ = false;
+};
+
+void ReferenceFitTest::initTestCase() {
+  haveDisplay_ = hf::test::haveDisplay();
+  QVERIFY(folder_.isValid());
+  auto example = hf::readDocument(
+      QDir(QStringLiteral(HF_TEST_DATA_DIR)).filePath("styles/fig10_straight.json").toStdString());
+  QVERIFY2(example.has_value(), example.has_value() ? "" : example.error().message.c_str());
+  example->wisps.count = kWisps;
+  example->wisps.strands = kStrands;
+  document_ = QDir(folder_.path()).filePath("small.json");
+  exported_ = QDir(folder_.path()).filePath("reference.obj");
+  QVERIFY(hf::writeDocument(*example, document_.toStdString()).has_value());
+}
+
+void ReferenceFitTest::init() {
+  if (!haveDisplay_) return;
+  window_ = std::make_unique<hf::app::MainWindow>();
+  window_->resize(1400, 900);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(window_->openDocument(document_));
+  QVERIFY(settle());
+  QVERIFY2(window_->lastResult() != nullptr, qPrintable(window_->lastError()));
+  if (!QFile::exists(exported_)) QVERIFY(window_->exportStrands(exported_));
+}
+
+void ReferenceFitTest::cleanup() {
+  closeMessageBoxes();
+  window_.reset();
+}
+
+bool ReferenceFitTest::settle() {
+  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
+  QElapsedTimer clock;
+  clock.start();
+  while (window_->runner()->busy()) {
+    const int left = kRunTimeoutMs - static_cast<int>(clock.elapsed());
+    if (left <= 0 || !finished.wait(left)) return !window_->runner()->busy();
+  }
+  QCoreApplication::processEvents();
+  return true;
+}
+
+int ReferenceFitTest::closeMessageBoxes() {
+  int closed = 0;
+  for (QWidget* widget : QApplication::topLevelWidgets()) {
+    if (auto* box = qobject_cast<QMessageBox*>(widget); box && box->isVisible()) {
+      box->close();
+      ++closed;
+    }
+  }
+  return closed;
+}
+
+void ReferenceFitTest::suggestedScaleFollowsTheExtent() {
+  using hf::app::FitDialog;
+  using hf::app::ReferenceFit;
+  QCOMPARE(ReferenceFit::suggestedScale(0.4), 1.0);
+  QCOMPARE(ReferenceFit::suggestedScale(40.0), 0.01);
+  QCOMPARE(ReferenceFit::suggestedScale(400.0), 0.001);
+  FitDialog dialog(7, 40.0, 0.01);
+  QCOMPARE(dialog.options().guides, 7);  // at most one guide per strand
+  QCOMPARE(dialog.options().scale, 0.01);
+  auto* extent = dialog.findChild<QLabel*>("fit.extent");
+  QVERIFY(extent != nullptr);
+  QVERIFY2(extent->text().contains("40.0 cm"), qPrintable(extent->text()));
+}
+
+void ReferenceFitTest::referenceIsDrawnInItsOwnLayerAndKeptAcrossResults() {
+  if (!haveDisplay_) QSKIP("no X display");
+  auto& scene = window_->viewport()->scene();
+  QVERIFY(scene.referenceActor() == nullptr);
+  QVERIFY(!window_->findChild<QAction*>("action.fitReference")->isEnabled());
+  QVERIFY(window_->referenceFit()->open(exported_));
+  const std::size_t strands = window_->lastResult()->allStrands().strandCount();
+  QVERIFY(scene.referenceStrands() != nullptr);
+  QCOMPARE(scene.referenceStrands()->strandCount(), strands);
+  QVERIFY(scene.referenceActor() != nullptr);
+  QCOMPARE(scene.referenceActor()->GetVisibility(), 1);
+  QVERIFY(window_->findChild<QAction*>("action.fitReference")->isEnabled());
+
+  // The layers panel's box hides and shows it.
+  auto* box = window_->layersPanel()->findChild<QCheckBox*>("layer.reference");
+  QVERIFY(box != nullptr);
+  QVERIFY(box->isChecked());
+  box->click();
+  QCOMPARE(scene.referenceActor()->GetVisibility(), 0);
+  box->click();
+  QCOMPARE(scene.referenceActor()->GetVisibility(), 1);
+
+  // A new result (F5) keeps it; closing the reference removes it.
+  window_->findChild<QAction*>("action.regenerate")->trigger();
+  QVERIFY(settle());
+  QVERIFY(scene.referenceActor() != nullptr);
+  QCOMPARE(scene.referenceStrands()->strandCount(), strands);
+  window_->findChild<QAction*>("action.closeReference")->trigger();
+  QVERIFY(scene.referenceActor() == nullptr);
+  QVERIFY(!window_->findChild<QAction*>("action.fitReference")->isEnabled());
+}
+
+void ReferenceFitTest::badFileIsAOneLineErrorAndKeepsTheReference() {
+  if (!haveDisplay_) QSKIP("no X display");
+  QVERIFY(window_->referenceFit()->open(exported_));
+  const QString bad = QDir(folder_.path()).filePath("bad.obj");
+  QFile file(bad);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write("v 0 0 0\nv 1 1 1\nl 1 7\n");
+  file.close();
+  QVERIFY(!window_->referenceFit()->open(bad));
+  QVERIFY2(window_->lastError().contains("bad.obj:3"), qPrintable(window_->lastError()));
+  QVERIFY(!window_->lastError().contains('\n'));
+  QCOMPARE(closeMessageBoxes(), 1);
+  QVERIFY(!window_->referenceFit()->open(QDir(folder_.path()).filePath("missing.hair")));
+  QVERIFY2(window_->lastError().contains("missing.hair"), qPrintable(window_->lastError()));
+  QCOMPARE(closeMessageBoxes(), 1);
+  // The reference read before is still the one drawn.
+  QCOMPARE(window_->referenceFit()->path(), exported_);
+  QVERIFY(window_->viewport()->scene().referenceActor() != nullptr);
+}
+
+void ReferenceFitTest::centimetreFileIsDrawnInMetres() {
+  if (!haveDisplay_) QSKIP("no X display");
+  // Our own strands, written in centimetres.
+  const hf::StrandSet metres = window_->lastResult()->allStrands();
+  const QString path = QDir(folder_.path()).filePath("centimetres.obj");
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+  for (const auto& p : metres.points) {
+    file.write(QStringLiteral("v %1 %2 %3\n")
+                   .arg(100 * p.x(), 0, 'f', 3)
+                   .arg(100 * p.y(), 0, 'f', 3)
+                   .arg(100 * p.z(), 0, 'f', 3)
+                   .toLatin1());
+  }
+  for (std::size_t s = 0; s < metres.strandCount(); ++s) {
+    QString line = QStringLiteral("l");
+    for (std::uint32_t k = metres.offsets[s]; k < metres.offsets[s + 1]; ++k)
+      line += QStringLiteral(" %1").arg(k + 1);
+    file.write((line + '\n').toLatin1());
+  }
+  file.close();
+  QVERIFY(window_->referenceFit()->open(path));
+  QCOMPARE(window_->referenceFit()->scale(), 0.01);
+  const auto drawn = window_->viewport()->scene().referenceStrands();
+  QCOMPARE(drawn->strandCount(), metres.strandCount());
+  QVERIFY((drawn->points.front() - metres.points.front()).norm() < 1e-5);
+  window_->findChild<QAction*>("action.fitReference")->trigger();
+  QVERIFY(window_->referenceMenu()->fitDialog() != nullptr);
+  QCOMPARE(window_->referenceMenu()->fitDialog()->options().scale, 0.01);
+  window_->referenceMenu()->fitDialog()->reject();
+}
+
+void ReferenceFitTest::fitReplacesTheDocumentAsOneUndoStepAndMeasures() {
+  if (!haveDisplay_) QSKIP("no X display");
+  const hf::HairstyleDocument before = window_->document();
+  QVERIFY(window_->referenceFit()->open(exported_));
+  QSignalSpy measured(window_->referenceFit(), &hf::app::ReferenceFit::distancesMeasured);
+  const int undoSteps = window_->undoStack()->count();
+
+  window_->findChild<QAction*>("action.fitReference")->trigger();
+  hf::app::FitDialog* dialog = window_->referenceMenu()->fitDialog();
+  QVERIFY(dialog != nullptr);
+  QCOMPARE(dialog->options().scale, 1.0);  // an .obj of our own metres
+  dialog->setOptions(kWisps, 1.0);
+  dialog->accept();
+  QVERIFY(measured.wait(kRunTimeoutMs));
+
+  // One undo step, the document's curves the guides, the distances on show.
+  QCOMPARE(window_->undoStack()->count(), undoSteps + 1);
+  QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Fit Hairstyle to Reference"));
+  QCOMPARE(static_cast<int>(window_->document().curves.size()), kWisps);
+  QCOMPARE(window_->document().wisps.count, kWisps);
+  const auto d = *window_->referenceFit()->distances();
+  QVERIFY2(d.inputToGrown.mean < kOneCentimetre, qPrintable(QString::number(d.inputToGrown.mean)));
+  QVERIFY2(d.grownToInput.mean < kOneCentimetre, qPrintable(QString::number(d.grownToInput.mean)));
+  QVERIFY(d.inputToGrown.p90 >= d.inputToGrown.mean * 0.5);
+  QLabel* label = window_->referenceMenu()->fitLabel();
+  QVERIFY(label->isVisible());
+  QCOMPARE(label->text(), hf::app::ReferenceFit::describe(d));
+  QVERIFY(label->text().contains("mm p90"));
+
+  // Undo gives the document back.
+  window_->undoStack()->undo();
+  QVERIFY(settle());
+  QCOMPARE(window_->document() == before, true);
+}
+
+}  // namespace
+
+HF_APP_TEST(ReferenceFitTest);
+
+#include "reference_fit_test.moc"
