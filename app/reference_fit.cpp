@@ -193,7 +193,7 @@ void ReferenceFit::onMeasureDone() {
     return;
   }
   emit distancesMeasured(*distances_);
-  emit status(describe(*distances_), 0);
+  emit status(QString(), 0);  // the "growing…" note; the distances have their own label
 }
 
 double ReferenceFit::suggestedScale(double extent) {
