@@ -34,7 +34,10 @@ if(HF_BUILD_WIDGETS)
     pipeline_runner.cpp pipeline_runner.h
     reference_fit.cpp reference_fit.h
     reference_menu.cpp reference_menu.h
-    fit_dialog.cpp fit_dialog.h)
+    fit_dialog.cpp fit_dialog.h
+    trace_stepper.cpp trace_stepper.h
+    trace_menu.cpp trace_menu.h
+    teaching_tools.cpp teaching_tools.h)
   target_include_directories(hf_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(hf_app_lib PUBLIC hf::widgets hf::core hf_cli Qt5::Widgets Qt5::Concurrent PRIVATE hf_warnings)
   target_compile_features(hf_app_lib PUBLIC cxx_std_20)

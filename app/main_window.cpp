@@ -40,12 +40,12 @@
 #include "hf/widgets/layers_panel.h"
 #include "hf/widgets/parameters_panel.h"
 #include "hf/widgets/statistics_panel.h"
+#include "hf/widgets/trace_inspector.h"
 #include "hf/widgets/wisps_panel.h"
 #include "pipeline_runner.h"
-#include "reference_fit.h"
-#include "reference_menu.h"
 #include "result_presenter.h"
 #include "run_status.h"
+#include "teaching_tools.h"
 #include "tool_icons.h"
 #include "undo_keys.h"
 
@@ -86,11 +86,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   intents_ = new EditIntents(*session_, presenter_->shown(), this);
   fileMenu_ = new FileMenu(*session_, presenter_->shown(), this, recentMenu_);
   new DocumentUndoKeys(parametersPanel_, actions_.undo, actions_.redo, this);
-  referenceFit_ = new ReferenceFit(*session_, presenter_->shown(), this);
-  referenceMenu_ = new ReferenceMenu(
-      *referenceFit_,
-      {actions_.openReference, actions_.fitReference, actions_.closeReference}, viewport_,
-      statusBar(), this);
+  teaching_ = createTeachingTools(
+      *session_, presenter_->shown(), actions_, viewport_, traceInspector_, traceDock_, this,
+      {[this](const QString& m) { showError(m); },
+       [this](const QString& title, const QString& m) { showFileError(title, m); },
+       [this](const QString& m, int milliseconds) { showStatus(m, milliseconds); }});
   connectActions();
   connectSession();
   connectRunner();
@@ -109,6 +109,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   // Commands call back into the session and the window; drop them while both are whole.
   session_->undoStack()->clear();
+  teaching_.shutdown();
 }
 
 // --- Assembly
@@ -140,6 +141,7 @@ void MainWindow::createDocks() {
   statisticsPanel_ = new widgets::StatisticsPanel;
   editsPanel_ = new widgets::EditsPanel;
   wispsPanel_ = new widgets::WispsPanel;
+  traceInspector_ = new widgets::TraceInspector;
   layersDock_ = dock(tr("Layers"), "layersDock", layersPanel_, Qt::LeftDockWidgetArea, true);
   curvesDock_ = dock(tr("Curves"), "curvesDock", curvesPanel_, Qt::LeftDockWidgetArea, false);
   parametersDock_ =
@@ -150,11 +152,14 @@ void MainWindow::createDocks() {
       dock(tr("Inspector"), "inspectorDock", inspectorPanel_, Qt::RightDockWidgetArea, true);
   editsDock_ = dock(tr("Edits"), "editsDock", editsPanel_, Qt::RightDockWidgetArea, false);
   wispsDock_ = dock(tr("Wisps"), "wispsDock", wispsPanel_, Qt::RightDockWidgetArea, false);
+  traceDock_ =
+      dock(tr("Growth Trace"), "traceDock", traceInspector_, Qt::RightDockWidgetArea, true);
   splitDockWidget(layersDock_, curvesDock_, Qt::Vertical);
   splitDockWidget(parametersDock_, statisticsDock_, Qt::Vertical);
   tabifyDockWidget(statisticsDock_, inspectorDock_);
   tabifyDockWidget(inspectorDock_, editsDock_);
   tabifyDockWidget(editsDock_, wispsDock_);
+  tabifyDockWidget(wispsDock_, traceDock_);
   statisticsDock_->raise();
 }
 
@@ -177,10 +182,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(actions_.openHead);
   file->addSeparator();
-  file->addAction(actions_.openReference);
-  file->addAction(actions_.fitReference);
-  file->addAction(actions_.closeReference);
-  file->addSeparator();
+  addReferenceActions(actions_, file);
   file->addAction(actions_.exportStrands);
   file->addAction(actions_.exportField);
   file->addAction(actions_.screenshot);
@@ -199,6 +201,7 @@ void MainWindow::createMenus() {
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   addToolActions(actions_, tools);
 
+  addTraceActions(actions_, menuBar()->addMenu(tr("T&race")));
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   createViewMenu(viewMenu_);
 
@@ -215,7 +218,7 @@ void MainWindow::createViewMenu(QMenu* menu) {
   menu->addSeparator();
   QMenu* panels = menu->addMenu(tr("&Panels"));
   for (QDockWidget* dock : {layersDock_, curvesDock_, parametersDock_, inspectorDock_,
-                            statisticsDock_, editsDock_, wispsDock_}) {
+                            statisticsDock_, editsDock_, wispsDock_, traceDock_}) {
     panels->addAction(dock->toggleViewAction());
   }
   panels->addSeparator();
@@ -316,9 +319,6 @@ void MainWindow::connectSession() {
   connect(intents_, &EditIntents::refused, this, &MainWindow::showError);
   connect(intents_, &EditIntents::accepted, this, &MainWindow::clearError);
   connect(intents_, &EditIntents::status, this, &MainWindow::showStatus);
-  connect(referenceFit_, &ReferenceFit::error, this, &MainWindow::showError);
-  connect(referenceFit_, &ReferenceFit::fileError, this, &MainWindow::showFileError);
-  connect(referenceFit_, &ReferenceFit::status, this, &MainWindow::showStatus);
 }
 
 void MainWindow::connectRunner() {
@@ -456,7 +456,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);
-    referenceFit_->resultShown(document, lastResult());
+    teaching_.resultShown(document, lastResult());
   } catch (const std::exception& e) {
     showError(tr("Could not show the result: %1").arg(QString::fromUtf8(e.what())));
   }

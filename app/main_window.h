@@ -7,6 +7,7 @@
 
 #include "hf/document/hairstyle_document.h"
 #include "hf/pipeline.h"
+#include "teaching_tools.h"
 #include "window_actions.h"
 
 class QDockWidget;
@@ -22,6 +23,7 @@ class InspectorPanel;
 class LayersPanel;
 class ParametersPanel;
 class StatisticsPanel;
+class TraceInspector;
 enum class Tool;
 }  // namespace hf::widgets
 
@@ -31,15 +33,13 @@ class DocumentSession;
 class EditIntents;
 class FileMenu;
 class PipelineRunner;
-class ReferenceFit;
-class ReferenceMenu;
 class ResultPresenter;
 class RunStatus;
 
 // === Main window
 
 /// \brief HairFlow's main window: one large `HairViewport`, dock panels (layers, curves,
-/// parameters, inspector, statistics, edits, wisps), menus, tool bars and a status bar.
+/// parameters, inspector, statistics, edits, wisps, growth trace), menus, tool bars and a status bar.
 ///
 /// It only assembles and wires. The document, its undo stack and its files are the
 /// `DocumentSession`'s; the user's strokes, edits and panel requests become commands through
@@ -105,9 +105,13 @@ class MainWindow : public QMainWindow {
   /// \brief The document, its history and its files.
   DocumentSession* session() const noexcept { return session_; }
   /// \brief The reference strands and the fit to them (issue 11 §4).
-  ReferenceFit* referenceFit() const noexcept { return referenceFit_; }
+  ReferenceFit* referenceFit() const noexcept { return teaching_.referenceFit; }
   /// \brief The reference actions' dialogs and the fit distances label.
-  ReferenceMenu* referenceMenu() const noexcept { return referenceMenu_; }
+  ReferenceMenu* referenceMenu() const noexcept { return teaching_.referenceMenu; }
+  /// \brief The traced master and its step (issue 11 §2).
+  TraceStepper* traceStepper() const noexcept { return teaching_.traceStepper; }
+  /// \brief The Growth Trace dock's numbers.
+  widgets::TraceInspector* traceInspector() const noexcept { return traceInspector_; }
   /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
@@ -153,8 +157,7 @@ class MainWindow : public QMainWindow {
   ResultPresenter* presenter_ = nullptr;
   EditIntents* intents_ = nullptr;
   FileMenu* fileMenu_ = nullptr;
-  ReferenceFit* referenceFit_ = nullptr;
-  ReferenceMenu* referenceMenu_ = nullptr;
+  TeachingTools teaching_;
   WindowActions actions_;
   QString lastError_;
   QByteArray defaultLayout_;
@@ -167,6 +170,7 @@ class MainWindow : public QMainWindow {
   widgets::InspectorPanel* inspectorPanel_ = nullptr;
   widgets::EditsPanel* editsPanel_ = nullptr;
   widgets::WispsPanel* wispsPanel_ = nullptr;
+  widgets::TraceInspector* traceInspector_ = nullptr;
   QDockWidget* layersDock_ = nullptr;
   QDockWidget* curvesDock_ = nullptr;
   QDockWidget* parametersDock_ = nullptr;
@@ -174,6 +178,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* statisticsDock_ = nullptr;
   QDockWidget* editsDock_ = nullptr;
   QDockWidget* wispsDock_ = nullptr;
+  QDockWidget* traceDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 

@@ -5,6 +5,7 @@
 #include <QActionGroup>
 #include <QCoreApplication>
 #include <QKeySequence>
+#include <QMenu>
 #include <QStyle>
 #include <QUndoStack>
 #include <QWidget>
@@ -85,6 +86,27 @@ void createEditActions(WindowActions& a, QWidget* owner, QUndoStack* stack) {
   a.about->setMenuRole(QAction::AboutRole);
 }
 
+void createTraceActions(WindowActions& a, QWidget* owner) {
+  const QStyle* s = owner->style();
+  a.traceStart = makeAction(owner, {}, tr("&Trace Selected Master"), "action.traceStart",
+                            QKeySequence(QStringLiteral("Ctrl+T")),
+                            tr("Step through the growth of the selected wisp's master (§1.2)"));
+  a.traceNext = makeAction(owner, s->standardIcon(QStyle::SP_MediaSeekForward), tr("&Next Step"),
+                           "action.traceNext", QKeySequence(Qt::Key_BracketRight),
+                           tr("The next node of the traced master"));
+  a.tracePrevious =
+      makeAction(owner, s->standardIcon(QStyle::SP_MediaSeekBackward), tr("&Previous Step"),
+                 "action.tracePrevious", QKeySequence(Qt::Key_BracketLeft),
+                 tr("The previous node of the traced master"));
+  a.traceFirst = makeAction(owner, s->standardIcon(QStyle::SP_MediaSkipBackward),
+                            tr("&First Step"), "action.traceFirst",
+                            QKeySequence(QStringLiteral("{")), tr("The root"));
+  a.traceLast = makeAction(owner, s->standardIcon(QStyle::SP_MediaSkipForward), tr("&Last Step"),
+                           "action.traceLast", QKeySequence(QStringLiteral("}")),
+                           tr("The last node, where growth stopped, and why"));
+  a.traceStop = makeAction(owner, {}, tr("&Stop Tracing"), "action.traceStop", {});
+}
+
 void createToolActions(WindowActions& a, QWidget* owner) {
   a.tools = new QActionGroup(owner);
   a.tools->setExclusive(true);
@@ -159,6 +181,7 @@ WindowActions createWindowActions(QWidget* owner, QUndoStack* stack) {
   createEditActions(actions, owner, stack);
   createToolActions(actions, owner);
   createViewActions(actions, owner);
+  createTraceActions(actions, owner);
   return actions;
 }
 
@@ -171,6 +194,18 @@ void addToolActions(const WindowActions& actions, QWidget* container) {
     }
     container->addAction(action);
   }
+}
+
+void addReferenceActions(const WindowActions& actions, QMenu* file) {
+  file->addActions({actions.openReference, actions.fitReference, actions.closeReference});
+  file->addSeparator();
+}
+
+void addTraceActions(const WindowActions& actions, QMenu* trace) {
+  trace->addActions({actions.traceStart, actions.traceNext, actions.tracePrevious,
+                     actions.traceFirst, actions.traceLast});
+  trace->addSeparator();
+  trace->addAction(actions.traceStop);
 }
 
 }  // namespace hf::app

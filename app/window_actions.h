@@ -36,6 +36,12 @@ struct WindowActions {
   QAction* regenerate = nullptr;
   QAction* cancel = nullptr;
   QAction* about = nullptr;
+  QAction* traceStart = nullptr;     ///< issue 11 §2: trace the selected master's growth
+  QAction* traceNext = nullptr;      ///< ] (starts on the selection when nothing is traced)
+  QAction* tracePrevious = nullptr;  ///< [
+  QAction* traceFirst = nullptr;     ///< {
+  QAction* traceLast = nullptr;      ///< }
+  QAction* traceStop = nullptr;
   QActionGroup* tools = nullptr;  ///< checkable, exclusive; data() is the `widgets::Tool`
   QList<QAction*> views;          ///< front, side, back, top, then reset (data() is the view)
 };
@@ -47,5 +53,13 @@ WindowActions createWindowActions(QWidget* owner, QUndoStack* stack);
 /// \brief Adds the tool actions to a menu or tool bar, a separator between sketch and edit
 /// tools.
 void addToolActions(const WindowActions& actions, QWidget* container);
+
+/// \brief Adds Open Reference Strands, Fit Hairstyle to Reference and Close Reference Strands
+/// to the File menu, then a separator.
+void addReferenceActions(const WindowActions& actions, QMenu* file);
+
+/// \brief Fills the Trace menu: trace the selected master, next, previous, first and last
+/// step, then Stop Tracing.
+void addTraceActions(const WindowActions& actions, QMenu* trace);
 
 }  // namespace hf::app

@@ -14,6 +14,8 @@ add_library(hf_widgets STATIC
   src/statistics_panel.cpp
   src/edits_panel.cpp
   src/wisps_panel.cpp
+  src/trace_view.cpp
+  src/trace_inspector.cpp
   include/hf/widgets/hair_viewport.h
   include/hf/widgets/layers_panel.h
   include/hf/widgets/layers_binding.h
@@ -22,6 +24,8 @@ add_library(hf_widgets STATIC
   include/hf/widgets/statistics_panel.h
   include/hf/widgets/edits_panel.h
   include/hf/widgets/wisps_panel.h
+  include/hf/widgets/trace_view.h
+  include/hf/widgets/trace_inspector.h
 )
 add_library(hf::widgets ALIAS hf_widgets)
 target_include_directories(hf_widgets PUBLIC

@@ -12,8 +12,9 @@ set(hf_app_test_sources
   layers_binding_test.cpp
   tool_icons_test.cpp
   about_dialog_test.cpp
-  reference_fit_test.cpp)
-add_executable(hf_app_tests app_test_main.cpp app_test.h ${hf_app_test_sources})
+  reference_fit_test.cpp
+  trace_stepper_test.cpp)
+add_executable(hf_app_tests app_test_main.cpp app_test.h window_fixture.h ${hf_app_test_sources})
 target_include_directories(hf_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hf_app_tests PRIVATE hf_app_lib Qt5::Test hf_warnings)
 target_compile_features(hf_app_tests PRIVATE cxx_std_20)

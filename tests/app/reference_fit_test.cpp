@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "app/app_test.h"
+#include "app/window_fixture.h"
 #include "fit_dialog.h"
 #include "hf/io/document_io.h"
 #include "hf/widgets/hair_viewport.h"
@@ -62,14 +63,9 @@ class ReferenceFitTest : public QObject {
 void ReferenceFitTest::initTestCase() {
   haveDisplay_ = hf::test::haveDisplay();
   QVERIFY(folder_.isValid());
-  auto example = hf::readDocument(
-      QDir(QStringLiteral(HF_TEST_DATA_DIR)).filePath("styles/fig10_straight.json").toStdString());
-  QVERIFY2(example.has_value(), example.has_value() ? "" : example.error().message.c_str());
-  example->wisps.count = kWisps;
-  example->wisps.strands = kStrands;
-  document_ = QDir(folder_.path()).filePath("small.json");
+  document_ = hf::test::writeSmallExample(folder_.path(), kWisps, kStrands);
+  QVERIFY(!document_.isEmpty());
   exported_ = QDir(folder_.path()).filePath("reference.obj");
-  QVERIFY(hf::writeDocument(*example, document_.toStdString()).has_value());
 }
 
 void ReferenceFitTest::init() {
@@ -89,17 +85,7 @@ void ReferenceFitTest::cleanup() {
   window_.reset();
 }
 
-bool ReferenceFitTest::settle() {
-  QSignalSpy finished(window_->runner(), &hf::app::PipelineRunner::finished);
-  QElapsedTimer clock;
-  clock.start();
-  while (window_->runner()->busy()) {
-    const int left = kRunTimeoutMs - static_cast<int>(clock.elapsed());
-    if (left <= 0 || !finished.wait(left)) return !window_->runner()->busy();
-  }
-  QCoreApplication::processEvents();
-  return true;
-}
+bool ReferenceFitTest::settle() { return hf::test::settleRunner(*window_, kRunTimeoutMs); }
 
 int ReferenceFitTest::closeMessageBoxes() {
   int closed = 0;
