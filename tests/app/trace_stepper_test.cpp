@@ -114,7 +114,7 @@ void TraceStepperTest::keysStepWithinTheTrace() {
   QTest::keyClick(window_.get(), Qt::Key_BracketRight);  // ] at n - 1 stays
   QCOMPARE(stepper().step(), n - 1);
   QCOMPARE(window_->traceInspector()->valueText("step"),
-           QStringLiteral("%1 / %2").arg(n - 1).arg(n - 1));
+           QStringLiteral("%1 / %2 (%3 nodes)").arg(n - 1).arg(n - 1).arg(n));
   window_->findChild<QAction*>("action.traceFirst")->trigger();
   QCOMPARE(stepper().step(), std::size_t{0});
   // The inspector's buttons do the same.

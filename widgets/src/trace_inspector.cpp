@@ -126,7 +126,8 @@ void TraceInspector::showStep(const GrowthTrace& trace, std::size_t step, std::i
   const bool last = step + 1 == trace.steps.size();
   hint_->hide();
   value("wisp")->setText(tr("wisp %1").arg(wisp));
-  value("step")->setText(tr("%1 / %2").arg(step).arg(trace.steps.size() - 1));
+  value("step")->setText(
+      tr("%1 / %2 (%3 nodes)").arg(step).arg(trace.steps.size() - 1).arg(trace.steps.size()));
   value("p")->setText(vectorText(s.p, 4));
   value("v")->setText(vectorText(s.sample.vector, 4));
   const bool weak = s.magnitude < trace.options.stop;
