@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 #include "hf/widgets/vtk_convert.h"
@@ -40,18 +41,15 @@ void setColour(vtkProperty* property, const std::array<double, 3>& rgb) {
   property->SetColor(rgb[0], rgb[1], rgb[2]);
 }
 
-vtkSmartPointer<vtkActor> actorOf(vtkAlgorithmOutput* port) {
+/// An unpickable actor drawing `input`: a pipeline's output port or a polydata.
+template <typename Input>
+vtkSmartPointer<vtkActor> actorOf(Input* input) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
-}
-
-vtkSmartPointer<vtkActor> actorOf(vtkPolyData* data) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(data);
+  if constexpr (std::is_same_v<Input, vtkAlgorithmOutput>) {
+    mapper->SetInputConnection(input);
+  } else {
+    mapper->SetInputData(input);
+  }
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->PickableOff();
@@ -309,7 +307,7 @@ void TraceView::setTrace(std::shared_ptr<const GrowthTrace> trace, double cell) 
   impl.trace = std::move(trace);
   impl.cell = cell > 0.0 ? cell : impl.cell;
   impl.step = 0;
-  impl.path = actorOf(toPolyData(impl.trace->points()));
+  impl.path = actorOf(toPolyData(impl.trace->points()).Get());
   setColour(impl.path->GetProperty(), impl.style.path);
   impl.path->GetProperty()->LightingOff();
   impl.path->GetProperty()->SetLineWidth(static_cast<float>(impl.style.pathLineWidth));
