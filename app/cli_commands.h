@@ -48,6 +48,7 @@ struct GenerateOverrides {
   std::optional<int> wisps;
   std::optional<int> strands;
   std::optional<std::uint64_t> seed;
+  std::optional<std::string> fieldMethod;  ///< `field.method`: one of kFieldMethodNames
 };
 
 /// \brief Adds generate's overrides (--wisps, --strands, --seed) to `command`.

@@ -31,6 +31,7 @@
 #include "about_dialog.h"
 #include "document_session.h"
 #include "edit_intents.h"
+#include "field_comparison.h"
 #include "file_dialogs.h"
 #include "file_menu.h"
 #include "hf/widgets/curves_panel.h"
@@ -73,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewport_->setMinimumSize(320, 240);
   setCentralWidget(viewport_);
   createDocks();
+  comparison_ = new FieldComparison(*viewport_, *layersPanel_, this);
   actions_ = createWindowActions(this, session_->undoStack());
   curvesDock_->addAction(actions_.deleteCurve);  // Delete means a curve in the list and the view
   viewport_->addAction(actions_.deleteCurve);
@@ -81,7 +83,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   status_ = new RunStatus(statusBar(), *runner_, actions_.cancel);
   presenter_ = new ResultPresenter(*session_,
                                    {viewport_, curvesPanel_, editsPanel_, wispsPanel_,
-                                    statisticsPanel_, status_->summaryLabel()},
+                                    statisticsPanel_, status_->summaryLabel(), layersPanel_},
                                    this);
   intents_ = new EditIntents(*session_, presenter_->shown(), this);
   fileMenu_ = new FileMenu(*session_, presenter_->shown(), this, recentMenu_);
@@ -216,6 +218,8 @@ void MainWindow::createViewMenu(QMenu* menu) {
     menu->addAction(action);
   }
   menu->addSeparator();
+  comparison_->addActions(menu);
+  menu->addSeparator();
   QMenu* panels = menu->addMenu(tr("&Panels"));
   for (QDockWidget* dock : {layersDock_, curvesDock_, parametersDock_, inspectorDock_,
                             statisticsDock_, editsDock_, wispsDock_, traceDock_}) {
@@ -320,6 +324,7 @@ void MainWindow::connectSession() {
   connect(intents_, &EditIntents::refused, this, &MainWindow::showError);
   connect(intents_, &EditIntents::accepted, this, &MainWindow::clearError);
   connect(intents_, &EditIntents::status, this, &MainWindow::showStatus);
+  connect(comparison_, &FieldComparison::status, this, &MainWindow::showStatus);
 }
 
 void MainWindow::connectRunner() {
@@ -386,6 +391,7 @@ void MainWindow::connectViewport() {
 void MainWindow::connectPanels() {
   // Layers: view state only, never the document.
   widgets::bindLayers(*layersPanel_, *viewport_);
+  widgets::bindFillLayerPlot(*layersPanel_, *statisticsPanel_);
   // Curves: selection and hiding are view state; deletion is a command.
   connect(curvesPanel_, &widgets::CurvesPanel::currentCurveChanged, this, [this](int index) {
     const auto result = lastResult();
@@ -454,6 +460,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
                           const HairstyleDocument& document, double wallSeconds) {
   try {
     presenter_->present(std::move(result), document, wallSeconds);
+    comparison_->setResult(lastResult(), document, session_->baseDir());
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);

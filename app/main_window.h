@@ -31,6 +31,7 @@ namespace hf::app {
 
 class DocumentSession;
 class EditIntents;
+class FieldComparison;
 class FileMenu;
 class PipelineRunner;
 class ResultPresenter;
@@ -112,6 +113,8 @@ class MainWindow : public QMainWindow {
   TraceStepper* traceStepper() const noexcept { return teaching_.traceStepper; }
   /// \brief The Growth Trace dock's numbers.
   widgets::TraceInspector* traceInspector() const noexcept { return traceInspector_; }
+  /// \brief The A/B view of the document's field against the other field method.
+  FieldComparison* comparison() const noexcept { return comparison_; }
   /// \brief The dock panels.
   widgets::LayersPanel* layersPanel() const noexcept { return layersPanel_; }
   widgets::CurvesPanel* curvesPanel() const noexcept { return curvesPanel_; }
@@ -155,6 +158,7 @@ class MainWindow : public QMainWindow {
   DocumentSession* session_ = nullptr;
   PipelineRunner* runner_ = nullptr;
   ResultPresenter* presenter_ = nullptr;
+  FieldComparison* comparison_ = nullptr;
   EditIntents* intents_ = nullptr;
   FileMenu* fileMenu_ = nullptr;
   TeachingTools teaching_;
