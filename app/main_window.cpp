@@ -41,10 +41,12 @@
 #include "hf/widgets/layers_panel.h"
 #include "hf/widgets/parameters_panel.h"
 #include "hf/widgets/statistics_panel.h"
+#include "hf/widgets/trace_inspector.h"
 #include "hf/widgets/wisps_panel.h"
 #include "pipeline_runner.h"
 #include "result_presenter.h"
 #include "run_status.h"
+#include "teaching_tools.h"
 #include "tool_icons.h"
 #include "undo_keys.h"
 
@@ -86,6 +88,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   intents_ = new EditIntents(*session_, presenter_->shown(), this);
   fileMenu_ = new FileMenu(*session_, presenter_->shown(), this, recentMenu_);
   new DocumentUndoKeys(parametersPanel_, actions_.undo, actions_.redo, this);
+  teaching_ = createTeachingTools(
+      *session_, presenter_->shown(), actions_, viewport_, traceInspector_, traceDock_, this,
+      {[this](const QString& m) { showError(m); },
+       [this](const QString& title, const QString& m) { showFileError(title, m); },
+       [this](const QString& m, int milliseconds) { showStatus(m, milliseconds); }});
   connectActions();
   connectSession();
   connectRunner();
@@ -104,6 +111,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   // Commands call back into the session and the window; drop them while both are whole.
   session_->undoStack()->clear();
+  teaching_.shutdown();
 }
 
 // --- Assembly
@@ -135,6 +143,7 @@ void MainWindow::createDocks() {
   statisticsPanel_ = new widgets::StatisticsPanel;
   editsPanel_ = new widgets::EditsPanel;
   wispsPanel_ = new widgets::WispsPanel;
+  traceInspector_ = new widgets::TraceInspector;
   layersDock_ = dock(tr("Layers"), "layersDock", layersPanel_, Qt::LeftDockWidgetArea, true);
   curvesDock_ = dock(tr("Curves"), "curvesDock", curvesPanel_, Qt::LeftDockWidgetArea, false);
   parametersDock_ =
@@ -145,11 +154,14 @@ void MainWindow::createDocks() {
       dock(tr("Inspector"), "inspectorDock", inspectorPanel_, Qt::RightDockWidgetArea, true);
   editsDock_ = dock(tr("Edits"), "editsDock", editsPanel_, Qt::RightDockWidgetArea, false);
   wispsDock_ = dock(tr("Wisps"), "wispsDock", wispsPanel_, Qt::RightDockWidgetArea, false);
+  traceDock_ =
+      dock(tr("Growth Trace"), "traceDock", traceInspector_, Qt::RightDockWidgetArea, true);
   splitDockWidget(layersDock_, curvesDock_, Qt::Vertical);
   splitDockWidget(parametersDock_, statisticsDock_, Qt::Vertical);
   tabifyDockWidget(statisticsDock_, inspectorDock_);
   tabifyDockWidget(inspectorDock_, editsDock_);
   tabifyDockWidget(editsDock_, wispsDock_);
+  tabifyDockWidget(wispsDock_, traceDock_);
   statisticsDock_->raise();
 }
 
@@ -172,6 +184,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(actions_.openHead);
   file->addSeparator();
+  addReferenceActions(actions_, file);
   file->addAction(actions_.exportStrands);
   file->addAction(actions_.exportField);
   file->addAction(actions_.screenshot);
@@ -190,6 +203,7 @@ void MainWindow::createMenus() {
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   addToolActions(actions_, tools);
 
+  addTraceActions(actions_, menuBar()->addMenu(tr("T&race")));
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   createViewMenu(viewMenu_);
 
@@ -208,7 +222,7 @@ void MainWindow::createViewMenu(QMenu* menu) {
   menu->addSeparator();
   QMenu* panels = menu->addMenu(tr("&Panels"));
   for (QDockWidget* dock : {layersDock_, curvesDock_, parametersDock_, inspectorDock_,
-                            statisticsDock_, editsDock_, wispsDock_}) {
+                            statisticsDock_, editsDock_, wispsDock_, traceDock_}) {
     panels->addAction(dock->toggleViewAction());
   }
   panels->addSeparator();
@@ -450,6 +464,7 @@ void MainWindow::onResult(std::shared_ptr<const PipelineResult> result,
     if (document == session_->document()) clearError();
     updateActions();
     intents_->resultShown(document);
+    teaching_.resultShown(document, lastResult());
   } catch (const std::exception& e) {
     showError(tr("Could not show the result: %1").arg(QString::fromUtf8(e.what())));
   }

@@ -7,6 +7,7 @@
 
 #include "hf/document/hairstyle_document.h"
 #include "hf/pipeline.h"
+#include "teaching_tools.h"
 #include "window_actions.h"
 
 class QDockWidget;
@@ -22,6 +23,7 @@ class InspectorPanel;
 class LayersPanel;
 class ParametersPanel;
 class StatisticsPanel;
+class TraceInspector;
 enum class Tool;
 }  // namespace hf::widgets
 
@@ -38,7 +40,7 @@ class RunStatus;
 // === Main window
 
 /// \brief HairFlow's main window: one large `HairViewport`, dock panels (layers, curves,
-/// parameters, inspector, statistics, edits, wisps), menus, tool bars and a status bar.
+/// parameters, inspector, statistics, edits, wisps, growth trace), menus, tool bars and a status bar.
 ///
 /// It only assembles and wires. The document, its undo stack and its files are the
 /// `DocumentSession`'s; the user's strokes, edits and panel requests become commands through
@@ -103,6 +105,14 @@ class MainWindow : public QMainWindow {
   PipelineRunner* runner() const noexcept { return runner_; }
   /// \brief The document, its history and its files.
   DocumentSession* session() const noexcept { return session_; }
+  /// \brief The reference strands and the fit to them (issue 11 §4).
+  ReferenceFit* referenceFit() const noexcept { return teaching_.referenceFit; }
+  /// \brief The reference actions' dialogs and the fit distances label.
+  ReferenceMenu* referenceMenu() const noexcept { return teaching_.referenceMenu; }
+  /// \brief The traced master and its step (issue 11 §2).
+  TraceStepper* traceStepper() const noexcept { return teaching_.traceStepper; }
+  /// \brief The Growth Trace dock's numbers.
+  widgets::TraceInspector* traceInspector() const noexcept { return traceInspector_; }
   /// \brief The A/B view of the document's field against the other field method.
   FieldComparison* comparison() const noexcept { return comparison_; }
   /// \brief The dock panels.
@@ -151,6 +161,7 @@ class MainWindow : public QMainWindow {
   FieldComparison* comparison_ = nullptr;
   EditIntents* intents_ = nullptr;
   FileMenu* fileMenu_ = nullptr;
+  TeachingTools teaching_;
   WindowActions actions_;
   QString lastError_;
   QByteArray defaultLayout_;
@@ -163,6 +174,7 @@ class MainWindow : public QMainWindow {
   widgets::InspectorPanel* inspectorPanel_ = nullptr;
   widgets::EditsPanel* editsPanel_ = nullptr;
   widgets::WispsPanel* wispsPanel_ = nullptr;
+  widgets::TraceInspector* traceInspector_ = nullptr;
   QDockWidget* layersDock_ = nullptr;
   QDockWidget* curvesDock_ = nullptr;
   QDockWidget* parametersDock_ = nullptr;
@@ -170,6 +182,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* statisticsDock_ = nullptr;
   QDockWidget* editsDock_ = nullptr;
   QDockWidget* wispsDock_ = nullptr;
+  QDockWidget* traceDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 

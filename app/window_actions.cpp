@@ -5,6 +5,7 @@
 #include <QActionGroup>
 #include <QCoreApplication>
 #include <QKeySequence>
+#include <QMenu>
 #include <QStyle>
 #include <QUndoStack>
 #include <QWidget>
@@ -45,6 +46,15 @@ void createFileActions(WindowActions& a, QWidget* owner) {
                                QKeySequence(QStringLiteral("Ctrl+E")));
   a.exportField = makeAction(owner, {}, tr("Export &Field…"), "action.exportField",
                              QKeySequence(QStringLiteral("Ctrl+Shift+E")));
+  a.openReference =
+      makeAction(owner, {}, tr("Open &Reference Strands…"), "action.openReference",
+                 QKeySequence(QStringLiteral("Ctrl+Shift+R")),
+                 tr("Show strands of a .hair, .obj, .vtp or .usda file beside the grown hair"));
+  a.fitReference = makeAction(owner, {}, tr("&Fit Hairstyle to Reference…"),
+                              "action.fitReference", {},
+                              tr("Replace the curves by guides chosen among the reference strands"));
+  a.closeReference = makeAction(owner, {}, tr("C&lose Reference Strands"), "action.closeReference",
+                                {});
   a.screenshot = makeAction(owner, {}, tr("Save Screens&hot…"), "action.screenshot",
                             QKeySequence(Qt::Key_F12));
   a.quit = makeAction(owner, {}, tr("&Quit"), "action.quit", QKeySequence::Quit);
@@ -74,6 +84,27 @@ void createEditActions(WindowActions& a, QWidget* owner, QUndoStack* stack) {
   a.cancel->setEnabled(false);
   a.about = makeAction(owner, {}, tr("&About HairFlow"), "action.about", {});
   a.about->setMenuRole(QAction::AboutRole);
+}
+
+void createTraceActions(WindowActions& a, QWidget* owner) {
+  const QStyle* s = owner->style();
+  a.traceStart = makeAction(owner, {}, tr("&Trace Selected Master"), "action.traceStart",
+                            QKeySequence(QStringLiteral("Ctrl+T")),
+                            tr("Step through the growth of the selected wisp's master (§1.2)"));
+  a.traceNext = makeAction(owner, s->standardIcon(QStyle::SP_MediaSeekForward), tr("&Next Step"),
+                           "action.traceNext", QKeySequence(Qt::Key_BracketRight),
+                           tr("The next node of the traced master"));
+  a.tracePrevious =
+      makeAction(owner, s->standardIcon(QStyle::SP_MediaSeekBackward), tr("&Previous Step"),
+                 "action.tracePrevious", QKeySequence(Qt::Key_BracketLeft),
+                 tr("The previous node of the traced master"));
+  a.traceFirst = makeAction(owner, s->standardIcon(QStyle::SP_MediaSkipBackward),
+                            tr("&First Step"), "action.traceFirst",
+                            QKeySequence(QStringLiteral("{")), tr("The root"));
+  a.traceLast = makeAction(owner, s->standardIcon(QStyle::SP_MediaSkipForward), tr("&Last Step"),
+                           "action.traceLast", QKeySequence(QStringLiteral("}")),
+                           tr("The last node, where growth stopped, and why"));
+  a.traceStop = makeAction(owner, {}, tr("&Stop Tracing"), "action.traceStop", {});
 }
 
 void createToolActions(WindowActions& a, QWidget* owner) {
@@ -150,6 +181,7 @@ WindowActions createWindowActions(QWidget* owner, QUndoStack* stack) {
   createEditActions(actions, owner, stack);
   createToolActions(actions, owner);
   createViewActions(actions, owner);
+  createTraceActions(actions, owner);
   return actions;
 }
 
@@ -162,6 +194,18 @@ void addToolActions(const WindowActions& actions, QWidget* container) {
     }
     container->addAction(action);
   }
+}
+
+void addReferenceActions(const WindowActions& actions, QMenu* file) {
+  file->addActions({actions.openReference, actions.fitReference, actions.closeReference});
+  file->addSeparator();
+}
+
+void addTraceActions(const WindowActions& actions, QMenu* trace) {
+  trace->addActions({actions.traceStart, actions.traceNext, actions.tracePrevious,
+                     actions.traceFirst, actions.traceLast});
+  trace->addSeparator();
+  trace->addAction(actions.traceStop);
 }
 
 }  // namespace hf::app
