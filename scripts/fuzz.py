@@ -350,6 +350,7 @@ def extreme_key(rng, doc):
         ("growth", "max_nodes", rng.choice([1, 100000, 65536])),
         ("field", "tie_offset", rng.choice([1e6, 1e300, 100.0, 0.0])),
         ("field", "sigma", rng.choice([5e-324, 1.0, 1e-300])),
+        ("field", "method", rng.choice(["laplace", "Laplace", "", "propagation\n", 1, None, ["laplace"]])),
         ("grid", "cell", rng.choice([1e-300, 1e-4, 1e300, 5.0])),
         ("grid", "padding", rng.choice([1e300, 1e6, 100.0, 0.0])),
         ("head", "scale", rng.choice([1e300, 1e-300, 1e-3, 1e3])),
@@ -360,6 +361,8 @@ def extreme_key(rng, doc):
     if not isinstance(doc.get(a), dict):
         doc[a] = {}
     doc[a][b] = v
+    if rng.random() < 0.3 and isinstance(doc.get("field"), dict):
+        doc["field"].setdefault("method", "laplace")  # the extreme key under the Laplace solve too
     if rng.random() < 0.3:  # a curl curve makes the tiny-step and twist cases bite
         doc = far_curve(rng, doc) if rng.random() < 0.2 else doc
         for c in curves_of(doc):

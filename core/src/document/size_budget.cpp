@@ -16,6 +16,10 @@ namespace {
 // K x 1 runs give the regions and masters. Rounded up (docs/document-format.md has the runs).
 constexpr double kFixedBytes = 32e6;           // program, head, spatial indices
 constexpr double kBytesPerGridNode = 134.0;    // head samples + field (grids of 0.2 to 6.1 M nodes)
+// field.method "laplace" on top: the propagated field kept beside the harmonic one, CG's vectors
+// of x, y and z in doubles, the multigrid levels (Fig. 10 at 4 mm cells, 2.2 M nodes: 1,029 MB
+// against 341 MB propagated, 310 B a node).
+constexpr double kBytesPerLaplaceNode = 320.0;
 constexpr double kBytesPerRegion = 2000.0;     // scalp sample pool, regions, their grids
 constexpr double kBytesPerMasterNode = 180.0;  // grown + curled masters, guides, exported copy, text
 constexpr double kBytesPerStrand = 60.0;       // member root, offsets, ids, stop codes, text
@@ -39,7 +43,9 @@ MemoryEstimate estimateMemory(const HairstyleDocument& d, std::int64_t gridNodes
   e.strands = K * perWisp;
   e.nodes = e.strands * maxNodes;
   e.fixedBytes = kFixedBytes;
-  e.gridBytes = kBytesPerGridNode * static_cast<double>(std::max<std::int64_t>(0, gridNodes));
+  const double perGridNode =
+      kBytesPerGridNode + (d.field.method == FieldMethod::Laplace ? kBytesPerLaplaceNode : 0.0);
+  e.gridBytes = perGridNode * static_cast<double>(std::max<std::int64_t>(0, gridNodes));
   e.regionBytes = kBytesPerRegion * static_cast<double>(K) +
                   kBytesPerMasterNode * static_cast<double>(K) * static_cast<double>(maxNodes);
   e.strandBytes = kBytesPerStrand * static_cast<double>(e.strands - K) +

@@ -116,6 +116,19 @@ TEST(SizeBudget, TheGridCountsOnceTheHeadIsKnown) {
   EXPECT_EQ(run.error().message, together.error().message);
 }
 
+// Issue 11: field.method "laplace" keeps the propagated field and CG's vectors beside the grid
+// (measured 310 B a node): the estimate counts them, so the solve cannot take the budget by surprise.
+TEST(SizeBudget, TheLaplaceSolveCountsItsVectors) {
+  HairstyleDocument doc = sized(1000, 10, 10);
+  constexpr std::int64_t kNodes = 8'000'000;
+  const MemoryEstimate propagated = estimateMemory(doc, kNodes);
+  doc.field.method = FieldMethod::Laplace;
+  const MemoryEstimate laplace = estimateMemory(doc, kNodes);
+  EXPECT_DOUBLE_EQ(laplace.gridBytes - propagated.gridBytes, 320.0 * static_cast<double>(kNodes));
+  EXPECT_EQ(laplace.strandBytes, propagated.strandBytes);
+  EXPECT_LT(laplace.total(), kMemoryBudgetBytes);  // the largest grid alone still fits
+}
+
 // A grid over its node cap is the grid's error, not the budget's, even with many strands.
 TEST(SizeBudget, AGridOverItsCapIsLeftToTheGridCheck) {
   const auto head = test::mannequinHeadModel();
