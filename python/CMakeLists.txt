@@ -45,7 +45,7 @@ if(HF_BUILD_TESTS)
     # The tests compare messages and files with the CLI's when they know where it is.
     list(APPEND hf_python_env "HF_CLI=$<TARGET_FILE:hairflow>")
   endif()
-  foreach(name generate arrays errors export fit layers trace)
+  foreach(name generate arrays errors export fit layers trace field_method)
     add_test(NAME python.${name}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)
@@ -61,4 +61,8 @@ if(HF_BUILD_TESTS)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/field_slice.py
             ${CMAKE_CURRENT_BINARY_DIR}/field_slice.png)
   set_tests_properties(python.example_field_slice PROPERTIES LABELS python ENVIRONMENT "${hf_python_env}")
+  # docs/lesson.md's first exercise: it asserts that no master grows past equation (1)'s bound.
+  add_test(NAME python.lesson_exercise_sigma
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/lesson/exercise_sigma.py)
+  set_tests_properties(python.lesson_exercise_sigma PROPERTIES LABELS python ENVIRONMENT "${hf_python_env}")
 endif()

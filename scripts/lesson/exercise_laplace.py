@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Exercise 2 of docs/lesson.md: the paper's propagation (equation 1) against a Laplace solve.
 
-    PYTHONPATH=build/ci/python /usr/bin/python3 scripts/lesson/exercise_laplace.py [--plot OUT.png]
+    PYTHONPATH=build/release/python /usr/bin/python3 scripts/lesson/exercise_laplace.py [--plot OUT.png]
 
 Grows Fig. 10 twice, with field.method "propagation" and "laplace" (every free node the mean of
 its neighbours, Fu et al. 2007), and prints for each: the solver's figures, master lengths and

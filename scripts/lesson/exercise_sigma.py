@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Exercise 1 of docs/lesson.md: change σ and predict where hair still grows.
 
-    PYTHONPATH=build/ci/python /usr/bin/python3 scripts/lesson/exercise_sigma.py [--plot OUT.png]
+    PYTHONPATH=build/release/python /usr/bin/python3 scripts/lesson/exercise_sigma.py [--plot OUT.png]
 
 One straight curve of Fig. 10 (the middle one) sets the field. Equation (1) gives a node of layer k
 at most σ^k times the largest constraint, and equation (2) interpolates v(root) from the 8 nodes

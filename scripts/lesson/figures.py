@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The pictures of docs/lesson.md, one per step of the method, from the hairflow Python module.
 
-    PYTHONPATH=build/ci/python /usr/bin/python3 scripts/lesson/figures.py --out docs/images/lesson
+    PYTHONPATH=build/release/python /usr/bin/python3 scripts/lesson/figures.py --out docs/images/lesson
 
 Every picture is drawn from a run of data/styles/fig10_straight.json (Fig. 10 of the paper: nine
 straight curves) unless its step says otherwise; `--step N` makes only step N's picture. Head
@@ -33,11 +33,13 @@ KIND_COLOUR = {"straight": "tab:blue", "ponytail": "tab:orange", "curl": "tab:pu
 LESSON_RUN = {"wisps": 60, "strands": 12}
 
 
-def head_section(field, axis=0):
-    """A boolean image of the head's cross-section on the middle slice across `axis` (0: x)."""
+def head_section(field, axis=0, at=None):
+    """A boolean image of the head's cross-section on the slice across `axis` (0: x) through
+    the coordinate `at` (the middle slice when None)."""
     nz, ny, nx = field.hops.shape
     if axis == 0:
-        return field.hops[:, :, nx // 2] == -2  # (z, y)
+        i = nx // 2 if at is None else int(np.clip(round((at - field.origin[0]) / field.cell), 0, nx - 1))
+        return field.hops[:, :, i] == -2  # (z, y)
     return field.hops[nz // 2, :, :] == -2  # (y, x)
 
 
@@ -49,9 +51,10 @@ def extent(field, axes):
     return [lo[a], hi[a], lo[b], hi[b]]
 
 
-def draw_head_side(ax, field):
-    """The head's middle sagittal section in grey, face on the right (z across, y up)."""
-    section = head_section(field, 0)  # indexed (z, y)
+def draw_head_side(ax, field, at=None):
+    """The head's sagittal section (at x = `at`, the middle one when None) in grey, face on the
+    right (z across, y up)."""
+    section = head_section(field, 0, at)  # indexed (z, y)
     ax.imshow(section.T, origin="lower", extent=extent(field, (2, 1)), cmap="Greys", vmin=0,
               vmax=2.5, interpolation="nearest")
     ax.set_xlabel("z (m), face →")
@@ -175,7 +178,7 @@ def step4_trace(run, out):
             best, trace, chosen = score, t, wisp
     p, mag, projected = trace["p"], trace["magnitude"], trace["projected"]
     s = trace["s"]
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     k = np.arange(len(p))
     axes[0].plot(k, mag, "-", color="tab:blue", label="|v(p)|, equation (2)")
     axes[0].plot(k[projected], mag[projected], "o", color="tab:red", ms=4,
@@ -185,21 +188,31 @@ def step4_trace(run, out):
     axes[0].set_xlabel("step (strand node)")
     axes[0].set_ylabel("|v(p)|")
     axes[0].set_title(f"wisp {chosen}: {len(p)} nodes, stopped: {trace['stop']}")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=8, loc="upper right")
     f = run.field
-    draw_head_side(axes[1], f)
-    axes[1].plot(p[:, 2], p[:, 1], "-", color="tab:blue", lw=1.5)
-    axes[1].plot(p[projected, 2], p[projected, 1], "o", color="tab:red", ms=3)
+    # The head's coronal section through the path (x across, y up), as seen from the front.
+    z = float(np.median(p[:, 2]))
+    kz = int(np.clip(round((z - f.origin[2]) / f.cell), 0, f.dims[2] - 1))
+    axes[1].imshow((f.hops[kz, :, :] == -2), origin="lower", extent=extent(f, (0, 1)), cmap="Greys",
+                   vmin=0, vmax=2.5, interpolation="nearest")
+    axes[1].set_aspect("equal")
+    axes[1].set_xlabel("x (m)")
+    axes[1].set_ylabel("y (m)")
+    axes[1].plot(p[:, 0], p[:, 1], "-", color="tab:blue", lw=1.5)
+    axes[1].plot(p[projected, 0], p[projected, 1], "o", color="tab:red", ms=3)
     # The grid nodes equation (2) read at one step, sized by their weight.
     step = int(np.flatnonzero(projected)[0]) if np.any(projected) else len(p) // 2
     n = int(trace["node_count"][step])
     nodes, weights = trace["node_positions"][step, :n], trace["weights"][step, :n]
-    axes[1].scatter(nodes[:, 2], nodes[:, 1], s=600 * weights, facecolors="none",
+    axes[1].scatter(nodes[:, 0], nodes[:, 1], s=600 * weights, facecolors="none",
                     edgecolors="tab:green", label=f"the {n} nodes of step {step}, sized by weight")
-    axes[1].set_xlim(p[:, 2].min() - 0.04, p[:, 2].max() + 0.04)
-    axes[1].set_ylim(p[:, 1].min() - 0.04, p[:, 1].max() + 0.04)
-    axes[1].legend(fontsize=8, loc="lower left")
-    axes[1].set_title("the path (side); red: the collision rule projected")
+    lo, hi = p.min(axis=0) - 0.03, p.max(axis=0) + 0.03
+    half = max(0.5 * (hi[0] - lo[0]), 0.4 * (hi[1] - lo[1]))
+    middle = 0.5 * (lo[0] + hi[0])
+    axes[1].set_xlim(middle - half, middle + half)
+    axes[1].set_ylim(lo[1], hi[1])
+    axes[1].legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14))
+    axes[1].set_title(f"the path from the front, head cut at z = {z:.3f} m; red: projected")
     fig.suptitle("Step 4 · a master grows by p_next = p + l v(p)/|v(p)| until |v(p)| < s")
     save(fig, out, "step4_trace.png")
 
@@ -259,7 +272,7 @@ def step6_edits(hairflow_bin, out):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=pathlib.Path, default=REPO / "docs" / "images" / "lesson")
-    parser.add_argument("--hairflow", default=str(REPO / "build" / "ci" / "app" / "hairflow"),
+    parser.add_argument("--hairflow", default=str(REPO / "build" / "release" / "app" / "hairflow"),
                         help="the hairflow command line, for the rendered pictures")
     parser.add_argument("--step", type=int, choices=range(1, 7), help="make only this step's picture")
     args = parser.parse_args()
