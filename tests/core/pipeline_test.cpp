@@ -86,6 +86,9 @@ TEST(Pipeline, LaplaceMethodGrowsFromTheHarmonicFieldOfThePropagatedOne) {
   EXPECT_EQ(r.laplace->iterations, expected.stats.iterations);
   EXPECT_EQ(r.laplace->unknowns, expected.stats.unknowns);
   EXPECT_TRUE(r.laplace->converged);
+  // The multigrid-preconditioned solve of the three components needs 8 iterations here (24
+  // when coarse levels fixed every node beside a curve and prolongation lost weight at the head).
+  EXPECT_LE(r.laplace->iterations, 10);
   EXPECT_LT(harmonicResidual(*r.field), 1e-4);
   // Hair grows from it: roots on the scalp, every node finite and outside the head, and growth
   // ends (a harmonic field does not decay, so mostly by the node limit or the grid's edge).

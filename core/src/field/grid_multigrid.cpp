@@ -10,7 +10,11 @@
 namespace hf::detail {
 namespace {
 
-constexpr int kSmoothingSweeps = 2;  ///< red-black Gauss-Seidel sweeps before and after each coarse correction
+/// Red-black Gauss-Seidel sweeps before and after each coarse correction: on the finest level,
+/// and on the coarser ones, where a sweep is cheap (8 CG iterations on the benchmark grid, 9 with
+/// two everywhere).
+constexpr int kSmoothingSweeps = 2;
+constexpr int kCoarseSmoothingSweeps = 3;
 constexpr std::size_t kDirectNodes = 1500;  ///< coarsen until a level has at most this many free nodes
 constexpr int kCoarsestSide = 2;            ///< or a side has this few nodes
 /// The coarsest level is solved directly with its diagonal raised by this fraction, so that a
@@ -24,6 +28,21 @@ std::int64_t nodeCount(const std::array<int, 3>& d) { return std::int64_t{d[0]} 
 std::array<std::int64_t, 6> neighbourOffsets(const std::array<int, 3>& d) {
   const std::int64_t nx = d[0], nxy = std::int64_t{d[0]} * d[1];
   return {-1, 1, -nx, nx, -nxy, nxy};
+}
+
+constexpr unsigned kAllFree = 0x3f;  ///< a freeMask with all six neighbours free
+
+/// Σ x over the neighbours of node `n` whose bits are set in `mask`; the common case, every
+/// neighbour free, without a branch per neighbour.
+inline Eigen::Vector3d sumNeighbours(const std::vector<Eigen::Vector3d>& x, std::size_t n, unsigned mask,
+                                     const std::array<std::int64_t, 6>& offsets) {
+  const auto at = [&](int b) { return x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])]; };
+  if (mask == kAllFree) return (at(0) + at(1)) + (at(2) + at(3)) + (at(4) + at(5));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int b = 0; b < 6; ++b) {
+    if (mask & (1u << b)) sum += at(b);
+  }
+  return sum;
 }
 
 /// Runs `work(first, last)` over `n` items, in parallel when there are many.
@@ -48,6 +67,11 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
   level.dims = dims;
   level.scale = scale;
   const auto offsets = neighbourOffsets(dims);
+  const auto free = static_cast<std::size_t>(std::count(roles.begin(), roles.end(), NodeRole::Free));
+  level.freeNodes.reserve(free);
+  level.freeIjk.reserve(free);
+  level.degree.reserve(free);
+  level.freeMask.reserve(free);
   std::int64_t node = 0;
   for (int k = 0; k < dims[2]; ++k) {
     for (int j = 0; j < dims[1]; ++j) {
@@ -75,16 +99,8 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
       }
     }
   }
-  // An isolated node left out above may have been another's free neighbour: drop those bits.
-  for (std::size_t q = 0; q < level.freeNodes.size(); ++q) {
-    for (int b = 0; b < 6; ++b) {
-      if (!(level.freeMask[q] & (1u << b))) continue;
-      if (roles[static_cast<std::size_t>(level.freeNodes[q] + offsets[static_cast<std::size_t>(b)])] != NodeRole::Free) {
-        level.freeMask[q] = static_cast<std::uint8_t>(level.freeMask[q] & ~(1u << b));
-        --level.degree[q];
-      }
-    }
-  }
+  // A node left out as isolated has no neighbour that is not Out, so it is no free node's
+  // neighbour either: the masks above stand.
   for (std::size_t q = 0; q < level.freeNodes.size(); ++q) {
     const std::array<int, 3>& ijk = level.freeIjk[q];
     ColourNodes& colour = level.colours[static_cast<std::size_t>((ijk[0] + ijk[1] + ijk[2]) & 1)];
@@ -94,82 +110,121 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
   }
   level.role = std::move(roles);
   const auto n = static_cast<std::size_t>(nodeCount(dims));
-  level.x.assign(n, Eigen::Vector3d::Zero());
-  level.b.assign(n, Eigen::Vector3d::Zero());
-  level.r.assign(n, Eigen::Vector3d::Zero());
+  // Left uninitialised (Eigen's vectors do not clear themselves): the cycle reads a node's x,
+  // b or r only at free nodes, and only after writing it (see relaxColour's fromZero).
+  level.x.resize(n);
+  level.b.resize(n);
+  level.r.resize(n);
   return level;
 }
 
-/// Roles one level down: node C sits on fine node 2C and its restriction reads the fine nodes
-/// within one step of 2C on every axis.
+/// Roles one level down. Coarse node C sits on fine node 2C and takes its role, except that a
+/// free C becomes Fixed when a fixed fine node halfway to a face neighbour, 2C ± e, would
+/// otherwise have no fixed coarse node on either side (the neighbour's 2C ± 2e is not fixed): a
+/// curve's constraints one node thin keep a fixed trace on every level, and thick ones do not
+/// grow. On the 64³ benchmark: 9 CG iterations, against 26 when every coarse node whose
+/// restriction read a fixed node was fixed (each curve became a tube that grew with every level,
+/// and the coarse correction was zero around it), and 10 with injection alone, which loses thin
+/// constraints: a 31 × 5029 × 29 grid then needs 129 iterations, and 9 with this rule.
 std::vector<NodeRole> coarseRoles(const MultigridLevel& fine, const std::array<int, 3>& dims) {
   std::vector<NodeRole> roles(static_cast<std::size_t>(nodeCount(dims)), NodeRole::Out);
   const std::array<int, 3>& f = fine.dims;
-  auto fineRole = [&](int i, int j, int k) {
+  const auto fineRole = [&](int i, int j, int k) {
+    if (i < 0 || j < 0 || k < 0 || i >= f[0] || j >= f[1] || k >= f[2]) return NodeRole::Out;
     return fine.role[static_cast<std::size_t>(i + std::int64_t{f[0]} * (j + std::int64_t{f[1]} * k))];
   };
+  constexpr int kFaces[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
   std::size_t node = 0;
   for (int k = 0; k < dims[2]; ++k) {
     for (int j = 0; j < dims[1]; ++j) {
       for (int i = 0; i < dims[0]; ++i, ++node) {
-        bool fixed = false;
-        for (int dk = -1; dk <= 1 && !fixed; ++dk) {
-          for (int dj = -1; dj <= 1 && !fixed; ++dj) {
-            for (int di = -1; di <= 1 && !fixed; ++di) {
-              const int fi = 2 * i + di, fj = 2 * j + dj, fk = 2 * k + dk;
-              if (fi < 0 || fj < 0 || fk < 0 || fi >= f[0] || fj >= f[1] || fk >= f[2]) continue;
-              fixed = fineRole(fi, fj, fk) == NodeRole::Fixed;
-            }
+        NodeRole role = fineRole(2 * i, 2 * j, 2 * k);
+        for (int face = 0; face < 6 && role == NodeRole::Free; ++face) {
+          const int* e = kFaces[face];
+          if (fineRole(2 * i + e[0], 2 * j + e[1], 2 * k + e[2]) == NodeRole::Fixed &&
+              fineRole(2 * i + 2 * e[0], 2 * j + 2 * e[1], 2 * k + 2 * e[2]) != NodeRole::Fixed) {
+            role = NodeRole::Fixed;
           }
         }
-        if (fixed) {
-          roles[node] = NodeRole::Fixed;
-        } else if (fineRole(2 * i, 2 * j, 2 * k) == NodeRole::Free) {
-          roles[node] = NodeRole::Free;
-        }
+        roles[node] = role;
       }
     }
   }
   return roles;
 }
 
-/// r = b - A x on the free nodes of `level`.
+/// Calls `visit(coarseNode, weight)` for each coarse node that trilinear interpolation reads at
+/// fine node `ijk` and that lies inside the coarse grid (`c` its dims).
+template <typename Visit>
+void forCoarseSupport(const std::array<int, 3>& c, const std::array<int, 3>& ijk, Visit&& visit) {
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = ijk[static_cast<std::size_t>(a)] / 2;
+    hi[a] = std::min((ijk[static_cast<std::size_t>(a)] % 2) ? lo[a] + 1 : lo[a], c[static_cast<std::size_t>(a)] - 1);
+  }
+  const double w = ((ijk[0] % 2) ? 0.5 : 1.0) * ((ijk[1] % 2) ? 0.5 : 1.0) * ((ijk[2] % 2) ? 0.5 : 1.0);
+  for (int ck = lo[2]; ck <= hi[2]; ++ck) {
+    for (int cj = lo[1]; cj <= hi[1]; ++cj) {
+      for (int ci = lo[0]; ci <= hi[0]; ++ci) {
+        visit(static_cast<std::size_t>(ci + std::int64_t{c[0]} * (cj + std::int64_t{c[1]} * ck)), w);
+      }
+    }
+  }
+}
+
+/// For each free node of `fine`, 1 / (the trilinear weights of the coarse nodes it reads that are
+/// not Out). Prolongation scales by it, so a fine node beside the head, or on the last layer of a
+/// grid with an even side, interpolates the coarse nodes it has instead of losing part of the
+/// correction (18 iterations without it); restriction uses the same weights, so it stays the
+/// transpose of prolongation and the cycle symmetric.
+std::vector<double> prolongationScale(const MultigridLevel& fine, const MultigridLevel& coarse) {
+  std::vector<double> scale(fine.freeNodes.size(), 0.0);
+  for (std::size_t q = 0; q < fine.freeNodes.size(); ++q) {
+    double sum = 0.0;
+    forCoarseSupport(coarse.dims, fine.freeIjk[q], [&](std::size_t C, double w) {
+      if (coarse.role[C] != NodeRole::Out) sum += w;
+    });
+    scale[q] = sum > 0.0 ? 1.0 / sum : 0.0;
+  }
+  return scale;
+}
+
+/// r = b - A x on the free nodes of `level` after a pre-smoothing that ended with colour 1, each
+/// scaled by its prolongation weight (see prolongationScale), which is all restriction needs of
+/// it. Gauss-Seidel has just zeroed the residual of every colour-1 node (none of its neighbours
+/// changed since), so only colour 0 is computed, and restriction reads only colour 0.
 void residual(const MultigridLevel& level) {
   const auto offsets = neighbourOffsets(level.dims);
-  forFree(level, [&](std::size_t first, std::size_t last) {
+  const ColourNodes& red = level.colours[0];
+  forRange(red.nodes.size(), [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
-      const auto n = static_cast<std::size_t>(level.freeNodes[q]);
-      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();
-      const unsigned mask = level.freeMask[q];
-      for (int b = 0; b < 6; ++b) {
-        if (mask & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
-      }
-      level.r[n] = level.b[n] - level.scale * (level.degree[q] * level.x[n] - neighbours);
+      const auto n = static_cast<std::size_t>(red.nodes[q]);
+      const Eigen::Vector3d neighbours = sumNeighbours(level.x, n, red.freeMask[q], offsets);
+      level.r[n] = red.prolongation[q] * (level.b[n] - level.scale * (red.degree[q] * level.x[n] - neighbours));
     }
   });
 }
 
 /// One Gauss-Seidel half-sweep over the free nodes whose (i + j + k) has `parity`: each becomes
-/// the value that zeroes its residual, from neighbours of the other colour only.
-void relaxColour(const MultigridLevel& level, int parity) {
+/// the value that zeroes its residual, from neighbours of the other colour only. With
+/// `fromZero`, the other colour is taken as zero without being read: the first half-sweep of a
+/// cycle, whose guess is zero, so that x never has to be cleared.
+void relaxColour(const MultigridLevel& level, int parity, bool fromZero = false) {
   const auto offsets = neighbourOffsets(level.dims);
   const ColourNodes& colour = level.colours[static_cast<std::size_t>(parity)];
   const double inverseScale = 1.0 / level.scale;
   forRange(colour.nodes.size(), [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
       const auto n = static_cast<std::size_t>(colour.nodes[q]);
-      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();
-      const unsigned mask = colour.freeMask[q];
-      for (int b = 0; b < 6; ++b) {
-        if (mask & (1u << b)) neighbours += level.x[n + static_cast<std::size_t>(offsets[static_cast<std::size_t>(b)])];
-      }
+      const Eigen::Vector3d neighbours = sumNeighbours(level.x, n, fromZero ? 0u : colour.freeMask[q], offsets);
       level.x[n] = (inverseScale * level.b[n] + neighbours) / static_cast<double>(colour.degree[q]);
     }
   });
 }
 
-/// Calls `visit(fineNode, weight)` for every fine node within one step of 2C (C = `ijk` on the
-/// coarse level), with the trilinear weight that prolongation gives it.
+/// Calls `visit(fineNode, weight)` for every fine node of colour 0 within one step of 2C (C =
+/// `ijk` on the coarse level), with the trilinear weight that prolongation gives it: 2C is of
+/// colour 0, and so is 2C + (di, dj, dk) when an even number of the steps is not zero.
 template <typename Visit>
 void forFineSupport(const std::array<int, 3>& fine, const std::array<int, 3>& ijk, Visit&& visit) {
   for (int dk = -1; dk <= 1; ++dk) {
@@ -180,7 +235,7 @@ void forFineSupport(const std::array<int, 3>& fine, const std::array<int, 3>& ij
       if (fj < 0 || fj >= fine[1]) continue;
       for (int di = -1; di <= 1; ++di) {
         const int fi = 2 * ijk[0] + di;
-        if (fi < 0 || fi >= fine[0]) continue;
+        if (fi < 0 || fi >= fine[0] || ((di + dj + dk) & 1)) continue;
         const double w = (di ? 0.5 : 1.0) * (dj ? 0.5 : 1.0) * (dk ? 0.5 : 1.0);
         visit(static_cast<std::size_t>(fi + std::int64_t{fine[0]} * (fj + std::int64_t{fine[1]} * fk)), w);
       }
@@ -188,7 +243,8 @@ void forFineSupport(const std::array<int, 3>& fine, const std::array<int, 3>& ij
   }
 }
 
-/// coarse.b = P^T r / 8 (full weighting) on the coarse free nodes.
+/// coarse.b = P^T r / 8 (full weighting) on the coarse free nodes, reading the residual of
+/// colour 0 only (that of colour 1 is zero: see residual).
 void restrictResidual(const MultigridLevel& fine, const MultigridLevel& coarse) {
   forFree(coarse, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
@@ -201,30 +257,15 @@ void restrictResidual(const MultigridLevel& fine, const MultigridLevel& coarse) 
   });
 }
 
-/// fine.x += P coarse.x (trilinear), reading only the coarse free nodes.
+/// fine.x += P coarse.x (trilinear, scaled by prolongationScale), reading only the coarse free nodes.
 void prolongCorrection(const MultigridLevel& coarse, const MultigridLevel& fine) {
-  const std::array<int, 3>& c = coarse.dims;
   forFree(fine, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
-      const std::array<int, 3>& ijk = fine.freeIjk[q];
-      int lo[3], hi[3];
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = ijk[static_cast<std::size_t>(a)] / 2;
-        hi[a] = (ijk[static_cast<std::size_t>(a)] % 2) ? lo[a] + 1 : lo[a];
-      }
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int ck = lo[2]; ck <= hi[2]; ++ck) {
-        for (int cj = lo[1]; cj <= hi[1]; ++cj) {
-          for (int ci = lo[0]; ci <= hi[0]; ++ci) {
-            if (ci >= c[0] || cj >= c[1] || ck >= c[2]) continue;
-            const auto C = static_cast<std::size_t>(ci + std::int64_t{c[0]} * (cj + std::int64_t{c[1]} * ck));
-            if (coarse.role[C] != NodeRole::Free) continue;
-            const double w = (lo[0] == hi[0] ? 1.0 : 0.5) * (lo[1] == hi[1] ? 1.0 : 0.5) * (lo[2] == hi[2] ? 1.0 : 0.5);
-            sum += w * coarse.x[C];
-          }
-        }
-      }
-      fine.x[static_cast<std::size_t>(fine.freeNodes[q])] += sum;
+      forCoarseSupport(coarse.dims, fine.freeIjk[q], [&](std::size_t C, double w) {
+        if (coarse.role[C] == NodeRole::Free) sum += w * coarse.x[C];
+      });
+      fine.x[static_cast<std::size_t>(fine.freeNodes[q])] += fine.prolongation[q] * sum;
     }
   });
 }
@@ -241,6 +282,14 @@ GridMultigrid::GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRol
     MultigridLevel next = makeLevel(coarse, coarseRoles(fine, coarse), fine.scale / 4.0);
     if (next.freeNodes.empty()) break;
     levels_.push_back(std::move(next));
+  }
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    MultigridLevel& level = levels_[l];
+    level.prolongation = prolongationScale(level, levels_[l + 1]);
+    for (std::size_t q = 0; q < level.freeNodes.size(); ++q) {  // in makeLevel's order of the colours
+      const std::array<int, 3>& ijk = level.freeIjk[q];
+      level.colours[static_cast<std::size_t>((ijk[0] + ijk[1] + ijk[2]) & 1)].prolongation.push_back(level.prolongation[q]);
+    }
   }
   factorCoarsest();
 }
@@ -267,11 +316,10 @@ void GridMultigrid::factorCoarsest() {
 
 void GridMultigrid::cycle(std::size_t l) const {
   const MultigridLevel& level = levels_[l];
-  for (const std::int64_t n : level.freeNodes) level.x[static_cast<std::size_t>(n)].setZero();
   if (l + 1 == levels_.size()) {
     if (!coarsest_) {
       for (int sweep = 0; sweep < kCoarsestSweeps; ++sweep) {
-        relaxColour(level, 0);
+        relaxColour(level, 0, sweep == 0);
         relaxColour(level, 1);
         relaxColour(level, 1);
         relaxColour(level, 0);
@@ -284,15 +332,16 @@ void GridMultigrid::cycle(std::size_t l) const {
     for (std::size_t q = 0; q < level.freeNodes.size(); ++q) level.x[static_cast<std::size_t>(level.freeNodes[q])] = x.row(static_cast<Eigen::Index>(q)).transpose();
     return;
   }
-  for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {
-    relaxColour(level, 0);
+  const int sweeps = l == 0 ? kSmoothingSweeps : kCoarseSmoothingSweeps;
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    relaxColour(level, 0, sweep == 0);
     relaxColour(level, 1);
   }
   residual(level);
   restrictResidual(level, levels_[l + 1]);
   cycle(l + 1);
   prolongCorrection(levels_[l + 1], level);
-  for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {  // the reverse order keeps the cycle symmetric
+  for (int sweep = 0; sweep < sweeps; ++sweep) {  // the reverse order keeps the cycle symmetric
     relaxColour(level, 1);
     relaxColour(level, 0);
   }

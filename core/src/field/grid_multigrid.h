@@ -27,6 +27,7 @@ struct ColourNodes {
   std::vector<std::int64_t> nodes;    ///< ascending
   std::vector<std::uint8_t> degree;   ///< neighbours that are not Out
   std::vector<std::uint8_t> freeMask;  ///< bit b set when neighbour b is Free
+  std::vector<double> prolongation;   ///< MultigridLevel::prolongation of each node
 };
 
 /// \brief One level of the hierarchy: the masked stencil deg(i) x_i - Σ_{free j} x_j scaled by
@@ -39,6 +40,9 @@ struct MultigridLevel {
   std::vector<std::uint8_t> degree;       ///< per free node: neighbours that are not Out
   std::vector<std::uint8_t> freeMask;     ///< per free node: bit b set when neighbour b is Free
   std::array<ColourNodes, 2> colours;     ///< the free nodes split by parity of i + j + k
+  /// per free node: 1 / the weights of the coarse nodes that prolongation reads there and that
+  /// are not Out (empty on the coarsest level)
+  std::vector<double> prolongation;
   double scale = 1.0;
   mutable std::vector<Eigen::Vector3d> x, b, r;  ///< workspace, one value per node
 };
@@ -49,8 +53,9 @@ class GridMultigrid {
  public:
   GridMultigrid() = default;
   /// \brief Levels coarsened from `roles` (one per node of a `dims` grid) until a level has few
-  /// enough free nodes to be solved directly (a dense Cholesky factor). A coarse node is Fixed when any fine node its restriction reads is Fixed,
-  /// else Free when the fine node under it is Free, else Out.
+  /// enough free nodes to be solved directly (a dense Cholesky factor). A coarse node takes the
+  /// role of the fine node under it, or is Fixed to keep a thin fixed set represented (see
+  /// coarseRoles in the source).
   GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRole> roles);
 
   /// \brief One V-cycle applied to `residual`: (x, y, z) of each fine free node in freeNodes

@@ -9,15 +9,17 @@
 namespace hf::detail {
 namespace {
 
-/// A 33 x 20 x 17 grid with a spherical hole (Out) and a fixed plane at i = 0.
-GridMultigrid holedBox() {
+/// A 33 x 20 x 17 grid with a spherical hole (Out), a fixed plane at i = 0 and, with
+/// `thinPlane`, a fixed plane one node thin at i = 21 (odd: injection alone would drop it).
+GridMultigrid holedBox(bool thinPlane = false) {
   const std::array<int, 3> dims{33, 20, 17};
   std::vector<NodeRole> roles;
   for (int k = 0; k < dims[2]; ++k) {
     for (int j = 0; j < dims[1]; ++j) {
       for (int i = 0; i < dims[0]; ++i) {
         const double d2 = (i - 16.0) * (i - 16.0) + (j - 10.0) * (j - 10.0) + (k - 8.0) * (k - 8.0);
-        roles.push_back(d2 < 25.0 ? NodeRole::Out : i == 0 ? NodeRole::Fixed : NodeRole::Free);
+        const bool fixed = i == 0 || (thinPlane && i == 21);
+        roles.push_back(d2 < 25.0 ? NodeRole::Out : fixed ? NodeRole::Fixed : NodeRole::Free);
       }
     }
   }
@@ -54,6 +56,72 @@ TEST(GridMultigrid, CoarsensToADirectSolve) {
       }
     }
   }
+}
+
+// A coarse node takes the role of the fine node under it (2C), or is fixed because a fixed fine
+// node beside 2C has no other fixed coarse node, so constraints stay thin on coarse levels but are
+// never lost; prolongation interpolates the coarse nodes that are not Out with weights summing
+// to one, beside the hole and on the last layer of the even side too.
+TEST(GridMultigrid, CoarseNodesTakeTheFineRoleAndProlongationKeepsItsWeight) {
+  const GridMultigrid mg = holedBox();
+  for (int l = 1; l < mg.levelCount(); ++l) {
+    const MultigridLevel& fine = mg.level(l - 1);
+    const MultigridLevel& coarse = mg.level(l);
+    for (int k = 0; k < coarse.dims[2]; ++k) {
+      for (int j = 0; j < coarse.dims[1]; ++j) {
+        for (int i = 0; i < coarse.dims[0]; ++i) {
+          const auto C = static_cast<std::size_t>(i + coarse.dims[0] * (j + coarse.dims[1] * k));
+          const auto F = static_cast<std::size_t>(2 * i + fine.dims[0] * (2 * j + fine.dims[1] * 2 * k));
+          const bool isolated = fine.role[F] == NodeRole::Free && coarse.role[C] == NodeRole::Out;
+          const bool keepsAConstraint = fine.role[F] == NodeRole::Free && coarse.role[C] == NodeRole::Fixed;
+          if (!isolated && !keepsAConstraint) {
+            EXPECT_EQ(coarse.role[C], fine.role[F]) << "level " << l << " node " << C;
+          }
+        }
+      }
+    }
+    ASSERT_EQ(fine.prolongation.size(), fine.freeNodes.size());
+    for (std::size_t q = 0; q < fine.freeNodes.size(); ++q) {
+      const std::array<int, 3>& ijk = fine.freeIjk[q];
+      double sum = 0.0;
+      for (int ck = ijk[2] / 2; ck <= std::min(ijk[2] / 2 + ijk[2] % 2, coarse.dims[2] - 1); ++ck) {
+        for (int cj = ijk[1] / 2; cj <= std::min(ijk[1] / 2 + ijk[1] % 2, coarse.dims[1] - 1); ++cj) {
+          for (int ci = ijk[0] / 2; ci <= std::min(ijk[0] / 2 + ijk[0] % 2, coarse.dims[0] - 1); ++ci) {
+            const auto C = static_cast<std::size_t>(ci + coarse.dims[0] * (cj + coarse.dims[1] * ck));
+            if (coarse.role[C] != NodeRole::Out) {
+              sum += (ijk[0] % 2 ? 0.5 : 1.0) * (ijk[1] % 2 ? 0.5 : 1.0) * (ijk[2] % 2 ? 0.5 : 1.0);
+            }
+          }
+        }
+      }
+      if (sum > 0.0) {
+        EXPECT_NEAR(fine.prolongation[q] * sum, 1.0, 1e-12) << "level " << l - 1 << " node " << q;
+      }
+    }
+  }
+  EXPECT_TRUE(mg.level(mg.levelCount() - 1).prolongation.empty());
+}
+
+// A constraint one node thin at an odd position survives coarsening: every level keeps fixed
+// nodes at its place (on both sides of it on level 1).
+TEST(GridMultigrid, ThinConstraintsKeepAFixedTraceOnEveryLevel) {
+  const GridMultigrid mg = holedBox(true);
+  double at = 21.0;
+  for (int l = 1; l < mg.levelCount(); ++l) {
+    at /= 2.0;
+    const MultigridLevel& level = mg.level(l);
+    int fixedNearPlane = 0;
+    for (int k = 0; k < level.dims[2]; ++k) {
+      for (int j = 0; j < level.dims[1]; ++j) {
+        for (int i = 0; i < level.dims[0]; ++i) {
+          const auto C = static_cast<std::size_t>(i + level.dims[0] * (j + level.dims[1] * k));
+          if (level.role[C] == NodeRole::Fixed && std::abs(i - at) < 1.0) ++fixedNearPlane;
+        }
+      }
+    }
+    EXPECT_GT(fixedNearPlane, 0) << "level " << l;
+  }
+  EXPECT_GE(mg.levelCount(), 2);
 }
 
 // Conjugate gradient needs a symmetric positive definite preconditioner.
