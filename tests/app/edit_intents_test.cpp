@@ -155,19 +155,28 @@ void EditIntentsTest::deletedEditCommandIsNotTouched() {
   hf::app::ShownResult shown;
   hf::app::EditIntents intents(session, shown);
   QSignalSpy status(&intents, &hf::app::EditIntents::status);
+  const hf::HairstyleDocument original = session.document();
   intents.addEdit(hf::EditType::Cut, downStroke(10, 5.0), {0});
   const hf::HairstyleDocument edited = session.document();
   shown.result = resultWithReport(false);
   shown.document = edited;
-  intents.resultShown(edited);
-  // Before the undo runs: the user undoes the edit and makes the same change again, which
-  // deletes the edit's command (its redo) and puts a new one on top.
+  intents.resultShown(edited);  // the edit was not applied: its undo waits for the event loop
+  // Before the undo runs, the user undoes the edit and makes another change (the edit's command
+  // is deleted), undoes that too and adds the same edit again: the new edit's command is an
+  // EditCommand of the same size, allocated just after the first one was freed, so the allocator
+  // (glibc's, and ASan's with ASAN_OPTIONS=quarantine_size_mb=0) hands it the first one's address.
   session.undoStack()->undo();
-  session.push(edited, "Same edit, again");
+  hf::HairstyleDocument other = original;
+  other.wisps.count += 1;
+  session.push(other, "Another change");
+  session.undoStack()->undo();
+  intents.addEdit(hf::EditType::Cut, downStroke(10, 5.0), {0});
+  QCOMPARE(session.document() == edited, true);
   QCOMPARE(session.undoStack()->count(), 1);
   QCoreApplication::processEvents();
+  // The new edit is untouched: still on the stack, still the document, and no status message.
   QCOMPARE(session.undoStack()->count(), 1);
-  QCOMPARE(session.undoStack()->undoText(), QStringLiteral("Same edit, again"));
+  QCOMPARE(session.undoStack()->index(), 1);
   QCOMPARE(session.document() == edited, true);
   QCOMPARE(status.count(), 0);
 }
