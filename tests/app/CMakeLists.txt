@@ -67,3 +67,8 @@ add_executable(hf_field_shots field_shots.cpp)
 target_link_libraries(hf_field_shots PRIVATE hf_app_lib Qt5::Test hf_warnings)
 target_compile_features(hf_field_shots PRIVATE cxx_std_20)
 vtk_module_autoinit(TARGETS hf_field_shots MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
+# Under the asan preset a freed command is quarantined, so the next one never gets its address and
+# the dangling-pointer comparison this test guards against (issue 10) would pass unseen: without
+# quarantine the allocator reuses the address, as glibc's does.
+set_tests_properties(app.EditIntentsTest.deletedEditCommandIsNotTouched PROPERTIES
+  ENVIRONMENT "ASAN_OPTIONS=quarantine_size_mb=0:thread_local_quarantine_size_kb=0")

@@ -164,7 +164,8 @@ void EditIntentsTest::deletedEditCommandIsNotTouched() {
   // Before the undo runs, the user undoes the edit and makes another change (the edit's command
   // is deleted), undoes that too and adds the same edit again: the new edit's command is an
   // EditCommand of the same size, allocated just after the first one was freed, so the allocator
-  // (glibc's, and ASan's with ASAN_OPTIONS=quarantine_size_mb=0) hands it the first one's address.
+  // hands it the first one's address: glibc's does, and ASan's without its quarantine (CTest sets
+  // ASAN_OPTIONS=quarantine_size_mb=0:thread_local_quarantine_size_kb=0 for this test).
   session.undoStack()->undo();
   hf::HairstyleDocument other = original;
   other.wisps.count += 1;
