@@ -301,17 +301,21 @@ void GridMultigrid::factorCoarsest() {
   std::vector<std::int64_t> position(level.role.size(), -1);
   for (std::size_t q = 0; q < level.freeNodes.size(); ++q) position[static_cast<std::size_t>(level.freeNodes[q])] = static_cast<std::int64_t>(q);
   const auto offsets = neighbourOffsets(level.dims);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(7 * static_cast<std::size_t>(n));
   for (Eigen::Index q = 0; q < n; ++q) {
     const auto uq = static_cast<std::size_t>(q);
-    a(q, q) = level.scale * level.degree[uq] * (1.0 + kCoarseRegularisation);
+    entries.emplace_back(q, q, level.scale * level.degree[uq] * (1.0 + kCoarseRegularisation));
     for (int b = 0; b < 6; ++b) {
       if (!(level.freeMask[uq] & (1u << b))) continue;
       const auto m = static_cast<std::size_t>(level.freeNodes[uq] + offsets[static_cast<std::size_t>(b)]);
-      a(q, static_cast<Eigen::Index>(position[m])) = -level.scale;
+      entries.emplace_back(q, static_cast<Eigen::Index>(position[m]), -level.scale);
     }
   }
-  coarsest_ = std::make_shared<const Eigen::LLT<Eigen::MatrixXd>>(a);
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  auto factor = std::make_shared<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>>>(a);
+  if (factor->info() == Eigen::Success) coarsest_ = std::move(factor);  // else smoothed, as a large level
 }
 
 void GridMultigrid::cycle(std::size_t l) const {

@@ -4,7 +4,7 @@
 // are solved together: every vector holds (x, y, z) per unknown, interleaved.
 #pragma once
 
-#include <Eigen/Cholesky>
+#include <Eigen/SparseCholesky>
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -53,8 +53,8 @@ class GridMultigrid {
  public:
   GridMultigrid() = default;
   /// \brief Levels coarsened from `roles` (one per node of a `dims` grid) until a level has few
-  /// enough free nodes to be solved directly (a dense Cholesky factor). A coarse node takes the
-  /// role of the fine node under it, or is Fixed to keep a thin fixed set represented (see
+  /// enough free nodes to be solved directly (a sparse Cholesky factor, Eigen's SimplicialLLT).
+  /// A coarse node takes the role of the fine node under it, or is Fixed to keep a thin fixed set represented (see
   /// coarseRoles in the source).
   GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRole> roles);
 
@@ -69,7 +69,7 @@ class GridMultigrid {
   void cycle(std::size_t l) const;
   void factorCoarsest();
   std::vector<MultigridLevel> levels_;
-  std::shared_ptr<const Eigen::LLT<Eigen::MatrixXd>> coarsest_;  ///< of the last level, when small
+  std::shared_ptr<const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>>> coarsest_;  ///< of the last level, when small
 };
 
 /// \brief Eigen's Preconditioner interface over a GridMultigrid set with `setMultigrid`.

@@ -59,7 +59,7 @@ struct LaplaceField {
 /// does not decay with distance from the curves: its magnitude stays between the constraints'.
 /// Solved by Eigen's conjugate gradient, starting from the propagated vectors. The default
 /// preconditioner is a geometric multigrid V-cycle over the grid (red-black Gauss-Seidel
-/// smoothing, full-weighting restriction, trilinear prolongation, a dense Cholesky solve on the
+/// smoothing, full-weighting restriction, trilinear prolongation, a sparse Cholesky solve on the
 /// coarsest level), and the matrix is not assembled: a stencil operator (Eigen's matrix-free
 /// interface) applies it to the three components at once, interleaved, so x, y and z are one
 /// solve. The other preconditioners (`options.preconditioner`, for the benchmark) solve the
