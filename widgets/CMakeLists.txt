@@ -19,6 +19,7 @@ add_library(hf_widgets STATIC
   src/wisps_panel.cpp
   src/trace_view.cpp
   src/trace_inspector.cpp
+  src/value_text.h
   include/hf/widgets/hair_viewport.h
   include/hf/widgets/layers_panel.h
   include/hf/widgets/layer_player.h

@@ -15,9 +15,13 @@
 #include "hf/io/statistics.h"
 #include "hf/widgets/field_layers.h"
 #include "hf/widgets/layer_plot.h"
+#include "value_text.h"
 
 namespace hf::widgets {
 namespace {
+
+using detail::valueLabel;
+using detail::vectorText;
 
 QString readableStopReason(StopReason reason) {
   switch (reason) {
@@ -43,23 +47,7 @@ QString readableStage(Stage stage) {
   return name;
 }
 
-/// A value label: right-aligned, selectable, in the fixed font so columns of digits line up.
-QLabel* valueLabel(const QString& name) {
-  auto* label = new QLabel(QStringLiteral("–"));
-  label->setObjectName(name);
-  label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  return label;
-}
-
 QString count(std::size_t n) { return QLocale().toString(static_cast<qulonglong>(n)); }
-
-QString vectorText(const Eigen::Vector3d& v, int decimals) {
-  return QStringLiteral("(%1, %2, %3)")
-      .arg(v.x(), 0, 'f', decimals)
-      .arg(v.y(), 0, 'f', decimals)
-      .arg(v.z(), 0, 'f', decimals);
-}
 
 QString milliseconds(double seconds) {
   const double ms = 1000.0 * seconds;

@@ -13,24 +13,13 @@
 #include <cmath>
 
 #include "hf/widgets/trace_view.h"
+#include "value_text.h"
 
 namespace hf::widgets {
 namespace {
 
-QLabel* valueLabel(const QString& name) {
-  auto* label = new QLabel(QStringLiteral("–"));
-  label->setObjectName(name);
-  label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  return label;
-}
-
-QString vectorText(const Eigen::Vector3d& v, int decimals) {
-  return QStringLiteral("(%1, %2, %3)")
-      .arg(v.x(), 0, 'f', decimals)
-      .arg(v.y(), 0, 'f', decimals)
-      .arg(v.z(), 0, 'f', decimals);
-}
+using detail::valueLabel;
+using detail::vectorText;
 
 QString nodeText(const Grid& grid, std::int64_t index) {
   if (index < 0 || grid.dims[0] <= 0 || grid.dims[1] <= 0) return QString::number(index);
