@@ -125,6 +125,10 @@ void FieldComparison::start() {
     // The pipeline grows B's hair too; a newer submit replaces a queued one.
     emit status(tr("Computing field B and its hair…"), 0);
     otherDocument_ = *other;
+    // B has A's head and grid: it reads and samples neither again.
+    if (a_->head && a_->samples && a_->samples->headPtr() == a_->head) {
+      runner_->adoptHeadAndSamples(document_.head, baseDir_, a_->head, a_->samples);
+    }
     runner_->submit(*other, baseDir_);
     return;
   }

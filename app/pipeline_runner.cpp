@@ -48,7 +48,14 @@ void PipelineRunner::submit(const HairstyleDocument& document,
 
 void PipelineRunner::adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
                                std::shared_ptr<const HeadModel> head) {
-  if (head) adopted_ = AdoptedHead{spec, baseDir, std::move(head)};
+  adoptHeadAndSamples(spec, baseDir, std::move(head), nullptr);
+}
+
+void PipelineRunner::adoptHeadAndSamples(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                                         std::shared_ptr<const HeadModel> head,
+                                         std::shared_ptr<const HeadSamples> samples) {
+  if (samples && samples->headPtr() != head) samples.reset();  // samples of another head: never
+  if (head) adopted_ = AdoptedHead{spec, baseDir, std::move(head), std::move(samples)};
 }
 
 void PipelineRunner::cancel() {
@@ -80,7 +87,10 @@ void PipelineRunner::start(Job job) {
     const auto begin = std::chrono::steady_clock::now();
     // The one place (with the command executor) where core's exceptions are caught.
     try {
-      if (job.head) pipeline->adoptHead(job.head->spec, job.head->baseDir, job.head->head);
+      if (job.head) {
+        pipeline->adoptHead(job.head->spec, job.head->baseDir, job.head->head);
+        if (job.head->samples) pipeline->adoptSamples(job.head->samples);
+      }
       auto result = pipeline->run(job.document, job.baseDir, sink.get());
       if (result) {
         out.result = std::make_shared<const PipelineResult>(std::move(*result));

@@ -41,6 +41,11 @@ class PipelineRunner : public QObject {
   /// the document's.
   void adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
                  std::shared_ptr<const HeadModel> head);
+  /// \brief As adoptHead, with the samples another run built on `head` (Pipeline::adoptSamples),
+  /// so that the head is not sampled again either: the A/B view's second run. Samples of
+  /// another head are dropped.
+  void adoptHeadAndSamples(const HeadSpec& spec, const std::filesystem::path& baseDir,
+                           std::shared_ptr<const HeadModel> head, std::shared_ptr<const HeadSamples> samples);
   /// \brief Cancels the running job and drops the queued one. From a `resultReady` handler it
   /// drops the job queued behind that result: nothing more runs, `cancelled` and
   /// `finished(false)` follow.
@@ -74,6 +79,7 @@ class PipelineRunner : public QObject {
     HeadSpec spec;
     std::filesystem::path baseDir;
     std::shared_ptr<const HeadModel> head;
+    std::shared_ptr<const HeadSamples> samples;  ///< of `head`, or null
   };
   struct Job {
     HairstyleDocument document;

@@ -474,6 +474,15 @@ void Pipeline::adoptHead(const HeadSpec& spec, const std::filesystem::path& base
   cache_->head.value = std::move(head);
 }
 
+void Pipeline::adoptSamples(std::shared_ptr<const HeadSamples> samples) {
+  HF_ASSERT(samples != nullptr, "adoptSamples: null samples");
+  if (!cache_) cache_ = std::make_unique<Cache>();  // moved from
+  SamplesKey key{samples->headPtr(), samples->grid()};
+  if (cache_->samples.value && cache_->samples.key == key) return;
+  cache_->samples.key = std::move(key);
+  cache_->samples.value = std::move(samples);
+}
+
 Expected<HairstyleDocument> withWispCount(Pipeline& pipeline, const HairstyleDocument& document, int count,
                                           const std::filesystem::path& baseDir) {
   HairstyleDocument out = document;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/app_test.h"
+#include "hf/document/parameters.h"
 #include "hf/io/document_io.h"
 #include "pipeline_runner.h"
 
@@ -22,6 +23,7 @@ class PipelineRunnerTest : public QObject {
   void initTestCase();
   void cancelFromAResultHandlerDropsTheQueuedJob();
   void submitFromAResultHandlerStartsIt();
+  void adoptedSamplesServeTheNextJob();
 
  private:
   /// Submits `first`, lets its worker finish without delivering its result, then queues
@@ -104,6 +106,30 @@ void PipelineRunnerTest::submitFromAResultHandlerStartsIt() {
   QCOMPARE(finished.count(), 1);
   QCOMPARE(finished.front().front().toBool(), true);
   QVERIFY(!runner.busy());
+}
+
+void PipelineRunnerTest::adoptedSamplesServeTheNextJob() {
+  // The A/B view's second run (the other field method) gets A's head and samples: it neither
+  // reads nor samples the head again.
+  hf::app::PipelineRunner a;
+  QSignalSpy aResult(&a, &hf::app::PipelineRunner::resultReady);
+  a.submit(document_, baseDir_);
+  QVERIFY(aResult.wait(kRunTimeoutMs));
+  const auto first = aResult.front().front().value<std::shared_ptr<const hf::PipelineResult>>();
+  QVERIFY(first && first->head && first->samples);
+  hf::HairstyleDocument other = document_;
+  other.field.method = hf::FieldMethod::Laplace;
+  hf::app::PipelineRunner b;
+  QSignalSpy bResult(&b, &hf::app::PipelineRunner::resultReady);
+  b.adoptHeadAndSamples(other.head, baseDir_, first->head, first->samples);
+  b.submit(other, baseDir_);
+  QVERIFY(bResult.wait(kRunTimeoutMs));
+  const auto second = bResult.front().front().value<std::shared_ptr<const hf::PipelineResult>>();
+  QVERIFY(second);
+  QVERIFY(!second->recomputed[static_cast<std::size_t>(hf::Stage::Head)]);
+  QVERIFY(!second->recomputed[static_cast<std::size_t>(hf::Stage::Samples)]);
+  QCOMPARE(second->samples.get(), first->samples.get());
+  QVERIFY(second->laplace.has_value());
 }
 
 }  // namespace

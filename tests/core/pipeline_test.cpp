@@ -146,6 +146,39 @@ TEST(Pipeline, AdoptedHeadIsNotReadAgain) {
   EXPECT_FALSE(pipeline.run(doc, "..")->recomputed[static_cast<std::size_t>(Stage::Head)]);
 }
 
+// The A/B view runs the document again with the other field method on a second pipeline: given
+// A's head and samples it samples nothing again, and grows what a fresh pipeline grows.
+TEST(Pipeline, AdoptedSamplesAreNotBuiltAgain) {
+  HairstyleDocument doc = fourCurves(8, 4);
+  Pipeline a;
+  const auto first = a.run(doc, ".");
+  ASSERT_TRUE(first) << first.error().message;
+  doc.field.method = FieldMethod::Laplace;
+  // A new pipeline given A's head and samples, run on `d`.
+  const auto runAdopting = [&](const HairstyleDocument& d) {
+    Pipeline b;
+    b.adoptHead(d.head, ".", first->head);
+    b.adoptSamples(first->samples);
+    return b.run(d, ".");
+  };
+  const auto second = runAdopting(doc);
+  ASSERT_TRUE(second) << second.error().message;
+  EXPECT_FALSE(second->recomputed[static_cast<std::size_t>(Stage::Head)]);
+  EXPECT_FALSE(second->recomputed[static_cast<std::size_t>(Stage::Samples)]);
+  EXPECT_EQ(second->samples, first->samples);
+  Pipeline fresh;
+  const auto expected = fresh.run(doc, ".");
+  ASSERT_TRUE(expected);
+  EXPECT_EQ(second->field->vectors, expected->field->vectors);
+  EXPECT_EQ(second->allStrands().points, expected->allStrands().points);
+  // Samples of another grid are not used.
+  doc.grid.cell *= 1.5;
+  const auto coarser = runAdopting(doc);
+  ASSERT_TRUE(coarser) << coarser.error().message;
+  EXPECT_TRUE(coarser->recomputed[static_cast<std::size_t>(Stage::Samples)]);
+  EXPECT_NE(coarser->samples, first->samples);
+}
+
 TEST(Pipeline, AdoptedHeadWithARelativeMeshIsKeyedByItsFolder) {
   const test::TempDir dir;
   ASSERT_TRUE(writeObjMesh(mannequinHead(), dir.path() / "head.obj"));

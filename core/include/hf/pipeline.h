@@ -147,6 +147,14 @@ class Pipeline {
   void adoptHead(const HeadSpec& spec, const std::filesystem::path& baseDir,
                  std::shared_ptr<const HeadModel> head);
 
+  /// \brief Gives the samples stage the samples another pipeline's run built (the A/B view runs
+  /// the document again with the other field method): a run whose head stage yields the same
+  /// head object (adopt it with adoptHead first) on the same grid uses them instead of sampling
+  /// the head again. Samples of another head or grid are never used (the stage's key is the head
+  /// object and the grid).
+  /// \pre `samples` is not null.
+  void adoptSamples(std::shared_ptr<const HeadSamples> samples);
+
   /// \brief Checks every parameter's range, naming the key at fault.
   static Expected<void> validate(const HairstyleDocument& document);
 
