@@ -33,6 +33,7 @@ FieldComparison::FieldComparison(widgets::HairViewport& viewport, widgets::Layer
       angles_(std::make_unique<widgets::AngleMapLayer>()),
       runner_(new PipelineRunner(this)) {
   angles_->attach(viewport_.scene().renderer());
+  angles_->attachOverlay(viewport_.scene().overlayRenderer());  // seen through the hair
   angles_->setSlice(layers_.sliceAxis(), layers_.slicePosition());
 
   compare_ = new QAction(tr("Compare &Field Methods"), this);

@@ -164,6 +164,8 @@ void FieldPanelTest::angleMapIsZeroWhereTheFieldsAgree() {
   QVERIFY(compared > constrained);
   QVERIFY(comparison->angleMap().maxAngle() > 0.0);  // the fields do differ off the curves
   QVERIFY(comparison->angleMap().visible());
+  // The slice lies inside the hair: a faint copy in the overlay shows it through the hair.
+  QVERIFY(comparison->angleMap().seenThroughHair());
   QVERIFY(!comparison->angleMap().sliceAngles().empty());
   // The map lies on the layers panel's slice, which the glyphs now show too.
   QCOMPARE(window_->layersPanel()->glyphMode(), hf::widgets::GlyphMode::Slice);

@@ -33,6 +33,7 @@ namespace {
 constexpr double kMaxDegrees = 180.0;
 constexpr int kTableSize = 256;
 constexpr double kOpacity = 0.9;
+constexpr double kGhostOpacity = 0.6;  // the copy drawn over the hair
 /// Degrees and colour stops: pale where the fields agree, warmer and darker as they part.
 struct Stop {
   double degrees;
@@ -79,10 +80,12 @@ struct AngleMapLayer::Impl {
   double fraction = 0.5;
   bool visible = false;
   vtkWeakPointer<vtkRenderer> renderer;
+  vtkWeakPointer<vtkRenderer> overlay;
   vtkNew<vtkPolyData> squares;
   vtkNew<vtkLookupTable> table;
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
+  vtkNew<vtkActor> ghost;  ///< the same squares in the overlay, seen through the hair
   vtkNew<vtkScalarBarActor> bar;
 
   Impl() {
@@ -96,6 +99,10 @@ struct AngleMapLayer::Impl {
     actor->GetProperty()->LightingOff();
     actor->GetProperty()->SetOpacity(kOpacity);
     actor->VisibilityOff();
+    ghost->SetMapper(mapper);
+    ghost->GetProperty()->LightingOff();
+    ghost->GetProperty()->SetOpacity(kGhostOpacity);
+    ghost->VisibilityOff();
     bar->SetLookupTable(table);
     bar->SetTitle("angle A-B\n(degrees)");
     bar->SetNumberOfLabels(7);
@@ -176,9 +183,17 @@ struct AngleMapLayer::Impl {
     sync();
   }
 
+  /// Takes `piece` and the colour bar out of `from`, when there is one.
+  void remove(vtkRenderer* from, vtkActor* piece) {
+    if (!from) return;
+    from->RemoveActor(piece);
+    from->RemoveActor2D(bar);
+  }
+
   void sync() {
     const bool shown = visible && a && b;
     actor->SetVisibility(shown ? 1 : 0);
+    ghost->SetVisibility(shown ? 1 : 0);
     bar->SetVisibility(shown ? 1 : 0);
   }
 };
@@ -186,22 +201,33 @@ struct AngleMapLayer::Impl {
 AngleMapLayer::AngleMapLayer() : impl_(std::make_unique<Impl>()) {}
 
 AngleMapLayer::~AngleMapLayer() {
-  if (impl_->renderer) {
-    impl_->renderer->RemoveActor(impl_->actor);
-    impl_->renderer->RemoveActor2D(impl_->bar);
-  }
+  impl_->remove(impl_->renderer, impl_->actor);
+  impl_->remove(impl_->overlay, impl_->ghost);
+}
+
+void AngleMapLayer::attachOverlay(vtkRenderer* overlay) {
+  HF_ASSERT(overlay != nullptr, "AngleMapLayer::attachOverlay needs a renderer");
+  auto& impl = *impl_;
+  if (impl.overlay == overlay) return;
+  impl.remove(impl.overlay, impl.ghost);
+  // The colour bar moves to the overlay too, so that the copy is not drawn over it.
+  if (impl.renderer) impl.renderer->RemoveActor2D(impl.bar);
+  overlay->AddActor(impl.ghost);
+  overlay->AddActor2D(impl.bar);
+  impl.overlay = overlay;
+}
+
+bool AngleMapLayer::seenThroughHair() const noexcept {
+  return impl_->overlay && impl_->overlay->HasViewProp(impl_->ghost) && impl_->ghost->GetVisibility() != 0;
 }
 
 void AngleMapLayer::attach(vtkRenderer* renderer) {
   HF_ASSERT(renderer != nullptr, "AngleMapLayer::attach needs a renderer");
   auto& impl = *impl_;
   if (impl.renderer == renderer) return;
-  if (impl.renderer) {
-    impl.renderer->RemoveActor(impl.actor);
-    impl.renderer->RemoveActor2D(impl.bar);
-  }
+  impl.remove(impl.renderer, impl.actor);
   renderer->AddActor(impl.actor);
-  renderer->AddActor2D(impl.bar);
+  if (!impl.overlay) renderer->AddActor2D(impl.bar);
   impl.renderer = renderer;
 }
 

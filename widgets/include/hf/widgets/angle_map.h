@@ -40,6 +40,12 @@ class AngleMapLayer {
   /// \brief Adds the map and its colour bar to `renderer` (moved there when attached before).
   /// \pre `renderer` is not null and outlives this object or the next `attach`.
   void attach(vtkRenderer* renderer);
+  /// \brief Also draws the map faintly in `overlay` (HairScene::overlayRenderer, drawn after the
+  /// hair), so the slice shows through the hair around it, as the curves do.
+  /// \pre `overlay` is not null and outlives this object or the next `attachOverlay`.
+  void attachOverlay(vtkRenderer* overlay);
+  /// \brief Whether the see-through copy is in an overlay and shown.
+  bool seenThroughHair() const noexcept;
   /// \brief Compares `a` (the document's field) with `b` (the other method's); null empties.
   /// \pre both, when given, have equal grid dims.
   void setFields(std::shared_ptr<const VectorField> a, std::shared_ptr<const VectorField> b);
