@@ -127,9 +127,7 @@ void FieldComparison::start() {
     emit status(tr("Computing field B and its hair…"), 0);
     otherDocument_ = *other;
     // B has A's head and grid: it reads and samples neither again.
-    if (a_->head && a_->samples && a_->samples->headPtr() == a_->head) {
-      runner_->adoptHeadAndSamples(document_.head, baseDir_, a_->head, a_->samples);
-    }
+    runner_->adoptHeadAndSamples(document_.head, baseDir_, a_->head, a_->samples);
     runner_->submit(*other, baseDir_);
     return;
   }

@@ -122,10 +122,11 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
 /// free C becomes Fixed when a fixed fine node halfway to a face neighbour, 2C ± e, would
 /// otherwise have no fixed coarse node on either side (the neighbour's 2C ± 2e is not fixed): a
 /// curve's constraints one node thin keep a fixed trace on every level, and thick ones do not
-/// grow. On the 64³ benchmark: 9 CG iterations, against 26 when every coarse node whose
-/// restriction read a fixed node was fixed (each curve became a tube that grew with every level,
-/// and the coarse correction was zero around it), and 10 with injection alone, which loses thin
-/// constraints: a 31 × 5029 × 29 grid then needs 129 iterations, and 9 with this rule.
+/// grow. Measured when this was written, with two sweeps on every level: 9 CG iterations on the
+/// 64³ benchmark, against 26 when every coarse node whose restriction read a fixed node was
+/// fixed (each curve became a tube that grew with every level, and the coarse correction was zero
+/// around it) and 10 with injection alone, which loses thin constraints: a 31 × 5029 × 29 grid
+/// then needs 129 iterations, and 9 with this rule.
 std::vector<NodeRole> coarseRoles(const MultigridLevel& fine, const std::array<int, 3>& dims) {
   std::vector<NodeRole> roles(static_cast<std::size_t>(nodeCount(dims)), NodeRole::Out);
   const std::array<int, 3>& f = fine.dims;

@@ -54,8 +54,8 @@ class GridMultigrid {
   GridMultigrid() = default;
   /// \brief Levels coarsened from `roles` (one per node of a `dims` grid) until a level has few
   /// enough free nodes to be solved directly (a sparse Cholesky factor, Eigen's SimplicialLLT).
-  /// A coarse node takes the role of the fine node under it, or is Fixed to keep a thin fixed set represented (see
-  /// coarseRoles in the source).
+  /// A coarse node takes the role of the fine node under it, or is Fixed to keep a thin fixed set
+  /// represented (see coarseRoles in the source).
   GridMultigrid(const std::array<int, 3>& dims, std::vector<NodeRole> roles);
 
   /// \brief One V-cycle applied to `residual`: (x, y, z) of each fine free node in freeNodes
