@@ -30,7 +30,13 @@ ReferenceMenu::ReferenceMenu(ReferenceFit& fit, Actions actions, widgets::HairVi
   connect(&fit_, &ReferenceFit::referenceChanged, this,
           [this](const std::shared_ptr<const StrandSet>& strands) {
             viewport_->scene().setReferenceStrands(strands);
-            viewport_->renderNow();
+            // Framed with the hair at once (from the same side): strands in another place
+            // or scale than the head would otherwise be off screen.
+            if (strands) {
+              viewport_->resetCamera();
+            } else {
+              viewport_->renderNow();
+            }
             label_->hide();
             updateActions();
           });

@@ -3,6 +3,9 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QMainWindow>
+#include <QScrollArea>
+#include <algorithm>
 
 #include "hf/widgets/hair_viewport.h"
 #include "trace_stepper.h"
@@ -41,6 +44,7 @@ TraceMenu::TraceMenu(TraceStepper& stepper, Actions actions, widgets::HairViewpo
     if (wisp >= 0) {
       dock_->show();
       dock_->raise();
+      growDock();
     }
     updateActions();
   });
@@ -61,6 +65,17 @@ void TraceMenu::updateActions() {
   actions_.first->setEnabled(on);
   actions_.last->setEnabled(on);
   actions_.stop->setEnabled(on);
+}
+
+void TraceMenu::growDock() {
+  auto* window = qobject_cast<QMainWindow*>(dock_->parentWidget());
+  if (window == nullptr || dock_->isFloating()) return;
+  // The inspector's step, projection and weights table at once, up to 70 % of the window: the
+  // dock shares its column with the parameters, which keep the rest.
+  QWidget* content = dock_->widget();
+  if (auto* scroll = qobject_cast<QScrollArea*>(content); scroll && scroll->widget()) content = scroll->widget();
+  const int wanted = std::min(content->sizeHint().height() + kDockTitleHeight, window->height() * 7 / 10);
+  if (dock_->height() < wanted) window->resizeDocks({dock_}, {wanted}, Qt::Vertical);
 }
 
 }  // namespace hf::app

@@ -44,6 +44,10 @@ class TraceMenu : public QObject {
 
  private:
   void updateActions();
+  /// Makes the docked Growth Trace panel tall enough to show the whole step (it opens as a tab
+  /// under the parameters, a third of the window).
+  void growDock();
+  static constexpr int kDockTitleHeight = 30;
 
   TraceStepper& stepper_;
   Actions actions_;

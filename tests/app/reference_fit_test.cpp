@@ -3,6 +3,7 @@
 // them in their own layer, a bad file is a one-line error, and Fit Hairstyle to Reference
 // replaces the document as one undo step and measures the distances. Needs an X display.
 #include <vtkActor.h>
+#include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -14,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <memory>
 
 #include "app/app_test.h"
@@ -34,6 +36,23 @@ constexpr int kWisps = 30;
 constexpr int kStrands = 10;
 constexpr double kOneCentimetre = 0.01;
 
+/// Writes `strands` to an OBJ of `l` records at `path`, each point mapped by `map` first.
+template <typename Map>
+bool writeObj(const QString& path, const hf::StrandSet& strands, Map map) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return false;
+  for (const auto& point : strands.points) {
+    const Eigen::Vector3d p = map(point);
+    file.write(QStringLiteral("v %1 %2 %3\n").arg(p.x(), 0, 'f', 5).arg(p.y(), 0, 'f', 5).arg(p.z(), 0, 'f', 5).toLatin1());
+  }
+  for (std::size_t s = 0; s < strands.strandCount(); ++s) {
+    QString line = QStringLiteral("l");
+    for (std::uint32_t k = strands.offsets[s]; k < strands.offsets[s + 1]; ++k) line += QStringLiteral(" %1").arg(k + 1);
+    file.write((line + '\n').toLatin1());
+  }
+  return true;
+}
+
 class ReferenceFitTest : public QObject {
   Q_OBJECT
 
@@ -46,6 +65,7 @@ class ReferenceFitTest : public QObject {
   void referenceIsDrawnInItsOwnLayerAndKeptAcrossResults();
   void badFileIsAOneLineErrorAndKeepsTheReference();
   void centimetreFileIsDrawnInMetres();
+  void referenceBesideTheHeadIsFramedWithIt();
   void fitReplacesTheDocumentAsOneUndoStepAndMeasures();
 
  private:
@@ -169,22 +189,7 @@ void ReferenceFitTest::centimetreFileIsDrawnInMetres() {
   // Our own strands, written in centimetres.
   const hf::StrandSet metres = window_->lastResult()->allStrands();
   const QString path = QDir(folder_.path()).filePath("centimetres.obj");
-  QFile file(path);
-  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
-  for (const auto& p : metres.points) {
-    file.write(QStringLiteral("v %1 %2 %3\n")
-                   .arg(100 * p.x(), 0, 'f', 3)
-                   .arg(100 * p.y(), 0, 'f', 3)
-                   .arg(100 * p.z(), 0, 'f', 3)
-                   .toLatin1());
-  }
-  for (std::size_t s = 0; s < metres.strandCount(); ++s) {
-    QString line = QStringLiteral("l");
-    for (std::uint32_t k = metres.offsets[s]; k < metres.offsets[s + 1]; ++k)
-      line += QStringLiteral(" %1").arg(k + 1);
-    file.write((line + '\n').toLatin1());
-  }
-  file.close();
+  QVERIFY(writeObj(path, metres, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(100.0 * p); }));
   QVERIFY(window_->referenceFit()->open(path));
   QCOMPARE(window_->referenceFit()->scale(), 0.01);
   const auto drawn = window_->viewport()->scene().referenceStrands();
@@ -194,6 +199,36 @@ void ReferenceFitTest::centimetreFileIsDrawnInMetres() {
   QVERIFY(window_->referenceMenu()->fitDialog() != nullptr);
   QCOMPARE(window_->referenceMenu()->fitDialog()->options().scale, 0.01);
   window_->referenceMenu()->fitDialog()->reject();
+}
+
+void ReferenceFitTest::referenceBesideTheHeadIsFramedWithIt() {
+  if (!haveDisplay_) QSKIP("no X display");
+  // Our strands moved 80 cm to the side: opening them frames them with the head, and so do the
+  // view buttons afterwards.
+  const hf::StrandSet metres = window_->lastResult()->allStrands();
+  const QString path = QDir(folder_.path()).filePath("beside.obj");
+  QVERIFY(writeObj(path, metres, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p + Eigen::Vector3d(0.8, 0.0, 0.0)); }));
+  vtkRenderer* renderer = window_->viewport()->scene().renderer();
+  const auto onScreen = [renderer](const Eigen::Vector3d& p) {
+    renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+    renderer->WorldToView();
+    double view[3];
+    renderer->GetViewPoint(view);
+    return std::abs(view[0]) <= 1.0 && std::abs(view[1]) <= 1.0;
+  };
+  const auto everyPointShown = [&](const std::vector<Eigen::Vector3d>& points) {
+    return std::all_of(points.begin(), points.end(), onScreen);
+  };
+  QVERIFY(!everyPointShown({metres.points.front() + Eigen::Vector3d(0.8, 0.0, 0.0)}));  // not before
+  QVERIFY(window_->referenceFit()->open(path));
+  const auto drawn = window_->viewport()->scene().referenceStrands();
+  QVERIFY(everyPointShown(drawn->points));
+  QVERIFY(everyPointShown(metres.points));
+  for (const char* view : {"side", "back", "front"}) {
+    window_->viewport()->setView(QString::fromLatin1(view));
+    QVERIFY2(everyPointShown(drawn->points), view);
+    QVERIFY2(everyPointShown(metres.points), view);
+  }
 }
 
 void ReferenceFitTest::fitReplacesTheDocumentAsOneUndoStepAndMeasures() {

@@ -43,6 +43,8 @@ class TraceStepperTest : public QObject {
   void projectionAndStopShowWhereTheyHappen();
   void nothingSelectedIsRefusedInOneLine();
   void selectingAnotherWispTracesIt();
+  void weightLabelsDoNotCoverEachOtherAlongAGridAxis();
+  void traceDockGrowsToShowTheStep();
 
  private:
   bool settle();
@@ -204,6 +206,48 @@ void TraceStepperTest::selectingAnotherWispTracesIt() {
   QCOMPARE(stepper().wisp(), 9);
   QCOMPARE(stepper().step(), std::size_t{1});
   QCOMPARE(stepper().view().nodeMarker(), masterNode(9, 1));
+}
+
+void TraceStepperTest::weightLabelsDoNotCoverEachOtherAlongAGridAxis() {
+  // Seen from the front (along the grid's z axis), each of the 8 corners of p's cell falls on
+  // the same pixel as the corner behind it: their weight labels are stacked, not drawn over
+  // each other, in every view and after the camera moves.
+  selectAndPress(4, Qt::Key_BracketRight);
+  QVERIFY(stepper().active());
+  std::size_t eight = stepper().stepCount();
+  for (std::size_t i = 0; i < stepper().stepCount() && eight == stepper().stepCount(); ++i) {
+    if (stepper().trace()->steps[i].nodes.size() == 8) eight = i;
+  }
+  QVERIFY2(eight < stepper().stepCount(), "no step of the master reads all 8 corners");
+  stepper().setStep(eight);  // zoomed in to a dozen cells around p, seen from the front
+  window_->viewport()->renderNow();
+  QCOMPARE(stepper().view().gridMarkers(), 8);
+  QCOMPARE(stepper().view().overlappingLabels(), 0);
+  for (const char* view : {"front", "side", "back"}) {  // the whole head: all 8 on a few pixels
+    window_->viewport()->setView(QString::fromLatin1(view));
+    window_->viewport()->renderNow();
+    QCOMPARE(stepper().view().gridMarkers(), 8);
+    QVERIFY2(stepper().view().stackedLabels() >= 4, view);  // at least one of each pair moved
+    QVERIFY2(stepper().view().overlappingLabels() == 0, view);
+  }
+}
+
+void TraceStepperTest::traceDockGrowsToShowTheStep() {
+  // The Growth Trace panel opens as a tab under the parameters; a trace makes it tall enough
+  // for the step's figures and its weights table (or 70 % of the window).
+  auto* dock = window_->findChild<QDockWidget*>("traceDock");
+  QVERIFY(dock != nullptr);
+  const int before = dock->height();
+  selectAndPress(6, Qt::Key_BracketRight);
+  QVERIFY(stepper().active());
+  QTest::qWait(50);
+  QVERIFY(dock->isVisible());
+  // Up to what the parameters above it leave (their own minimum height).
+  QVERIFY2(dock->height() > before && dock->height() >= window_->height() * 4 / 10,
+           qPrintable(QStringLiteral("%1 (was %2) of %3").arg(dock->height()).arg(before).arg(window_->height())));
+  auto* table = window_->traceInspector()->findChild<QWidget*>("trace.weights");
+  QVERIFY(table != nullptr);
+  QVERIFY(table->height() >= 8 * 20);  // the 8 corners' rows without a scroll bar of its own
 }
 
 }  // namespace

@@ -614,6 +614,8 @@ struct HairScene::Impl {
   }
   std::shared_ptr<const StrandSet> masterSet;  ///< the result's masters, for the selection
   std::shared_ptr<const StrandSet> reference;  ///< reference strands (Layer::Reference)
+  std::vector<Eigen::Vector3d> referenceFrame;   ///< a subset of their points, framed with the result
+  Box3 referenceBounds;
   std::vector<std::int32_t> selected;          ///< sorted, unique
   vtkSmartPointer<vtkActor> selectedMasters;   ///< thick tubes of the selected masters
   vtkSmartPointer<vtkActor> selectedGhost;     ///< their see-through copy in the overlay
@@ -818,9 +820,16 @@ struct HairScene::Impl {
     for (const auto& p : points) bounds.extend(p);
   }
 
-  /// Points the camera along `d` with view up `up` and frames every frame point.
+  /// Points the camera along `d` with view up `up` and frames every frame point, the
+  /// reference strands' with the result's.
   void frame(const Eigen::Vector3d& d, const Eigen::Vector3d& up) {
-    frame(d, up, framePoints, bounds);
+    if (referenceFrame.empty()) return frame(d, up, framePoints, bounds);
+    std::vector<Eigen::Vector3d> points = framePoints;
+    points.insert(points.end(), referenceFrame.begin(), referenceFrame.end());
+    Box3 box = bounds;
+    box.extend(referenceBounds.min);
+    box.extend(referenceBounds.max);
+    frame(d, up, points, box);
   }
 
   /// Points the camera along `d` with view up `up` and frames `points` (within `box`).
@@ -1233,8 +1242,15 @@ void HairScene::setReferenceStrands(std::shared_ptr<const StrandSet> strands) {
   for (const auto& actor : layer) impl.renderer->RemoveActor(actor);
   layer.clear();
   impl.reference = nullptr;
+  impl.referenceFrame.clear();
+  impl.referenceBounds = Box3{};
   if (!strands || strands->strandCount() == 0) return;
   impl.reference = std::move(strands);
+  const std::size_t stride = std::max<std::size_t>(1, impl.reference->points.size() / kMaxFramePoints);
+  for (std::size_t i = 0; i < impl.reference->points.size(); i += stride) {
+    impl.referenceFrame.push_back(impl.reference->points[i]);
+  }
+  for (const auto& p : impl.reference->points) impl.referenceBounds.extend(p);
   auto actor = actorFor(toPolyData(*impl.reference));
   auto* property = actor->GetProperty();
   setColour(property, impl.style.reference);

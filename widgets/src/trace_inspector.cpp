@@ -18,6 +18,8 @@
 namespace hf::widgets {
 namespace {
 
+constexpr int kCellCorners = 8;  ///< equation (2) reads at most the 8 corners of p's cell
+
 using detail::valueLabel;
 using detail::vectorText;
 
@@ -64,7 +66,9 @@ TraceInspector::TraceInspector(QWidget* parent) : QWidget(parent) {
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
-  table_->setMinimumHeight(150);
+  // All 8 corners of p's cell without a scroll bar of its own (the dock scrolls when short).
+  table_->setMinimumHeight(kCellCorners * table_->verticalHeader()->defaultSectionSize() +
+                           table_->horizontalHeader()->sizeHint().height() + 2 * table_->frameWidth());
   auto* sumRow = new QFormLayout;
   sumRow->addRow(tr("Σ weights"), valueLabel("trace.sum"));
 

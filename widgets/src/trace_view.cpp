@@ -4,7 +4,9 @@
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkCellArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPoints.h>
@@ -15,6 +17,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <Eigen/Geometry>
@@ -36,6 +39,10 @@ constexpr double kNodeVectorLength = 0.5;  ///< a grid node's V drawn this many 
 constexpr int kSphereResolution = 16;
 constexpr int kLabelFontSize = 14;
 constexpr int kStopFontSize = 16;
+/// A weight label's box in pixels ("0.25" in bold at kLabelFontSize, with a little air).
+constexpr int kLabelWidth = 40;
+constexpr int kLabelHeight = kLabelFontSize + 4;
+constexpr int kLabelGap = 3;  ///< pixels between a node's sphere and its label
 
 void setColour(vtkProperty* property, const std::array<double, 3>& rgb) {
   property->SetColor(rgb[0], rgb[1], rgb[2]);
@@ -113,8 +120,9 @@ struct Arrow {
   }
 };
 
-vtkSmartPointer<vtkBillboardTextActor3D> label(const std::array<double, 3>& rgb, int size) {
-  auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+template <typename Text = vtkBillboardTextActor3D>
+vtkSmartPointer<Text> label(const std::array<double, 3>& rgb, int size) {
+  auto text = vtkSmartPointer<Text>::New();
   auto* property = text->GetTextProperty();
   property->SetFontSize(size);
   property->SetColor(rgb[0], rgb[1], rgb[2]);
@@ -182,7 +190,10 @@ struct TraceView::Impl {
   vtkSmartPointer<vtkActor> path;
   Sphere node{style.node};
   std::vector<Sphere> grid;
-  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> weights;
+  /// Drawn in screen space over everything (a 3D label would be hidden by the sphere of a node
+  /// in front of its own), placed each frame by layoutLabels at their anchors.
+  std::vector<vtkSmartPointer<vtkTextActor>> weights;
+  std::vector<Eigen::Vector3d> anchors;
   vtkSmartPointer<vtkActor> spokes;       ///< p to each surrounding node
   vtkSmartPointer<vtkActor> nodeVectors;  ///< each surrounding node's V
   Arrow velocity{style.velocity};
@@ -191,11 +202,15 @@ struct TraceView::Impl {
   Arrow normal{style.normal};
   vtkSmartPointer<vtkBillboardTextActor3D> stop;
   int gridShown = 0;
+  int overlapping = 0;  ///< weight labels still overlapping another after the last layout
+  int stacked = 0;      ///< weight labels the last layout moved off their anchor
+  vtkSmartPointer<vtkCallbackCommand> beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
 
   explicit Impl(const TraceViewStyle& s) : style(s) {
     for (int i = 0; i < kMaxGridNodes; ++i) {
       grid.emplace_back(style.grid);
-      weights.push_back(label(style.grid, kLabelFontSize));
+      weights.push_back(label<vtkTextActor>(style.grid, kLabelFontSize));
+      anchors.emplace_back(Eigen::Vector3d::Zero());
     }
     stop = label(style.node, kStopFontSize);
   }
@@ -222,6 +237,69 @@ struct TraceView::Impl {
     for (vtkProp* prop : props()) renderer->AddViewProp(prop);
   }
 
+  /// Stacks the weight labels in screen space so that none covers another: seen along a grid
+  /// axis, two of a cell's corners fall on the same pixel, and their labels would be drawn over
+  /// each other. Runs before every frame (the camera may have moved): each label, in order of
+  /// its anchor's height on screen, moves down by a label's height until it is clear of the
+  /// ones already placed.
+  void layoutLabels() {
+    overlapping = 0;
+    stacked = 0;
+    if (!trace || gridShown == 0) return;
+    struct Box {
+      int k;
+      double x, y, depth;  ///< the label's corner in pixels, beside its node's sphere; the node's depth
+    };
+    const auto toDisplay = [this](const Eigen::Vector3d& p) {
+      renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+      renderer->WorldToDisplay();
+      Eigen::Vector3d display;
+      renderer->GetDisplayPoint(display.data());
+      return display;
+    };
+    Eigen::Vector3d right;
+    renderer->GetActiveCamera()->GetViewPlaneNormal(right.data());
+    Eigen::Vector3d up;
+    renderer->GetActiveCamera()->GetViewUp(up.data());
+    right = up.cross(right).normalized();
+    std::vector<Box> boxes;
+    for (int i = 0; i < gridShown; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Eigen::Vector3d centre = toDisplay(anchors[k]);
+      const double radius = (toDisplay(anchors[k] + grid[k].source->GetRadius() * right) - centre).head<2>().norm();
+      boxes.push_back({i, centre.x() + std::min(radius, 100.0) + kLabelGap, centre.y(), centre.z()});
+    }
+    // Top to bottom; of two on one spot, the nearer one's label first.
+    std::stable_sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) {
+      return std::lround(a.y) != std::lround(b.y) ? a.y > b.y : a.depth < b.depth;
+    });
+    const auto clash = [](double ax, double ay, double bx, double by) {
+      return std::abs(ax - bx) < kLabelWidth && std::abs(ay - by) < kLabelHeight;
+    };
+    std::vector<Box> placed;
+    for (Box box : boxes) {
+      const double anchor = box.y;
+      // Each placed label can push this one down at most twice.
+      for (std::size_t tries = 0; tries <= 2 * placed.size(); ++tries) {
+        const bool hit = std::any_of(placed.begin(), placed.end(), [&](const Box& other) {
+          return clash(box.x, box.y, other.x, other.y);
+        });
+        if (!hit) break;
+        box.y -= kLabelHeight;
+      }
+      const auto k = static_cast<std::size_t>(box.k);
+      weights[k]->SetDisplayPosition(static_cast<int>(std::lround(box.x)),
+                                     static_cast<int>(std::lround(box.y)));
+      stacked += std::lround(box.y - anchor) != 0 ? 1 : 0;
+      placed.push_back(box);
+    }
+    for (std::size_t a = 0; a < placed.size(); ++a) {
+      for (std::size_t b = a + 1; b < placed.size(); ++b) {
+        overlapping += clash(placed[a].x, placed[a].y, placed[b].x, placed[b].y) ? 1 : 0;
+      }
+    }
+  }
+
   /// Shows step `step`: every actor placed, shown or hidden for it.
   void apply() {
     if (!trace || trace->steps.empty()) return;
@@ -242,8 +320,7 @@ struct TraceView::Impl {
       if (!used) continue;
       const TraceNode& n = s.nodes[k];
       grid[k].place(n.position, style.gridRadius * cell * std::cbrt(std::max(n.weight, 0.0)));
-      const Eigen::Vector3d at = n.position + 0.15 * cell * Eigen::Vector3d::UnitY();
-      weights[k]->SetPosition(at.x(), at.y(), at.z());
+      anchors[k] = n.position;
       weights[k]->SetInput(number(n.weight, "%.2f").c_str());
       from.push_back(s.p);
       to.push_back(n.position);
@@ -289,12 +366,18 @@ TraceView::TraceView(vtkRenderWindow* window, vtkRenderer* scene, const TraceVie
   impl.renderer->SetLayer(2);
   impl.renderer->InteractiveOff();
   impl.renderer->SetActiveCamera(scene->GetActiveCamera());
+  impl.beforeRender->SetClientData(&impl);
+  impl.beforeRender->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    static_cast<Impl*>(data)->layoutLabels();
+  });
+  impl.renderer->AddObserver(vtkCommand::StartEvent, impl.beforeRender);
   window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 3));
   window->AddRenderer(impl.renderer);
 }
 
 TraceView::~TraceView() {
   clear();
+  impl_->renderer->RemoveObserver(impl_->beforeRender);
   impl_->window->RemoveRenderer(impl_->renderer);
 }
 
@@ -369,6 +452,10 @@ Eigen::Vector3d TraceView::nodeMarker() const {
 }
 
 int TraceView::gridMarkers() const { return impl_->trace ? impl_->gridShown : 0; }
+
+int TraceView::overlappingLabels() const { return impl_->trace ? impl_->overlapping : 0; }
+
+int TraceView::stackedLabels() const { return impl_->trace ? impl_->stacked : 0; }
 
 bool TraceView::projectionShown() const {
   return impl_->trace && impl_->normal.actor->GetVisibility() != 0;

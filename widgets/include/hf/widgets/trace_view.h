@@ -78,6 +78,11 @@ class TraceView {
   Eigen::Vector3d nodeMarker() const;
   /// \brief Surrounding-node spheres drawn for the current step.
   int gridMarkers() const;
+  /// \brief Pairs of weight labels that overlap on screen in the last frame drawn (labels are
+  /// stacked so that this is 0 unless more than 8 share a spot).
+  int overlappingLabels() const;
+  /// \brief Weight labels moved off their node in the last frame drawn to keep them apart.
+  int stackedLabels() const;
   /// \brief Whether the before/after/normal arrows are drawn (the step was projected).
   bool projectionShown() const;
   /// \brief Whether the stop reason label is drawn (the last step).
