@@ -110,11 +110,13 @@ MultigridLevel makeLevel(const std::array<int, 3>& dims, std::vector<NodeRole> r
   }
   level.role = std::move(roles);
   const auto n = static_cast<std::size_t>(nodeCount(dims));
-  // Left uninitialised (Eigen's vectors do not clear themselves): the cycle reads a node's x,
-  // b or r only at free nodes, and only after writing it (see relaxColour's fromZero).
-  level.x.resize(n);
+  // x and r zero once here: the cycle writes them only at free nodes (x after reading it only
+  // where it wrote it, see relaxColour's fromZero), so at every other node they stay zero, and
+  // prolongation and restriction sum them over a node's whole support without asking each
+  // node's role. b is read only at free nodes, after writing it.
+  level.x.assign(n, Eigen::Vector3d::Zero());
   level.b.resize(n);
-  level.r.resize(n);
+  level.r.assign(n, Eigen::Vector3d::Zero());
   return level;
 }
 
@@ -250,9 +252,7 @@ void restrictResidual(const MultigridLevel& fine, const MultigridLevel& coarse) 
   forFree(coarse, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      forFineSupport(fine.dims, coarse.freeIjk[q], [&](std::size_t f, double w) {
-        if (fine.role[f] == NodeRole::Free) sum += w * fine.r[f];
-      });
+      forFineSupport(fine.dims, coarse.freeIjk[q], [&](std::size_t f, double w) { sum += w * fine.r[f]; });
       coarse.b[static_cast<std::size_t>(coarse.freeNodes[q])] = sum / 8.0;
     }
   });
@@ -263,9 +263,7 @@ void prolongCorrection(const MultigridLevel& coarse, const MultigridLevel& fine)
   forFree(fine, [&](std::size_t first, std::size_t last) {
     for (std::size_t q = first; q < last; ++q) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      forCoarseSupport(coarse.dims, fine.freeIjk[q], [&](std::size_t C, double w) {
-        if (coarse.role[C] == NodeRole::Free) sum += w * coarse.x[C];
-      });
+      forCoarseSupport(coarse.dims, fine.freeIjk[q], [&](std::size_t C, double w) { sum += w * coarse.x[C]; });
       fine.x[static_cast<std::size_t>(fine.freeNodes[q])] += fine.prolongation[q] * sum;
     }
   });
