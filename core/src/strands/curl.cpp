@@ -194,6 +194,11 @@ void applyTwicing(const std::vector<double>& s, double window, std::vector<std::
   }
 }
 
+/// The axis window's stretch (see measureCurl) is iterated until it moves by less than this
+/// fraction, or for this many rounds.
+constexpr double kStretchTolerance = 1e-4;
+constexpr int kStretchRounds = 40;
+
 /// Slack (metres of axis length) that still counts a period ending at the axis' end as whole.
 constexpr double kWholePeriodSlack = 1e-12;
 
@@ -235,11 +240,17 @@ CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double p
   const std::vector<double>& s = integral.arc();
   const double length = s.back();
   if (!(length > 0.0) || !std::isfinite(length)) return out;
-  // The axis: a box average over one period of the strand's own arc length.
+  // The axis: a box average over one period, a window of the strand's own arc length. A helix
+  // is longer than its axis (by about sqrt(1 + (2 pi P A)^2)), so the window is `period` times
+  // that stretch, found as a fixed point: a window short of a whole turn leaves part of the helix
+  // in the average, whose wiggle makes the axis longer and the next stretch too small again. It
+  // must converge before the axis is used: a leftover wiggle is in phase with the helix and takes
+  // from every distance, and twicing doubles it (three rounds left the measured A of a perfect
+  // helix 11 % short).
   std::vector<std::size_t> nodes;
   std::vector<Eigen::Vector3d> axis;
   double stretch = 1.0;
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < kStretchRounds; ++round) {
     const double window = period * stretch;
     nodes.clear();
     axis.clear();
@@ -251,7 +262,10 @@ CurlMeasurement measureCurl(const std::vector<Eigen::Vector3d>& strand, double p
     if (axis.size() < 5) return out;
     const std::vector<double> along = arcAt(axis);
     if (!(along.back() > 0.0)) return out;
-    stretch = (s[nodes.back()] - s[nodes.front()]) / along.back();
+    const double next = (s[nodes.back()] - s[nodes.front()]) / along.back();
+    const bool converged = std::abs(next - stretch) <= kStretchTolerance * stretch;
+    stretch = next;
+    if (converged) break;
   }
   applyTwicing(s, period * stretch, nodes, axis);
   const std::vector<double> a = arcAt(axis);

@@ -42,15 +42,14 @@ double sharpestTurn(const std::vector<Eigen::Vector3d>& p) {
 }
 
 /// Checks master `w` of `r`, curled with `params`: its realised A and P (measureCurl) within
-/// 10 % (A: `amplitudeTolerance`) of them, and no turn sharper than a segment's share of a wave
+/// 10 % of them, and no turn sharper than a segment's share of a wave
 /// (2 pi / 8) beyond twice the grown master's own sharpest turn (the helix winds round the
 /// outside of a bend). Returns whether the master was long enough to measure.
-bool expectCurledAs(const PipelineResult& r, std::size_t w, const CurlParams& params, const std::string& what,
-                    double amplitudeTolerance = 0.1) {
+bool expectCurledAs(const PipelineResult& r, std::size_t w, const CurlParams& params, const std::string& what) {
   const auto master = pointsOf(*r.masters, w);
   const CurlMeasurement m = measureCurl(master, 1.0 / params.frequency);
   if (!m.measured) return false;  // too short for a whole period
-  EXPECT_NEAR(m.amplitude, params.amplitude, amplitudeTolerance * params.amplitude) << what << " wisp " << w;
+  EXPECT_NEAR(m.amplitude, params.amplitude, 0.1 * params.amplitude) << what << " wisp " << w;
   EXPECT_NEAR(m.frequency, params.frequency, 0.1 * params.frequency) << what << " wisp " << w;
   const double bound = 2.0 * std::numbers::pi / kCurlSegmentsPerPeriod +
                        2.0 * sharpestTurn(pointsOf(*r.grownMasters, w)) + 0.1;
@@ -60,13 +59,13 @@ bool expectCurledAs(const PipelineResult& r, std::size_t w, const CurlParams& pa
 
 /// expectCurledAs for every master a curl curve curls, with that curve's fitted A and P.
 /// Returns the number of masters measured.
-int expectRealisedAsFitted(const PipelineResult& r, const std::string& what, double amplitudeTolerance = 0.1) {
+int expectRealisedAsFitted(const PipelineResult& r, const std::string& what) {
   int measured = 0;
   for (std::size_t w = 0; w < r.masters->strandCount(); ++w) {
     const std::int32_t c = (*r.curlOwner)[w];
     if (c < 0) continue;
     const CurlFit& fit = (*r.curves)[static_cast<std::size_t>(c)].curl;
-    measured += expectCurledAs(r, w, CurlParams{fit.amplitude, fit.frequency}, what, amplitudeTolerance) ? 1 : 0;
+    measured += expectCurledAs(r, w, CurlParams{fit.amplitude, fit.frequency}, what) ? 1 : 0;
   }
   return measured;
 }
@@ -88,9 +87,8 @@ TEST(CurlRealised, TightCurlIsResampledIntoSmoothWavesOfTheSketchedPeriod) {
   Pipeline pipeline;
   const auto r = pipeline.run(doc, ".");
   ASSERT_TRUE(r.has_value()) << r.error().message;
-  // A at 15 %: where the grown path bends sharply (as it leaves the scalp) a helix of radius A
-  // around it stretches on the outside of the bend (see the report: not done).
-  EXPECT_GE(expectRealisedAsFitted(*r, "tight curl", 0.15), 1);
+  // A and P within 10 % (A was allowed 15 % while measureCurl read every wide helix 11 % short).
+  EXPECT_GE(expectRealisedAsFitted(*r, "tight curl"), 1);
   for (std::size_t w = 0; w < r->masters->strandCount(); ++w) {
     if ((*r->curlOwner)[w] < 0) continue;
     const double P = r->curves->front().curl.frequency, A = r->curves->front().curl.amplitude;
@@ -116,9 +114,9 @@ TEST(CurlRealised, RealHeadsRealiseACurlDrawnAtTheBack) {
     Pipeline pipeline;
     const auto r = pipeline.run(doc, ".");
     ASSERT_TRUE(r.has_value()) << r.error().message;
-    // A at 15 %: straight down the back of the scanned heads two masters realise 11-12 % less
-    // than fitted (P stays within 10 %); see the report, not done.
-    EXPECT_GE(expectRealisedAsFitted(*r, name, azimuth == 0.0 ? 0.15 : 0.1), 1);
+    // Within 10 % on both heads at both azimuths (A was allowed 15 % straight down the back
+    // while measureCurl read every wide helix 11 % short).
+    EXPECT_GE(expectRealisedAsFitted(*r, name), 1);
   }
 }
 

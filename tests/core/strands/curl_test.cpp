@@ -95,6 +95,24 @@ TEST(Curl, MeasureFindsAmplitudeAndPeriodOfHelicesAndPlanarWaves) {
   }
 }
 
+// A helix much longer than its axis (2 pi P A = 1.4: 1.74 times): the window of strand arc
+// length that covers one turn is found only after several rounds, and three rounds left part of
+// the helix in the axis (doubled by twicing), so a perfect helix measured 11 % short at any
+// sampling, and every realised curl of that shape seemed short.
+TEST(Curl, MeasureIsExactOnAHelixMuchLongerThanItsAxis) {
+  const double A = 0.0086, P = 26.3;
+  for (const double perPeriod : {8.0, 10.0, 32.0, 100.0}) {
+    SCOPED_TRACE(testing::Message() << perPeriod << " nodes a period");
+    const double step = 1.0 / (P * perPeriod);
+    std::vector<Eigen::Vector3d> line;
+    for (int k = 0; k * step <= 0.3; ++k) line.emplace_back(0.0, -step * k, 0.0);
+    const CurlMeasurement m = measureCurl(curlStrand(line, CurlParams{A, P}, Eigen::Vector3d(0.0, 1.0, 1.0)), 1.0 / P);
+    ASSERT_TRUE(m.measured);
+    EXPECT_NEAR(m.amplitude, A, 0.005 * A);
+    EXPECT_NEAR(m.frequency, P, 0.005 * P);
+  }
+}
+
 TEST(Curl, MeasureRefusesStraightAndShortStrands) {
   std::vector<Eigen::Vector3d> line;
   for (int k = 0; k < 50; ++k) line.emplace_back(0.0, -0.004 * k, 0.0);
