@@ -287,6 +287,7 @@ class Run {
       CurveOptions options;
       options.spacing = std::min(0.004, 0.5 * doc_.grid.cell);
       options.minLength = doc_.grid.cell;  // a shorter curve restyles a region it never crossed
+      options.headClearance = 0.5 * doc_.grid.cell;  // samples inside the head go onto its surface
       auto curves = buildCurves(doc_.curves, *r_.head, doc_.field, options);
       if (!curves) return Unexpected{curves.error()};
       return std::make_shared<const Curves>(std::move(*curves));

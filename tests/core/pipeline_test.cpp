@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <map>
 #include <numbers>
 
 #include "hf/constraints/curve_geometry.h"
@@ -458,12 +459,13 @@ namespace {
 /// curve's root, and the report's figures (issue 9, item 10: curveFidelityOf): the mean distance
 /// of its grown master (before curling and edits) from the curve (a curl's centre curve) under
 /// `limit`, hair along at least 90 % of it, and a curl's realised A and P within 10 % of the
-/// fitted ones; every ponytail gathers at least 90 % of the masters it pulls through its tie. A
-/// curve with more than 5 % of its points inside the head (§2.1.1 puts a stroke on the plane
-/// through its root facing the camera, which can cut the head) cannot be followed by hair, which
-/// stays outside: it is returned, not measured.
+/// fitted ones; every ponytail gathers at least 90 % of the masters it pulls through its tie.
+/// `looser` gives some curves a larger mean-distance limit. No curve runs inside the head
+/// (§2.1.1's plane through a stroke's root can cut it, and a curve of points can dip into it:
+/// liftOffHead puts those points just outside); one that did could not be followed by hair,
+/// which stays outside: it is returned, not measured.
 std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc, const std::filesystem::path& base,
-                                                    double limit) {
+                                                    double limit, const std::map<std::size_t, double>& looser = {}) {
   std::vector<std::size_t> insideHead;
   Pipeline pipeline;
   const auto r = pipeline.run(doc, base);
@@ -491,7 +493,8 @@ std::vector<std::size_t> expectEveryCurveHasItsHair(const HairstyleDocument& doc
       insideHead.push_back(k);
       continue;
     }
-    EXPECT_LT(f.meanDistance, limit) << "curves[" << k << "]: its master (wisp " << w << ") is "
+    const auto own = looser.find(k);
+    EXPECT_LT(f.meanDistance, own == looser.end() ? limit : own->second) << "curves[" << k << "]: its master (wisp " << w << ") is "
                                      << f.meanDistance * 1000.0 << " mm from it on average";
     EXPECT_GE(f.followedShare, 0.9) << "curves[" << k << "]";
     if (curve.type == CurveType::Curl) {
@@ -512,11 +515,14 @@ TEST(CurveWisps, EveryExampleCurveHasAMasterThatFollowsIt) {
     SCOPED_TRACE(name);
     const auto doc = readDocument(test::dataPath(std::string("styles/") + name + ".json"));
     ASSERT_TRUE(doc.has_value()) << doc.error().message;
-    const auto inside = expectEveryCurveHasItsHair(*doc, test::dataPath("styles"), 0.005);
-    // Fig. 10's (and its Fig. 13 copies') back and side curves run inside the head.
+    // Fig. 10's side strokes (curves 3 and 4, also in its Fig. 13 copies) run down over the
+    // ears and then in under them towards the jaw: the hair, held out by the ear, falls
+    // parallel to them 1 to 3 cm outside (the field gives a direction, not a place), 10.5 mm
+    // on average, with hair along all of their length.
     const bool fig10 = std::string(name) == "fig10_straight" || std::string(name).rfind("fig13_", 0) == 0;
-    const std::vector<std::size_t> expected = fig10 ? std::vector<std::size_t>{0, 3, 4, 7, 8} : std::vector<std::size_t>{};
-    EXPECT_EQ(inside, expected);
+    const std::map<std::size_t, double> overTheEars =
+        fig10 ? std::map<std::size_t, double>{{3, 0.012}, {4, 0.012}} : std::map<std::size_t, double>{};
+    EXPECT_EQ(expectEveryCurveHasItsHair(*doc, test::dataPath("styles"), 0.005, overTheEars), std::vector<std::size_t>{});
   }
 }
 
@@ -532,8 +538,10 @@ TEST(CurveWisps, AStraightCurveBesideAPonytailKeepsItsHair) {
 }
 
 // Item 4: the grid covers every curve: in the Fig. 10 example no master stops at the grid's edge
-// (76 of 100 did), and each curve's master ends within 3 cm of the curve's end; 5 cm for the
-// three curves that run mostly inside the head (curves 0, 3, 4: the hair stays outside).
+// (76 of 100 did, their hair ending on a line 5 to 10 cm above their curves' ends), and each
+// curve's master ends within 3 cm of the height of the curve's end; within 3.5 cm of the end
+// itself (curves 3 and 4 end 3.2 cm off theirs: their hair is held out by the ears, see
+// EveryExampleCurveHasAMasterThatFollowsIt).
 TEST(CurveWisps, Fig10HairReachesItsCurvesEnds) {
   const auto doc = readDocument(test::dataPath("styles/fig10_straight.json"));
   ASSERT_TRUE(doc.has_value()) << doc.error().message;
@@ -546,11 +554,9 @@ TEST(CurveWisps, Fig10HairReachesItsCurvesEnds) {
   for (std::size_t k = 0; k < r->curves->size(); ++k) {
     const auto w = static_cast<std::size_t>(r->regions->curveWisp[k]);
     const Eigen::Vector3d end = r->grownMasters->begin(w)[r->grownMasters->size(w) - 1];
-    std::size_t inside = 0;
-    for (const auto& p : (*r->curves)[k].points) inside += r->head->inside(p) ? 1 : 0;
-    const bool throughHead = 2 * inside > (*r->curves)[k].points.size();
-    EXPECT_EQ(throughHead, k == 0 || k == 3 || k == 4) << "curves[" << k << "]";
-    EXPECT_LT((end - (*r->curves)[k].points.back()).norm(), throughHead ? 0.05 : 0.03) << "curves[" << k << "]";
+    const Eigen::Vector3d curveEnd = (*r->curves)[k].points.back();
+    EXPECT_LT(std::abs(end.y() - curveEnd.y()), 0.03) << "curves[" << k << "]";
+    EXPECT_LT((end - curveEnd).norm(), 0.035) << "curves[" << k << "]";
   }
 }
 

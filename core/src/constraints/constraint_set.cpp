@@ -21,7 +21,11 @@ struct Candidate {
   Eigen::Vector3f vector = Eigen::Vector3f::Zero();
   std::int32_t curve = -1;
   bool straight = false;  // straight-like (tangent) constraints win over ponytail scalp ones
+  std::optional<Eigen::Vector3f> shared;  // the first curve's vector at a node two curves tie on
 };
+
+/// Distances (in cells) this close count as a tie between two curves.
+constexpr double kTieCells = 1e-3;
 
 /// §2.1.1: tangent vectors near the polyline, magnitude falling from start to end.
 /// The part [t0, t1] of the segment a + t (b - a), t in [0, 1], inside the box [lo, hi]
@@ -50,6 +54,7 @@ void addTangentConstraints(const std::vector<Eigen::Vector3d>& line, std::int32_
                            std::vector<Candidate>& candidates, std::int64_t& reached) {
   const Grid& grid = samples.grid();
   const double radius = options.radiusCells * grid.cell;
+  const auto tie = static_cast<float>(kTieCells * grid.cell);
   std::vector<double> arc(line.size(), 0.0);
   for (std::size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + (line[i] - line[i - 1]).norm();
   const double total = arc.back() > 0.0 ? arc.back() : 1.0;
@@ -95,9 +100,18 @@ void addTangentConstraints(const std::vector<Eigen::Vector3d>& line, std::int32_
             if (d > radius) continue;
             ++reached;
             Candidate& c = candidates[static_cast<std::size_t>(index)];
-            if (!c.straight || d <= c.distance) {
-              c = Candidate{d, (magnitude * tangent).cast<float>(), curve, true};
+            const Eigen::Vector3f v = (magnitude * tangent).cast<float>();
+            if (c.straight && c.curve != curve && std::abs(d - c.distance) <= tie) {
+              // Halfway between two curves (a parting one cell wide, two mirrored curves): both
+              // count. Which one won used to depend on their order and rounding, and the hair
+              // rooted at the other one, reading the winner's vectors, left its own curve.
+              if (!c.shared) c.shared = c.vector;
+              c.vector = 0.5f * (*c.shared + v);
+              c.curve = std::min(c.curve, curve);
+              c.distance = std::min(c.distance, d);
+              continue;
             }
+            if (!c.straight || d <= c.distance) c = Candidate{d, v, curve, true, std::nullopt};
           }
         }
       }

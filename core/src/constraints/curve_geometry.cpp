@@ -159,6 +159,26 @@ Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, con
   return points;
 }
 
+std::vector<Eigen::Vector3d> liftOffHead(std::vector<Eigen::Vector3d> points, const HeadModel& head, double clearance,
+                                         const Stroke* stroke) {
+  if (!(clearance > 0.0)) return points;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;  // refused later, naming the point
+    const ClosestPoint near = head.closestHeadPoint(points[i]);
+    if (!near.inside && near.distance >= clearance) continue;
+    Eigen::Vector3d surface = near.point, normal = near.normal;
+    if (near.inside && stroke != nullptr && i < stroke->points.size()) {
+      const auto [origin, dir] = pixelRay(stroke->camera, stroke->points[i]);
+      if (const auto hit = head.headRayHit(origin, dir)) {
+        surface = hit->point;
+        normal = head.closestHeadPoint(hit->point).normal;
+      }
+    }
+    points[i] = surface + clearance * normal;
+  }
+  return points;
+}
+
 std::vector<Eigen::Vector3d> unprojectAtDepth(const Stroke& stroke, const Eigen::Vector3d& depthPoint) {
   const CameraFrame f = frameOf(stroke.camera);
   const double depth = (depthPoint - f.eye).dot(f.forward);
@@ -355,13 +375,14 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
                                            const HeadModel& head, const FieldSpec& field,
                                            const CurveOptions& options) {
   const std::string name = curveName(index);
-  std::vector<Eigen::Vector3d> raw;
+  std::vector<Eigen::Vector3d> raw, onPlane;
   if (curve.stroke) {
     auto unprojected = unprojectStroke(*curve.stroke, head);
     if (!unprojected) return prefixed(name + ".stroke", unprojected.error());
-    raw = std::move(*unprojected);
+    onPlane = *unprojected;
+    raw = liftOffHead(std::move(*unprojected), head, options.headClearance, &*curve.stroke);
   } else {
-    raw = curve.points;
+    raw = liftOffHead(curve.points, head, options.headClearance);
   }
   if (raw.size() < 2) {
     return makeError(ErrorCode::BadDocument, name + ": a curve needs at least two points");
@@ -372,7 +393,9 @@ Expected<CurveGeometry> buildCurveGeometry(const HairCurve& curve, std::size_t i
                        name + ".points[" + std::to_string(i) + "]: not a finite point");
     }
   }
-  if (auto ok = checkHeadLength(raw, options.minLength, curve.stroke ? name + ".stroke" : name); !ok) {
+  // A stroke's length on §2.1.1's plane, as it was checked when drawn (checkStroke): lifting
+  // lengthens a stroke that dips into the head, and must not let a too-short one through.
+  if (auto ok = checkHeadLength(curve.stroke ? onPlane : raw, options.minLength, curve.stroke ? name + ".stroke" : name); !ok) {
     return Unexpected{ok.error()};
   }
   // Smoothing happens in resampleCurve; the curl needs its wave intact, so it gets one pass.

@@ -473,7 +473,9 @@ EditChange dragWisps(const WispEdit& edit, EditState& state, const EditContext& 
 /// stages, and just these wisps regrow in it; a regrown master is a new path, its own guide.
 EditChange regenerateWisps(const WispEdit& edit, EditState& state, const EditContext& context,
                            ProgressSink* progress) {
-  auto curves = buildCurves(edit.curves, context.samples->head(), context.field);
+  CurveOptions curveOptions;
+  curveOptions.headClearance = 0.5 * context.samples->grid().cell;  // as the pipeline's curves
+  auto curves = buildCurves(edit.curves, context.samples->head(), context.field, curveOptions);
   if (!curves) return refusal(curves.error().message);
   if (curves->empty()) return refusal("needs at least one curve");
   ConstraintOptions constraintOptions;

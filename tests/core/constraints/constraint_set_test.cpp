@@ -33,6 +33,36 @@ TEST(ConstraintSet, StraightCurveSetsTangentsWithFallingMagnitude) {
   EXPECT_LT(lastMag, 0.2);
 }
 
+// Two curves a cell apart running away from each other (a parting): a node halfway between them
+// takes both (their mean), whichever comes first in the document. The later one used to take
+// it, and the hair rooted at the earlier one, reading its neighbour's vectors there, left its
+// own curve (Fig. 10's curves 7 and 8: 14 mm and 4 mm from their masters, now 4 mm each).
+TEST(ConstraintSet, ANodeHalfwayBetweenTwoCurvesTakesBoth) {
+  const auto head = test::sphereHead();
+  const HeadSamples samples(head, Grid::covering(head->scalpBounds(), 0.01, 0.1));
+  const Grid& grid = samples.grid();
+  const Eigen::Vector3d mid = grid.position(grid.dims[0] / 2, grid.dims[1] - 4, grid.dims[2] / 2);
+  ASSERT_FALSE(samples.blocked(grid.index(grid.dims[0] / 2, grid.dims[1] - 4, grid.dims[2] / 2)));
+  const Eigen::Vector3d half(0.004, 0.0, 0.0);
+  CurveGeometry right, left;
+  right.points = resampleCurve({mid + half, mid + 10.0 * half}, 0.004, 0);
+  left.points = resampleCurve({mid - half, mid - 10.0 * half}, 0.004, 0);
+  const auto vectorAtMid = [&](const std::vector<CurveGeometry>& curves) {
+    const ConstraintSet set = buildConstraints(curves, samples);
+    const std::int64_t node = grid.index(grid.dims[0] / 2, grid.dims[1] - 4, grid.dims[2] / 2);
+    for (std::size_t i = 0; i < set.nodes.size(); ++i) {
+      if (set.nodes[i] == node) return std::pair{Eigen::Vector3f(set.vectors[i]), set.curves[i]};
+    }
+    return std::pair{Eigen::Vector3f(Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN())), -1};
+  };
+  const auto [a, curveA] = vectorAtMid({right, left});
+  const auto [b, curveB] = vectorAtMid({left, right});
+  EXPECT_NEAR(a.x(), 0.0f, 1e-6f) << a.transpose();  // +x and -x: the mean
+  EXPECT_NEAR(b.x(), 0.0f, 1e-6f) << b.transpose();
+  EXPECT_EQ(curveA, 0);  // the first curve's index names it
+  EXPECT_EQ(curveB, 0);
+}
+
 /// A ponytail tied behind the sphere head, its tail falling from the tie.
 CurveGeometry ponytailBehind() {
   CurveGeometry pony;

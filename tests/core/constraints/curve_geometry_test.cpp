@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <numbers>
 
 #include "hf/pipeline.h"
@@ -51,6 +53,46 @@ TEST(CurveGeometry, StrokeStartsOnScalpAndKeepsItsDepth) {
   EXPECT_LT(head->closestScalpPoint(points->front()).distance, 1e-6);
   const double depth = (points->front() - cam.position).dot(Eigen::Vector3d(0, 0, -1));
   for (const auto& p : *points) EXPECT_NEAR((p - cam.position).dot(Eigen::Vector3d(0, 0, -1)), depth, 1e-9);
+}
+
+// §2.1.1's plane through the root of a front-view stroke drawn down from the crown runs through
+// the head: liftOffHead puts every sample but the root on the surface the user saw under it (the
+// pixel's first hit) plus the clearance, so hair can follow it; a curve of points dipping into
+// the head goes out along the normal of its nearest head point.
+TEST(CurveGeometry, LiftOffHeadPutsStrokeSamplesOnTheSurfaceTheUserSaw) {
+  const auto head = test::sphereHead();
+  const Camera cam = frontCamera();
+  Stroke stroke{cam, {}};
+  const Eigen::Vector2d start = projectToPixel(cam, Eigen::Vector3d(0.0, 0.2995, 0.0));
+  for (int i = 0; i < 20; ++i) stroke.points.push_back(start + Eigen::Vector2d(0.0, 8.0 * i));
+  const auto onPlane = unprojectStroke(stroke, *head);
+  ASSERT_TRUE(onPlane.has_value()) << onPlane.error().message;
+  std::size_t inside = 0;
+  for (const auto& p : *onPlane) inside += head->inside(p) ? 1 : 0;
+  ASSERT_GT(inside, 10u) << "the plane through the crown cuts the sphere";
+  const double clearance = 0.004;
+  const auto lifted = liftOffHead(*onPlane, *head, clearance, &stroke);
+  ASSERT_EQ(lifted.size(), onPlane->size());
+  EXPECT_EQ(lifted.front(), onPlane->front());  // the root stays on the scalp
+  for (std::size_t i = 1; i < lifted.size(); ++i) {
+    const ClosestPoint near = head->closestHeadPoint(lifted[i]);
+    EXPECT_FALSE(near.inside) << "sample " << i;
+    EXPECT_NEAR(near.distance, clearance, 1e-4) << "sample " << i;
+    if (!head->inside((*onPlane)[i])) continue;
+    // On the front of the sphere, where the user saw it: in front of the plane, its foot on the
+    // surface on the sample's pixel ray.
+    EXPECT_GT(lifted[i].z(), 0.0) << "sample " << i;
+    const Eigen::Vector3d foot = lifted[i] - clearance * near.normal;
+    const auto [origin, dir] = pixelRay(cam, stroke.points[i]);
+    EXPECT_LT((foot - origin).cross(dir).norm(), 1e-3) << "sample " << i;
+  }
+  // A curve of points through the head: out along the normal, the root kept.
+  const std::vector<Eigen::Vector3d> through{{0.0, 0.3, 0.0}, {0.0, 0.2, 0.05}, {0.0, 0.1, 0.0}};
+  const auto out = liftOffHead(through, *head, clearance);
+  EXPECT_EQ(out.front(), through.front());
+  EXPECT_NEAR((out[1] - Eigen::Vector3d(0.0, 0.2, 0.0)).norm(), 0.1 + clearance, 1e-3);
+  EXPECT_NEAR(out[1].z(), 0.1 + clearance, 1e-3);
+  EXPECT_EQ(liftOffHead(through, *head, 0.0), through);  // no clearance: unchanged
 }
 
 TEST(CurveGeometry, StrokeMissingTheHeadIsAnError) {

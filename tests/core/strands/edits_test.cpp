@@ -471,10 +471,11 @@ std::vector<std::int32_t> wispsAround(const StrandSet& masters, std::size_t w, s
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 /// A member may turn this much more sharply than the sharpest of its dragged master (the
-/// preview) and its own undragged path. Measured: at most 53 degrees on the built-in head and 65
-/// on Fig. 12's curls, where members pushed out of the scalp bend more than their master; with
-/// frames from the dragged master (before issue 9) members folded back, 112 to 125 degrees over.
-constexpr double kMemberTurnTolerance = 70.0 * kDegree;
+/// preview) and its own undragged path. Measured: at most 62 degrees on the built-in head and 72
+/// on Fig. 12's curls (65 before curves were lifted off the head, which brought the hair nearer
+/// it), where members pushed out of the scalp bend more than their master; with frames from the
+/// dragged master (before issue 9) members folded back, 112 to 125 degrees over.
+constexpr double kMemberTurnTolerance = 75.0 * kDegree;
 /// Longest member segment, in l: the master's 2 l plus what the push out adds (measured 2.35 l).
 constexpr double kMemberSegmentSegments = 2.5;
 

@@ -19,6 +19,10 @@ struct CurveOptions {
   /// passes `grid.cell`: a shorter curve sets a node or two of the field and restyles a region
   /// it was never drawn over). 0 accepts any length.
   double minLength = 0.0;
+  /// Curve points (all but the root; a stroke's samples where §2.1.1's plane puts them) inside
+  /// the head, or nearer it than this, are lifted this far off it, a stroke's onto the surface
+  /// the user drew over (see liftOffHead; the pipeline passes half a grid cell). 0 keeps them.
+  double headClearance = 0.0;
 };
 
 // === Results
@@ -50,6 +54,19 @@ struct CurveGeometry {
 ///   scalp, or fewer than two samples are given.
 /// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.1.
 Expected<std::vector<Eigen::Vector3d>> unprojectStroke(const Stroke& stroke, const HeadModel& head);
+
+/// \brief `points` with every point but the root that lies inside the head, or nearer it than
+/// `clearance`, moved to `clearance` off the head. With `stroke` (`points` being
+/// unprojectStroke's, one per sample), a point inside goes to the surface its pixel's ray meets
+/// first, the surface the user saw and drew over, then out along the normal there; every other
+/// point goes out along the normal of its nearest head point. The paper is silent here: its plane
+/// through the root cuts the head when a front-view stroke starts at the crown (and a curve given
+/// by points may dip into it), and hair, which stays outside, could not follow the part inside.
+/// Non-finite points are left for the caller to refuse. Returns `points` unchanged when
+/// `clearance` is not positive.
+/// \see Wang 2009, Sketch-Based Interactive Hairstyling, §2.1.1.
+std::vector<Eigen::Vector3d> liftOffHead(std::vector<Eigen::Vector3d> points, const HeadModel& head, double clearance,
+                                         const Stroke* stroke = nullptr);
 
 /// \brief Unprojects every sample of a stroke onto the plane facing the camera through
 /// `depthPoint` (for edit strokes, which need not start on the scalp).
