@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hf/strands/curve_fidelity.h"
 
+#include "hf/strands/ponytail.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -129,9 +131,7 @@ std::vector<CurveFidelity> measureCurveFidelity(const std::vector<CurveGeometry>
         }
         if (nearest != c) continue;
         ++f.tieMasters;
-        const Eigen::Vector3d* p = paths.begin(w);
-        const std::vector<Eigen::Vector3d> path(p, p + paths.size(w));
-        if (distanceToPolyline(g.tiePoint, path) <= options.tieRadius) f.throughTie += 1.0;
+        if (passesThroughTie(paths.begin(w), paths.size(w), g.tiePoint, options.tieRadius)) f.throughTie += 1.0;
       }
       if (f.tieMasters > 0) f.throughTie /= static_cast<double>(f.tieMasters);
       out.push_back(f);

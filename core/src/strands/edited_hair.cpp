@@ -15,7 +15,10 @@ EditedHair editHair(const StrandSet& masters, const StrandSet& members, const st
   EditedHair out;
   out.edits = applyEdits(masters, edits, context, progress);
   const StrandSet& edited = out.edits.masters;
-  const StrandSet rebuilt = buildWispMembers(edited, out.edits.guides, *context.regions, *context.samples, curves,
+  // The members rebuilt for regenerated wisps gather at the regenerate edits' ties too.
+  std::vector<CurveGeometry> gathering = curves;
+  gathering.insert(gathering.end(), out.edits.ponytails.begin(), out.edits.ponytails.end());
+  const StrandSet rebuilt = buildWispMembers(edited, out.edits.guides, *context.regions, *context.samples, gathering,
                                              memberOptions, progress, &out.edits.touched);
   out.members = spliceMembers(members, rebuilt, out.edits.touched, edited.strandCount());
   return out;

@@ -14,6 +14,7 @@
 #include "hf/field/field_method.h"
 #include "hf/field/vector_field.h"
 #include "hf/strands/curl.h"
+#include "hf/strands/ponytail.h"
 #include "hf/strands/wisp_members.h"
 
 namespace hf {
@@ -377,6 +378,7 @@ struct EditState {
 struct EditChange {
   std::vector<std::pair<std::size_t, std::vector<Eigen::Vector3d>>> changed;
   std::optional<CurlSummary> curl;  // an applied curl's figures
+  std::vector<CurveGeometry> ponytails;  // an applied regenerate's ponytail curves
   std::string refused;
 };
 
@@ -485,8 +487,13 @@ EditChange regenerateWisps(const WispEdit& edit, EditState& state, const EditCon
   const VectorField field = solveMethodField(constraints, *context.samples, context.field, progress).field;
   std::vector<Eigen::Vector3d> roots;
   for (const auto w : edit.wisps) roots.push_back(state.strands[static_cast<std::size_t>(w)].front());
-  const StrandSet regrown = growMasters(field, *context.samples, roots, edit.wisps, context.grow, progress);
+  // Gathered into a round bundle at each of the edit's ties, as the pipeline's masters are.
+  const StrandSet regrown = gatherPonytailMasters(
+      growMasters(field, *context.samples, roots, edit.wisps, context.grow, progress), *curves, *context.samples);
   EditChange change;
+  for (const auto& curve : *curves) {
+    if (curve.type == CurveType::Ponytail) change.ponytails.push_back(curve);
+  }
   for (std::size_t i = 0; i < edit.wisps.size(); ++i) {
     const auto wi = static_cast<std::size_t>(edit.wisps[i]);
     change.changed.emplace_back(wi, strandPoints(regrown, i));
@@ -560,6 +567,7 @@ EditResult applyEdits(const StrandSet& masters, const std::vector<WispEdit>& edi
       state.strands[w] = std::move(points);
       result.touched[w] = true;
     }
+    result.ponytails.insert(result.ponytails.end(), change.ponytails.begin(), change.ponytails.end());
     report.applied = true;
     if (change.curl) {
       report.message = describeCurl(*change.curl);

@@ -422,18 +422,20 @@ StrandSet gatherPonytailMembers(const StrandSet& members, const StrandSet& maste
   return out;
 }
 
+bool passesThroughTie(const Eigen::Vector3d* p, std::size_t n, const Eigen::Vector3d& tie, double radius) {
+  if (n == 1) return (p[0] - tie).norm() <= radius;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double index = nearestIndex(p + k, 0, 1, tie);
+    if ((pointAt(p + k, 2, index) - tie).norm() <= radius) return true;
+  }
+  return false;
+}
+
 double shareThroughTie(const StrandSet& masters, const CurveGeometry& ponytail, double radius) {
   if (ponytail.type != CurveType::Ponytail || ponytail.points.empty() || masters.strandCount() == 0) return 0.0;
-  const Eigen::Vector3d& tie = ponytail.points.front();
   std::size_t through = 0;
   for (std::size_t w = 0; w < masters.strandCount(); ++w) {
-    const Eigen::Vector3d* p = masters.begin(w);
-    bool near = masters.size(w) == 1 && (p[0] - tie).norm() <= radius;
-    for (std::size_t k = 0; k + 1 < masters.size(w) && !near; ++k) {
-      const double index = nearestIndex(p + k, 0, 1, tie);
-      near = (pointAt(p + k, 2, index) - tie).norm() <= radius;
-    }
-    through += near ? 1 : 0;
+    through += passesThroughTie(masters.begin(w), masters.size(w), ponytail.points.front(), radius) ? 1 : 0;
   }
   return static_cast<double>(through) / static_cast<double>(masters.strandCount());
 }

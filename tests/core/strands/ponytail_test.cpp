@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "hf/constraints/curves.h"
 #include "hf/io/document_io.h"
 #include "hf/pipeline.h"
 #include "support/builders.h"
@@ -164,6 +165,49 @@ TEST(Ponytail, GatheringLeavesADocumentWithoutPonytailAlone) {
   const StrandSet members =
       gatherPonytailMembers(*result->members, *result->masters, *result->curves, *result->samples);
   EXPECT_EQ(members.points, result->members->points);
+}
+
+}  // namespace
+}  // namespace hf
+
+namespace hf {
+namespace {
+
+// §2.2.4 with a ponytail curve: the regenerated wisps tie up as a document's ponytail does. Their
+// masters and members are gathered into a round bundle at the edit's tie (the regrown masters
+// were left as they grew, and the members were gathered only at the document's ties).
+TEST(Ponytail, RegeneratedWispsGatherAtTheEditsTie) {
+  const auto head = test::mannequinHeadModel();
+  HairstyleDocument doc = test::documentWith(
+      {test::fallingCurve(*head, 0), test::fallingCurve(*head, 90), test::fallingCurve(*head, -90)}, 40, 10);
+  WispEdit regrow;
+  regrow.type = EditType::Regenerate;
+  for (std::int32_t w = 0; w < 40; ++w) regrow.wisps.push_back(w);
+  regrow.curves = {test::backPonytail(*head)};
+  doc.edits = {regrow};
+  Pipeline pipeline;
+  const auto r = pipeline.run(doc, ".");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_TRUE(r->editReports->at(0).applied) << r->editReports->at(0).message;
+  CurveOptions options;
+  options.headClearance = 0.5 * doc.grid.cell;  // as the edit builds its curves
+  const auto curves = buildCurves(regrow.curves, *r->head, doc.field, options);
+  ASSERT_TRUE(curves.has_value()) << curves.error().message;
+  const CurveGeometry& tail = curves->front();
+  const double share = shareThroughTie(*r->masters, tail);
+  EXPECT_GT(share, 0.9);
+  const double radius = PonytailOptions{}.fullHeadRadius * std::sqrt(share);
+  const StrandSet all = r->allStrands();
+  for (const double distance : {0.02, 0.05}) {
+    for (const StrandSet* set : {r->masters.get(), &all}) {
+      const TailSection s = measureTailSection(*set, tail.points, distance);
+      const char* which = set == &all ? "all strands" : "masters";
+      EXPECT_GE(static_cast<double>(s.crossings), 0.9 * share * static_cast<double>(set->strandCount()))
+          << which << " at " << distance;
+      EXPECT_GT(s.depth90, 0.5 * s.width90) << which << " at " << distance << ": a flat ribbon";
+      EXPECT_LT(s.width90, 2.0 * radius) << which << " at " << distance;
+    }
+  }
 }
 
 }  // namespace

@@ -66,6 +66,9 @@ struct EditResult {
   /// master before curls and drags, node for node with it; a lone root where that is the
   /// master itself.
   StrandSet guides;
+  /// The ponytails of the applied regenerate edits (§2.2.4 with a ponytail curve): their
+  /// regrown masters are gathered at the tie, and the members rebuilt for them must be too.
+  std::vector<CurveGeometry> ponytails;
 };
 
 /// \brief What replaying edits needs: the head samples, the regions (to resolve roots) and the

@@ -95,10 +95,15 @@ StrandSet gatherPonytailMembers(const StrandSet& members, const StrandSet& maste
 
 // === Measuring a ponytail
 
-/// \brief Share (0 to 1) of the strands of `masters` that pass through the tie of `ponytail`:
-/// that come within `radius` of its tie point O (the tail's first point). This counts a master
-/// from below the tie that turns into the tail there as well as one that crosses the tie plane.
-/// 0 for an empty set, or when `ponytail` is not a ponytail.
+/// \brief Whether the polyline `p` of `n` points passes through a tie at `tie`: comes within
+/// `radius` of it. This counts a strand from below the tie that turns into the tail there as well
+/// as one that crosses the tie plane. The one definition of "through the tie": shareThroughTie
+/// and the report's curve fidelity (`curveFidelityOf`, over the masters this tie pulls) use it.
+bool passesThroughTie(const Eigen::Vector3d* p, std::size_t n, const Eigen::Vector3d& tie, double radius = kTieRadius);
+
+/// \brief Share (0 to 1) of the strands of `masters` that pass through the tie of `ponytail`
+/// (passesThroughTie at its tie point O, the tail's first point). 0 for an empty set, or when
+/// `ponytail` is not a ponytail.
 double shareThroughTie(const StrandSet& masters, const CurveGeometry& ponytail,
                        double radius = kTieRadius);
 
